@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because LLVM's CMake package (optional JIT) needs it.
+project(norm VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(NORM_BUILD_TESTS "Build the unit and golden tests" ON)
+option(NORM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(NORM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(NORM_NATIVE "Compile with -march=native (benchmarks only)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(NormWarnings)
+include(Antlr)
+
+find_package(fmt REQUIRED)
+
+add_subdirectory(compiler)
+add_subdirectory(tools/norm)
+
+if(NORM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(NORM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(NORM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

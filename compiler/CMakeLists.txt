@@ -1,0 +1,37 @@
+# The front end, one library per pipeline stage.
+add_library(norm_diag diag/source.cc diag/diagnostic.cc diag/suggest.cc diag/render.cc)
+target_include_directories(norm_diag PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(norm_diag PUBLIC fmt::fmt)
+norm_warnings(norm_diag)
+
+# The syntax layer is the only user of ANTLR: its generated code and runtime
+# are private to this target.
+norm_antlr_generate(${PROJECT_SOURCE_DIR}/grammar/Norm.g4 normgen NORM_GEN_SOURCES NORM_GEN_DIR)
+add_library(norm_syntax_gen OBJECT ${NORM_GEN_SOURCES})
+target_include_directories(norm_syntax_gen SYSTEM PUBLIC ${NORM_GEN_DIR} /usr/include/antlr4-runtime)
+target_compile_options(norm_syntax_gen PRIVATE -w)
+# The generated code uses u8"" literals as char strings, which C++20 made
+# char8_t: it is compiled as C++17.
+set_target_properties(norm_syntax_gen PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_STANDARD 17)
+
+add_library(norm_syntax syntax/ast.cc syntax/parse.cc syntax/ast_builder.cc syntax/syntax_errors.cc
+            $<TARGET_OBJECTS:norm_syntax_gen>)
+target_include_directories(norm_syntax SYSTEM PRIVATE ${NORM_GEN_DIR} /usr/include/antlr4-runtime)
+target_link_libraries(norm_syntax PUBLIC norm_diag PRIVATE antlr4_shared)
+norm_warnings(norm_syntax)
+
+# The stdlib is written in the language and embedded into the binary.
+file(GLOB_RECURSE NORM_STDLIB_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/stdlib/*.norm)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/stdlib_files.cc
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/stdlib_files.cc
+          -DROOT=${PROJECT_SOURCE_DIR}/stdlib -P ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
+  DEPENDS ${NORM_STDLIB_FILES} ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
+  COMMENT "Embedding the norm stdlib")
+
+add_library(norm_sema
+  sema/units.cc sema/program.cc sema/values.cc sema/loader.cc sema/declare.cc sema/schema.cc
+  sema/conditions.cc sema/check_productions.cc sema/check_preferences.cc sema/check_tests.cc
+  sema/dump.cc sema/pipeline.cc ${CMAKE_CURRENT_BINARY_DIR}/stdlib_files.cc)
+target_link_libraries(norm_sema PUBLIC norm_syntax)
+norm_warnings(norm_sema)

@@ -1,0 +1,74 @@
+// Private to the checker: the state the passes share while they turn the
+// modules' ASTs into one Program. Each pass is one function in its own file;
+// pipeline.cc orders them.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "compiler/diag/diagnostic.h"
+#include "compiler/sema/program.h"
+#include "compiler/syntax/ast.h"
+
+namespace norm::sema {
+
+struct Module {
+  std::string name;  // "std.proxemics", or the path
+  std::string path;  // as printed in diagnostics
+  ast::File ast;
+};
+
+// Where a name was declared, for "first declared here" notes.
+struct Declared {
+  Index index = kNone;
+  Loc loc;
+};
+
+struct Context {
+  SourceManager& sm;
+  DiagnosticBag& diags;
+  std::vector<Module> modules;  // imports before their importers; the main file last
+  Program program;
+
+  // Namespaces (each name unique within its own).
+  std::map<std::string, Declared, std::less<>> enums, consts, inputs, behaviors, productions,
+      tiers, tests;
+  std::map<std::string, const ast::Const*, std::less<>> const_decls;
+
+  Context(SourceManager& s, DiagnosticBag& d) : sm(s), diags(d) {}
+
+  // Visits every declaration of type T in every module, in order.
+  template <typename T, typename F>
+  void each(F&& f) const {
+    for (const Module& m : modules)
+      for (const ast::Decl& d : m.ast.decls)
+        if (const T* x = std::get_if<T>(&d)) f(*x);
+  }
+
+  static std::vector<std::string> keys(const std::map<std::string, Declared, std::less<>>& m);
+  void duplicate(const char* what, const ast::Name& name, const Loc& first);
+};
+
+// Resolves a written value against the type it must have. Reports
+// type-mismatch, unit-mismatch, missing-unit, unknown-value, unknown-constant
+// with `subject` naming the place ("^distance", "output ^max-speed").
+std::optional<Value> resolve_value(Context& cx, const ast::Value& v, const Type& expected,
+                                   const std::string& subject);
+// Resolves a type name: bool, int, string, a dimension, or an enum.
+std::optional<Type> resolve_type(Context& cx, const ast::Name& name);
+
+// The passes, in the order pipeline.cc runs them.
+void declare_names(Context& cx);
+void build_schema(Context& cx);
+void check_productions(Context& cx);
+void check_preferences(Context& cx);
+void check_tests(Context& cx);
+
+// Shared with check_preferences (conditions of `when` clauses).
+// `scope` receives the variables that positive conditions bind.
+Production check_conditions(Context& cx, Production::Kind kind, const std::string& name,
+                            const std::vector<ast::Condition>& conditions, Loc loc,
+                            std::map<std::string, VarId>* scope = nullptr);
+
+}  // namespace norm::sema

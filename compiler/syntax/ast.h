@@ -1,0 +1,198 @@
+// The syntax tree of one .norm file: plain value types with source ranges.
+// Nothing here knows about ANTLR; names are unresolved strings. The checker
+// (compiler/sema) turns a set of these into a checked Program.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "compiler/diag/source.h"
+
+namespace norm::ast {
+
+struct Name {
+  std::string text;
+  Loc loc;
+};
+
+// A number with its unit as written ("0.4 m/s"); unit == "" when none.
+struct Quantity {
+  double number = 0;
+  bool is_integer = false;  // written without '.' or exponent
+  std::string number_text;
+  std::string unit;
+  Loc loc;       // the whole quantity
+  Loc unit_loc;  // the unit alone
+};
+
+struct Value {
+  enum class Kind { Number, Bool, String, Symbol } kind = Kind::Symbol;
+  Quantity number;
+  bool boolean = false;
+  std::string text;  // the string's contents, or the symbol
+  Loc loc;
+};
+
+struct Var {
+  std::string name;  // without the angle brackets
+  Loc loc;
+};
+
+enum class Relation { Eq, Ne, Lt, Le, Gt, Ge, SameType };
+const char* relation_text(Relation r);
+
+// One test on an attribute's value: relation and operand, or a disjunction.
+struct SimpleTest {
+  bool is_disjunction = false;
+  Relation rel = Relation::Eq;
+  bool has_relation = false;  // written explicitly
+  std::variant<Var, Value> operand;
+  std::vector<Value> disjuncts;
+  Loc loc;
+};
+
+struct AttrTest {
+  std::vector<Name> path;         // ^environment.density: two names
+  std::vector<SimpleTest> tests;  // more than one: a conjunctive test { ... }
+  Loc loc;
+};
+
+struct Condition {
+  enum class Kind { Pattern, NegatedPattern, NegatedConjunction } kind = Kind::Pattern;
+  // Pattern: (state <s> ^...) or (<v> ^...)
+  bool on_state = false;
+  std::optional<Var> id;
+  std::vector<AttrTest> attrs;
+  std::vector<Condition> conjunction;  // NegatedConjunction
+  Loc loc;
+};
+
+struct ActionAttr {
+  Name attr;
+  std::variant<Var, Value> value;
+  Loc loc;
+};
+
+struct Action {
+  enum class Kind { Behavior, Write } kind = Kind::Write;
+  Name behavior;
+  bool on_state = false;   // (state ^x ...) or (<s> ^x ...) with <s> bound to state
+  std::optional<Var> id;   // absent and !on_state: an output setting
+  std::vector<ActionAttr> attrs;
+  Loc loc;
+};
+
+struct AttrDecl {
+  Name attr;
+  Name type;
+  std::vector<Name> modifiers;  // "unique"
+  std::optional<Value> default_value;
+  Loc loc;
+};
+
+struct Import {
+  std::string module;  // "std.proxemics", or the path when quoted
+  bool is_path = false;
+  Loc loc;
+};
+
+struct Const {
+  Name name;
+  Value value;
+  Loc loc;
+};
+
+struct Enum {
+  Name name;
+  std::vector<Name> values;
+  Loc loc;
+};
+
+// input NAME [multiple] { ... }, derived { ... }, memory { ... }, output { ... }
+struct Schema {
+  enum class Kind { Input, Derived, Memory, Output } kind = Kind::Input;
+  Name name;  // inputs only
+  std::optional<Name> modifier;  // "multiple"
+  std::vector<AttrDecl> attrs;
+  Loc loc;
+};
+
+struct Setting {
+  Name attr;
+  Value value;
+  Loc loc;
+};
+
+struct Behavior {
+  Name name;
+  std::string doc;
+  std::vector<Setting> settings;
+  Loc loc;
+};
+
+struct Production {
+  enum class Kind { Operator, Rule } kind = Kind::Operator;
+  Name name;
+  std::optional<Name> tier;
+  std::string doc;
+  std::vector<Condition> conditions;
+  std::vector<Action> actions;
+  Loc loc;
+  Loc arrow;
+};
+
+struct Preference {
+  enum class Kind { Better, Worse, Indifferent, NumericIndifferent, Unary } kind = Kind::Better;
+  Name left;
+  Name right;         // binary kinds
+  Name unary;         // best, worst, reject, require, prohibit
+  Quantity weight;    // NumericIndifferent
+  std::vector<Condition> when;
+  Loc loc;
+};
+
+struct Tiers {
+  std::vector<Name> order;  // highest first
+  Loc loc;
+};
+
+struct Policy {
+  Name situation;  // tie, conflict, none
+  Name choice;     // keep-previous, first, error, or a behavior (none)
+  Loc loc;
+};
+
+struct GivenObject {
+  Name type;
+  std::vector<Setting> attrs;
+  Loc loc;
+};
+
+struct TestStep {
+  enum class Kind { Given, ExpectOperator, ExpectOutput, ExpectImpasse } kind = TestStep::Kind::Given;
+  std::vector<GivenObject> objects;  // Given
+  Name name;                         // operator, output attribute, or impasse kind
+  std::optional<Value> value;        // ExpectOutput
+  std::vector<Name> candidates;      // ExpectImpasse { a b }
+  Loc loc;
+};
+
+struct Test {
+  std::string name;
+  std::vector<TestStep> steps;
+  Loc loc;
+};
+
+using Decl = std::variant<Import, Const, Enum, Schema, Behavior, Production, Preference, Tiers,
+                          Policy, Test>;
+
+struct File {
+  FileId file = kNoFile;
+  std::optional<Name> module;  // norm NAME "doc"
+  std::string doc;
+  std::vector<Decl> decls;
+};
+
+}  // namespace norm::ast

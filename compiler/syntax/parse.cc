@@ -1,0 +1,155 @@
+// Lexing, pre-checks on the token stream, and parsing. The tree walk that
+// builds the AST is in ast_builder.cc.
+#include "compiler/syntax/parse.h"
+
+#include <fmt/format.h>
+
+#include "NormLexer.h"
+#include "NormParser.h"
+#include "compiler/syntax/ast_builder.h"
+#include "compiler/syntax/syntax_errors.h"
+
+namespace norm {
+namespace {
+
+using normgen::NormLexer;
+
+Loc token_loc(FileId file, const antlr4::Token& t) {
+  std::size_t len = t.getStopIndex() >= t.getStartIndex() ? t.getStopIndex() - t.getStartIndex() + 1 : 1;
+  return Loc{file, static_cast<std::uint32_t>(t.getLine()),
+             static_cast<std::uint32_t>(t.getCharPositionInLine() + 1), static_cast<std::uint32_t>(len)};
+}
+
+std::string printable(const std::string& text) {
+  if (text.size() == 1 && static_cast<unsigned char>(text[0]) >= 0x20 &&
+      static_cast<unsigned char>(text[0]) < 0x7f)
+    return fmt::format("`{}`", text);
+  // Decode the one code point for a U+XXXX display.
+  std::u32string u = antlrcpp::utf8_to_utf32(text.data(), text.data() + text.size());
+  return fmt::format("U+{:04X}", u.empty() ? 0u : static_cast<unsigned>(u[0]));
+}
+
+// Reports lexical errors once each and repairs the stream so the parser does
+// not add a second error for the same typo: bad characters are dropped, bad
+// strings become strings. Refuses nesting deeper than the limit.
+bool precheck(std::vector<std::unique_ptr<antlr4::Token>>& tokens, FileId file, DiagnosticBag& diags,
+              const ParseLimits& limits) {
+  bool ok = true;
+  std::vector<std::unique_ptr<antlr4::Token>> kept;
+  kept.reserve(tokens.size());
+  std::size_t depth = 0;
+  for (auto& t : tokens) {
+    switch (t->getType()) {
+      case NormLexer::BAD_CHAR:
+        diags.error("bad-character", token_loc(file, *t),
+                    fmt::format("unexpected character {}", printable(t->getText())));
+        ok = false;
+        continue;
+      case NormLexer::BAD_STRING: {
+        std::string s = t->getText();
+        Loc loc = token_loc(file, *t);
+        std::size_t esc = std::string::npos;
+        for (std::size_t i = 1; i + 1 < s.size() || (i + 1 == s.size() && s[i] == '\\'); ++i) {
+          if (s[i] == '\\') {
+            if (i + 1 < s.size() && (s[i + 1] == '"' || s[i + 1] == '\\')) {
+              ++i;
+              continue;
+            }
+            esc = i;
+            break;
+          }
+        }
+        if (esc != std::string::npos) {
+          Loc at = loc;
+          at.col += static_cast<std::uint32_t>(esc);
+          at.len = 2;
+          std::string seq = esc + 1 < s.size() ? s.substr(esc, 2) : "\\";
+          diags.error("bad-escape", at,
+                      fmt::format("unknown escape `{}` in a string (only \\\" and \\\\ are escapes)", seq));
+        } else {
+          diags.error("unterminated-string", loc, "string is not closed before the end of the line");
+        }
+        ok = false;
+        static_cast<antlr4::CommonToken*>(t.get())->setType(NormLexer::STRING);
+        break;
+      }
+      case NormLexer::LPAREN:
+      case NormLexer::LBRACE:
+      case NormLexer::DISJ_OPEN:
+        if (++depth > limits.max_nesting) {
+          diags.error("too-deep", token_loc(file, *t),
+                      fmt::format("nesting is deeper than {} levels", limits.max_nesting));
+          return false;
+        }
+        break;
+      case NormLexer::RPAREN:
+      case NormLexer::RBRACE:
+      case NormLexer::DISJ_CLOSE:
+        if (depth) --depth;
+        break;
+      default: break;
+    }
+    kept.push_back(std::move(t));
+  }
+  tokens = std::move(kept);
+  return ok;
+}
+
+}  // namespace
+
+bool check_text(const SourceManager& sm, FileId id, DiagnosticBag& diags) {
+  const std::string& s = sm.text(id);
+  std::uint32_t line = 1, col = 1;
+  for (std::size_t i = 0; i < s.size();) {
+    auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    bool bad = n == 0 || c == 0 || i + n > s.size();
+    for (std::size_t k = 1; !bad && k < n; ++k)
+      bad = (static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80;
+    if (bad) {
+      diags.error("not-text", Loc{id, line, col, 1},
+                  c == 0 ? "file contains a NUL byte: it is not a text file"
+                         : "file is not valid UTF-8 text");
+      return false;
+    }
+    if (c == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+    i += n;
+  }
+  return true;
+}
+
+std::optional<ast::File> parse_file(const SourceManager& sm, FileId id, DiagnosticBag& diags,
+                                    ParseLimits limits) {
+  if (!check_text(sm, id, diags)) return std::nullopt;
+  antlr4::ANTLRInputStream input(sm.text(id));
+  NormLexer lexer(&input);
+  lexer.removeErrorListeners();
+  std::vector<std::unique_ptr<antlr4::Token>> tokens = lexer.getAllTokens();
+
+  bool any = false;
+  for (auto& t : tokens) any = any || t->getChannel() == antlr4::Token::DEFAULT_CHANNEL;
+  if (!any) {
+    diags.error("empty-file", Loc{id, 1, 1, 0},
+                "file has no declarations (expected a `norm` header, an import or a declaration)");
+    return std::nullopt;
+  }
+  bool lex_ok = precheck(tokens, id, diags, limits);
+  if (!lex_ok && diags.all().back().code == "too-deep") return std::nullopt;
+
+  antlr4::ListTokenSource source(std::move(tokens));
+  antlr4::CommonTokenStream stream(&source);
+  normgen::NormParser parser(&stream);
+  parser.removeErrorListeners();
+  auto strategy = std::make_shared<syntax::ErrorStrategy>(diags, id);
+  parser.setErrorHandler(strategy);
+  normgen::NormParser::FileContext* tree = parser.file();
+  if (!lex_ok || strategy->errors() > 0) return std::nullopt;
+  return syntax::build_ast(tree, id, diags);
+}
+
+}  // namespace norm

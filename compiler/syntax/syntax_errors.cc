@@ -1,0 +1,215 @@
+#include "compiler/syntax/syntax_errors.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "NormLexer.h"
+#include "NormParser.h"
+
+namespace norm::syntax {
+namespace {
+
+
+using normgen::NormParser;
+
+bool is_keyword(std::size_t t) { return t >= NormParser::NORM && t <= NormParser::IMPASSE; }
+
+// The top-level declaration being parsed, or null between declarations.
+antlr4::ParserRuleContext* top_decl(antlr4::Parser* p) {
+  antlr4::ParserRuleContext* ctx = p->getContext();
+  antlr4::ParserRuleContext* decl = nullptr;
+  while (ctx) {
+    if (ctx->getRuleIndex() == NormParser::RuleDecl || ctx->getRuleIndex() == NormParser::RuleHeader)
+      decl = ctx;
+    ctx = dynamic_cast<antlr4::ParserRuleContext*>(ctx->parent);
+  }
+  return decl;
+}
+
+// "operator `pursuit`", "the header", ... for the declaration being parsed.
+std::string describe(antlr4::ParserRuleContext* decl) {
+  if (!decl) return {};
+  if (decl->getRuleIndex() == NormParser::RuleHeader) return "the `norm` header";
+  auto* d = dynamic_cast<NormParser::DeclContext*>(decl);
+  if (!d) return {};
+  auto named = [](const char* what, NormParser::NameContext* n) {
+    if (n && n->getStart() && n->getStart()->getType() == NormParser::NAME)
+      return fmt::format("{} `{}`", what, n->getText());
+    return std::string(what);
+  };
+  if (auto* x = d->operatorDecl()) return named("operator", x->name(0));
+  if (auto* x = d->ruleDecl()) return named("rule", x->name());
+  if (auto* x = d->inputDecl()) return named("input", x->name(0));
+  if (auto* x = d->enumDecl()) return named("enum", x->name(0));
+  if (auto* x = d->constDecl()) return named("constant", x->name());
+  if (auto* x = d->behaviorDecl()) return named("behavior", x->name());
+  if (d->preferDecl()) return "a preference";
+  if (d->derivedDecl()) return "the derived block";
+  if (d->memoryDecl()) return "the memory block";
+  if (d->outputDecl()) return "the output block";
+  if (d->importDecl()) return "an import";
+  if (d->tiersDecl()) return "the tiers";
+  if (d->policyDecl()) return "a policy";
+  if (auto* x = d->testDecl()) {
+    if (x->STRING()) return fmt::format("test {}", x->STRING()->getText());
+    return "a test";
+  }
+  return {};
+}
+
+std::string found_display(antlr4::Token* t) {
+  if (!t || t->getType() == antlr4::Token::EOF) return "end of file";
+  std::string text = t->getText();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  if (is_keyword(t->getType())) return fmt::format("keyword `{}`", text);
+  return fmt::format("`{}`", text);
+}
+
+bool contains(const antlr4::misc::IntervalSet& s, std::size_t t) {
+  return s.contains(t);
+}
+
+// Lists what was expected, folding sets of tokens into the construct they
+// begin ("a declaration", "a condition") so messages stay short.
+std::string expected_display(const antlr4::misc::IntervalSet& set, const antlr4::dfa::Vocabulary& vocab) {
+  std::vector<std::string> parts;
+  std::vector<std::size_t> types;
+  for (ssize_t t : set.toList()) types.push_back(static_cast<std::size_t>(t));
+  auto take = [&](std::size_t t) {
+    auto it = std::find(types.begin(), types.end(), t);
+    if (it == types.end()) return false;
+    types.erase(it);
+    return true;
+  };
+  if (contains(set, NormParser::OPERATOR) && contains(set, NormParser::RULE)) {
+    for (std::size_t t = NormParser::IMPORT; t <= NormParser::TEST; ++t)
+      if (t != NormParser::IN && t != NormParser::WHEN && t != NormParser::STATE &&
+          t != NormParser::TRUE && t != NormParser::FALSE)
+        take(t);
+    take(NormParser::ON);
+    parts.push_back("a declaration");
+  }
+  if (contains(set, NormParser::LPAREN) && contains(set, NormParser::MINUS)) {
+    take(NormParser::LPAREN);
+    take(NormParser::MINUS);
+    parts.push_back("a condition");
+  }
+  if (contains(set, NormParser::NUMBER) && contains(set, NormParser::STRING) &&
+      contains(set, NormParser::NAME) && contains(set, NormParser::TRUE)) {
+    for (auto t : {NormParser::NUMBER, NormParser::STRING, NormParser::NAME, NormParser::TRUE,
+                   NormParser::FALSE})
+      take(t);
+    parts.push_back("a value");
+  }
+  if (contains(set, NormParser::EQ) && contains(set, NormParser::LT) && contains(set, NormParser::GE)) {
+    for (auto t : {NormParser::EQ, NormParser::NE, NormParser::LT, NormParser::LE, NormParser::GT,
+                   NormParser::GE, NormParser::SAMETYPE})
+      take(t);
+    parts.push_back("a relation");
+  }
+  for (std::size_t t : types) parts.push_back(token_display(t, vocab));
+  if (parts.empty()) return "something else";
+  if (parts.size() > 6) parts.resize(6), parts.back() = "...";
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (i) out += (i + 1 == parts.size()) ? " or " : ", ";
+    out += parts[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string token_display(std::size_t type, const antlr4::dfa::Vocabulary& vocab) {
+  switch (type) {
+    case antlr4::Token::EOF: return "end of file";
+    case NormParser::NAME: return "a name";
+    case NormParser::VAR: return "a variable";
+    case NormParser::NUMBER: return "a number";
+    case NormParser::STRING: return "a string";
+    default: break;
+  }
+  std::string lit = std::string(vocab.getLiteralName(type));
+  if (lit.size() >= 2 && lit.front() == '\'') lit = lit.substr(1, lit.size() - 2);
+  if (lit.empty()) lit = std::string(vocab.getSymbolicName(type));
+  return fmt::format("`{}`", lit);
+}
+
+void ErrorStrategy::emit(antlr4::Parser* p, antlr4::Token* found,
+                         const antlr4::misc::IntervalSet& expected, bool missing) {
+  antlr4::ParserRuleContext* decl = top_decl(p);
+  std::size_t key = decl && decl->getStart() ? decl->getStart()->getTokenIndex()
+                                             : (found ? found->getTokenIndex() : 0);
+  beginErrorCondition(p);
+  if (key == last_decl_) return;  // one error per declaration
+  last_decl_ = key;
+  ++errors_;
+
+  std::string what = describe(decl);
+  std::string exp = expected_display(expected, p->getVocabulary());
+  std::size_t rule = p->getContext() ? p->getContext()->getRuleIndex() : 0;
+  std::string message;
+  bool after_conditions = contains(expected, NormParser::ARROW) &&
+                          (rule == NormParser::RuleOperatorDecl || rule == NormParser::RuleRuleDecl);
+  if (after_conditions) {
+    message = fmt::format("expected `-->` after the conditions of {}, found {}", what,
+                          found_display(found));
+  } else if (found && is_keyword(found->getType()) && contains(expected, NormParser::NAME)) {
+    message = fmt::format("expected a name{}, found keyword `{}` (keywords cannot be names)",
+                          what.empty() ? "" : " in " + what, found->getText());
+  } else if (what.empty()) {
+    message = fmt::format("expected {}, found {}", exp, found_display(found));
+  } else {
+    message = fmt::format("expected {} in {}, found {}", exp, what, found_display(found));
+  }
+  (void)missing;
+
+  Loc loc{file_, 0, 0, 1};
+  if (found) {
+    loc.line = static_cast<std::uint32_t>(found->getLine());
+    loc.col = static_cast<std::uint32_t>(found->getCharPositionInLine() + 1);
+    if (found->getType() != antlr4::Token::EOF)
+      loc.len = static_cast<std::uint32_t>(
+          std::max<std::size_t>(1, found->getStopIndex() - found->getStartIndex() + 1));
+    // A missing token at the start of a later line: point just past the
+    // previous token, where the author forgot it.
+    antlr4::Token* prev = p->getTokenStream()->LT(-1);
+    if (prev && (found->getType() == antlr4::Token::EOF || prev->getLine() < found->getLine()) &&
+        prev->getType() != antlr4::Token::EOF) {
+      std::string t = prev->getText();
+      std::size_t cps = 0;
+      for (char c : t) cps += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+      loc.line = static_cast<std::uint32_t>(prev->getLine());
+      loc.col = static_cast<std::uint32_t>(prev->getCharPositionInLine() + 1 + cps);
+      loc.len = 1;
+    }
+  }
+  diags_.error("syntax", loc, message);
+}
+
+void ErrorStrategy::reportNoViableAlternative(antlr4::Parser* p,
+                                              const antlr4::NoViableAltException& e) {
+  emit(p, e.getOffendingToken(), p->getExpectedTokens(), false);
+}
+
+void ErrorStrategy::reportInputMismatch(antlr4::Parser* p, const antlr4::InputMismatchException& e) {
+  emit(p, e.getOffendingToken(), e.getExpectedTokens(), false);
+}
+
+void ErrorStrategy::reportFailedPredicate(antlr4::Parser* p,
+                                          const antlr4::FailedPredicateException& e) {
+  emit(p, e.getOffendingToken(), p->getExpectedTokens(), false);
+}
+
+void ErrorStrategy::reportUnwantedToken(antlr4::Parser* p) {
+  if (inErrorRecoveryMode(p)) return;
+  emit(p, p->getCurrentToken(), getExpectedTokens(p), false);
+}
+
+void ErrorStrategy::reportMissingToken(antlr4::Parser* p) {
+  if (inErrorRecoveryMode(p)) return;
+  emit(p, p->getCurrentToken(), getExpectedTokens(p), true);
+}
+
+}  // namespace norm::syntax

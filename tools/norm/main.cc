@@ -1,0 +1,78 @@
+// The `norm` command: a thin front over the libraries.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <cstring>
+
+#include "compiler/diag/diagnostic.h"
+#include "tools/norm/check_command.h"
+
+namespace {
+
+// Pulls the compiler-style warning flags (-Werror, -Werror=CODE, -Wno-CODE,
+// -WCODE) out of argv before CLI11 sees them.
+bool take_warning_flags(std::vector<std::string>& args, norm::DiagnosticOptions& opts,
+                        std::string& bad) {
+  std::vector<std::string> rest;
+  for (const std::string& a : args) {
+    if (a.rfind("-W", 0) != 0 || a.size() < 3) {
+      rest.push_back(a);
+      continue;
+    }
+    std::string w = a.substr(2);
+    if (w == "error") opts.warnings_as_errors = true;
+    else if (w.rfind("error=", 0) == 0) opts.per_code[w.substr(6)] = norm::Severity::Error;
+    else if (w.rfind("no-", 0) == 0) opts.per_code[w.substr(3)] = std::nullopt;
+    else if (w.rfind("note=", 0) == 0) opts.per_code[w.substr(5)] = norm::Severity::Note;
+    else if (!w.empty() && w[0] != '-') opts.per_code[w] = norm::Severity::Warning;
+    else {
+      bad = a;
+      return false;
+    }
+  }
+  args = rest;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  norm::cli::CheckArgs check;
+  std::string bad;
+  if (!take_warning_flags(args, check.diag, bad)) {
+    fmt::print(stderr, "norm: unknown warning flag `{}`\n", bad);
+    return 2;
+  }
+
+  CLI::App app{"norm: compile, check and run social norms for mobile robots", "norm"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "norm 0.1.0");
+
+  CLI::App* cmd_check = app.add_subcommand(
+      "check", "Check .norm files: syntax, names, types, units, variables.\n"
+               "Warning flags: -Werror, -Werror=CODE, -Wno-CODE, -WCODE (as a C compiler's).");
+  cmd_check->add_option("files", check.files, ".norm files to check")->required();
+  cmd_check->add_option("--format", check.format, "Diagnostics as text (stderr) or json (stdout, one object a line)")
+      ->check(CLI::IsMember({"text", "json"}));
+  cmd_check->add_option("--dump", check.dump, "Print the checked program: ast")
+      ->check(CLI::IsMember({"ast"}));
+  cmd_check->add_option("--stdlib", check.stdlib_dir, "Read std.* modules from this folder instead of the embedded ones");
+
+  std::vector<const char*> cargv = {argv[0]};
+  for (const std::string& a : args) cargv.push_back(a.c_str());
+  try {
+    app.parse(static_cast<int>(cargv.size()), cargv.data());
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  if (cmd_check->parsed()) return norm::cli::run_check(check);
+  return 2;
+}
