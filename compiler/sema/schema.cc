@@ -85,7 +85,7 @@ void build_schema(Context& cx) {
     }
     auto it = cx.inputs.find(s.name.text);
     bool first = it != cx.inputs.end() && it->second.loc == s.name.loc;
-    ObjectType t{s.name.text, {}, s.loc};
+    ObjectType t{s.name.text, {}, s.name.loc};
     for (const ast::AttrDecl& d : s.attrs) {
       std::optional<Type> ty = resolve_type(cx, d.type);
       Attribute a{d.attr.text, ty.value_or(Type{}), AttrOrigin::Input, false, false, std::nullopt,

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs what norm needs to build and test, from Debian 12's packages only.
+set -euo pipefail
+pkgs=(
+  build-essential cmake ninja-build ccache pkg-config
+  antlr4 libantlr4-runtime-dev     # the parser generator and its C++ runtime
+  libfmt-dev libcli11-dev nlohmann-json3-dev libeigen3-dev
+  doctest-dev libbenchmark-dev     # tests and benchmarks
+  clang-14 libclang-rt-14-dev      # the libFuzzer target
+)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: everything is installed"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO=sudo
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
