@@ -26,6 +26,12 @@ include(Antlr)
 
 find_package(fmt REQUIRED)
 
+if(NORM_FUZZ)
+  # Instrument every project library for the fuzzer (coverage + sanitizers).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(compiler)
 add_subdirectory(tools/norm)
 

@@ -8,7 +8,7 @@ norm_warnings(norm_diag)
 # are private to this target.
 norm_antlr_generate(${PROJECT_SOURCE_DIR}/grammar/Norm.g4 normgen NORM_GEN_SOURCES NORM_GEN_DIR)
 add_library(norm_syntax_gen OBJECT ${NORM_GEN_SOURCES})
-target_include_directories(norm_syntax_gen SYSTEM PUBLIC ${NORM_GEN_DIR} /usr/include/antlr4-runtime)
+target_include_directories(norm_syntax_gen SYSTEM PUBLIC ${NORM_GEN_DIR} ${NORM_ANTLR_INCLUDE_DIRS})
 target_compile_options(norm_syntax_gen PRIVATE -w)
 # The generated code uses u8"" literals as char strings, which C++20 made
 # char8_t: it is compiled as C++17.
@@ -16,7 +16,7 @@ set_target_properties(norm_syntax_gen PROPERTIES POSITION_INDEPENDENT_CODE ON CX
 
 add_library(norm_syntax syntax/ast.cc syntax/parse.cc syntax/ast_builder.cc syntax/syntax_errors.cc
             $<TARGET_OBJECTS:norm_syntax_gen>)
-target_include_directories(norm_syntax SYSTEM PRIVATE ${NORM_GEN_DIR} /usr/include/antlr4-runtime)
+target_include_directories(norm_syntax SYSTEM PRIVATE ${NORM_GEN_DIR} ${NORM_ANTLR_INCLUDE_DIRS})
 target_link_libraries(norm_syntax PUBLIC norm_diag PRIVATE antlr4_shared)
 norm_warnings(norm_syntax)
 
@@ -32,6 +32,6 @@ add_custom_command(
 add_library(norm_sema
   sema/units.cc sema/program.cc sema/values.cc sema/loader.cc sema/declare.cc sema/schema.cc
   sema/conditions.cc sema/check_productions.cc sema/check_preferences.cc sema/check_tests.cc
-  sema/dump.cc sema/pipeline.cc ${CMAKE_CURRENT_BINARY_DIR}/stdlib_files.cc)
+  sema/lint.cc sema/dump.cc sema/pipeline.cc ${CMAKE_CURRENT_BINARY_DIR}/stdlib_files.cc)
 target_link_libraries(norm_sema PUBLIC norm_syntax)
 norm_warnings(norm_sema)

@@ -14,7 +14,7 @@ add_test(NAME unit COMMAND norm_unit_tests)
 # Golden tests: one folder per case with the input, the command's arguments
 # (file `args`, default "check input.norm") and the expected output
 # (`expected`), which tools/update-golden.sh regenerates from the tool.
-file(GLOB NORM_GOLDEN_CASES LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/golden/*)
+file(GLOB NORM_GOLDEN_CASES LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden/*)
 foreach(dir ${NORM_GOLDEN_CASES})
   if(IS_DIRECTORY ${dir})
     get_filename_component(case ${dir} NAME)
@@ -25,7 +25,7 @@ foreach(dir ${NORM_GOLDEN_CASES})
 endforeach()
 
 # The shipped norm files must check clean (warnings allowed).
-file(GLOB NORM_SHIPPED ${PROJECT_SOURCE_DIR}/norms/*.norm ${PROJECT_SOURCE_DIR}/examples/*/*.norm)
+file(GLOB NORM_SHIPPED CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/norms/*.norm ${PROJECT_SOURCE_DIR}/examples/*/*.norm)
 foreach(f ${NORM_SHIPPED})
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${f})
   add_test(NAME check/${rel} COMMAND norm check ${f})

@@ -1,5 +1,7 @@
 #include "compiler/diag/render.h"
 
+#include "compiler/diag/utf8.h"
+
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
@@ -13,11 +15,30 @@ std::string place(const Loc& loc, const SourceManager& sm) {
   return fmt::format("{}:{}:{}", sm.path(loc.file), loc.line, loc.col);
 }
 
+// A source line safe to print: control bytes and broken UTF-8 become '?',
+// one per code point, so the caret columns still line up.
+std::string printable_line(std::string_view s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size();) {
+    auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = utf8_length(s, i);
+    bool ok = n != 0;
+    if (!ok || (n == 1 && ((c < 0x20 && c != '\t') || c == 0x7f))) {
+      out += '?';
+      i += ok ? n : 1;
+      continue;
+    }
+    out.append(s.substr(i, n));
+    i += n;
+  }
+  return out;
+}
+
 // The source line and a caret line under the range. Tabs in the source are
 // repeated in the caret line so the caret stays aligned.
 std::string excerpt(const Loc& loc, const SourceManager& sm) {
   if (!loc.known() || loc.file >= sm.size()) return {};
-  std::string_view text = sm.line(loc.file, loc.line);
+  std::string text = printable_line(sm.line(loc.file, loc.line));
   std::string out = fmt::format("{:>5} | {}\n      | ", loc.line, text);
   // Walk code points up to the column, copying tabs.
   std::uint32_t cp = 1;

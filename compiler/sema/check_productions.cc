@@ -34,8 +34,8 @@ bool action_value(Context& cx, Production& pr, Action& a, const ast::ActionAttr&
     if (var.type != t) {
       Diagnostic& d = cx.diags.error(
           "variable-type-mismatch", v->loc,
-          fmt::format("<{}> is a {}, but {} is a {}", v->name, cx.program.format(var.type), subject,
-                      cx.program.format(t)));
+          fmt::format("<{}> is {}, but {} is {}", v->name, describe_type(cx.program, var.type),
+                      subject, describe_type(cx.program, t)));
       d.notes.push_back({var.loc, fmt::format("<{}> is bound here", v->name)});
       return false;
     }
@@ -111,6 +111,8 @@ void check_actions(Context& cx, const ast::Production& src, Production& pr,
                    const std::map<std::string, VarId>& scope) {
   Program& p = cx.program;
   bool is_rule = pr.kind == Production::Kind::Rule;
+  Diagnostic* unknown = nullptr;  // names after an unknown one are most likely stray text
+  std::size_t more_unknown = 0;
   for (const ast::Action& act : src.actions) {
     if (act.kind == ast::Action::Kind::Behavior) {
       if (is_rule) {
@@ -122,9 +124,14 @@ void check_actions(Context& cx, const ast::Production& src, Production& pr,
       }
       auto it = cx.behaviors.find(act.behavior.text);
       if (it == cx.behaviors.end()) {
-        cx.diags.error("unknown-behavior", act.behavior.loc,
-                       fmt::format("unknown behavior `{}`{}", act.behavior.text,
-                                   did_you_mean(act.behavior.text, Context::keys(cx.behaviors))));
+        if (unknown) {
+          ++more_unknown;
+          continue;
+        }
+        unknown = &cx.diags.error(
+            "unknown-behavior", act.behavior.loc,
+            fmt::format("unknown behavior `{}`{}", act.behavior.text,
+                        did_you_mean(act.behavior.text, Context::keys(cx.behaviors))));
         continue;
       }
       const Behavior& b = p.behaviors[it->second.index];
@@ -150,8 +157,8 @@ void check_actions(Context& cx, const ast::Production& src, Production& pr,
       }
       if (it->second != 0) {
         cx.diags.error("not-writable", act.id->loc,
-                       fmt::format("actions write the state or the outputs; <{}> is a `{}`",
-                                   act.id->name, p.format(pr.vars[it->second].type)));
+                       fmt::format("actions write the state or the outputs; <{}> is {}",
+                                   act.id->name, describe_type(p, pr.vars[it->second].type)));
         continue;
       }
       to_state = true;
@@ -168,6 +175,11 @@ void check_actions(Context& cx, const ast::Production& src, Production& pr,
       }
     }
   }
+  if (unknown && more_unknown)
+    unknown->notes.push_back(
+        {Loc{}, fmt::format("{} more unknown name{} follow{} it; is a `-->` or a declaration "
+                            "keyword missing?",
+                            more_unknown, more_unknown == 1 ? "" : "s", more_unknown == 1 ? "s" : "")});
 }
 
 }  // namespace

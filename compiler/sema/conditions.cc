@@ -106,8 +106,8 @@ class ConditionChecker {
     const Variable& var = out_.vars[v];
     if (var.type.kind != TypeKind::Object) {
       cx_.diags.error("not-an-object", loc,
-                      fmt::format("<{}> is a {}, not an object: it has no attributes", var.name,
-                                  p_.format(var.type)));
+                      fmt::format("<{}> is {}, not an object: it has no attributes", var.name,
+                                  describe_type(p_, var.type)));
       return kNone;
     }
     return var.type.id;
@@ -170,7 +170,7 @@ class ConditionChecker {
     if (ordering && !numeric) {
       cx_.diags.error("bad-comparison", st.loc,
                       fmt::format("`{}` needs a number, but {} is {}", rel_text(vt.rel), subject,
-                                  p_.format(attr.type)));
+                                  describe_type(p_, attr.type)));
       ok = false;
       return vt;
     }
@@ -204,8 +204,8 @@ class ConditionChecker {
       if (vt.rel != Rel::SameType && var.type != attr.type) {
         Diagnostic& d = cx_.diags.error(
             "variable-type-mismatch", v->loc,
-            fmt::format("<{}> is a {}, but {} is a {}", v->name, p_.format(var.type), subject,
-                        p_.format(attr.type)));
+            fmt::format("<{}> is {}, but {} is {}", v->name, describe_type(p_, var.type), subject,
+                        describe_type(p_, attr.type)));
         d.notes.push_back({var.loc, fmt::format("<{}> is bound here", v->name)});
         ok = false;
       }
@@ -252,8 +252,8 @@ class ConditionChecker {
         const Attribute& attr = p_.types[t].attrs[a];
         if (attr.type.kind != TypeKind::Object) {
           cx_.diags.error("not-an-object", at.path[i + 1].loc,
-                          fmt::format("^{} is a {}, not an object: `.{}` cannot follow it", attr.name,
-                                      p_.format(attr.type), at.path[i + 1].text));
+                          fmt::format("^{} is {}, not an object: `.{}` cannot follow it", attr.name,
+                                      describe_type(p_, attr.type), at.path[i + 1].text));
           ok = false;
           break;
         }

@@ -55,6 +55,8 @@ struct Context {
 // with `subject` naming the place ("^distance", "output ^max-speed").
 std::optional<Value> resolve_value(Context& cx, const ast::Value& v, const Type& expected,
                                    const std::string& subject);
+// "a length (m)", "an int", "one of enum `topology`", "an object (`agent`)".
+std::string describe_type(const Program& p, const Type& t);
 // Resolves a type name: bool, int, string, a dimension, or an enum.
 std::optional<Type> resolve_type(Context& cx, const ast::Name& name);
 
@@ -64,6 +66,7 @@ void build_schema(Context& cx);
 void check_productions(Context& cx);
 void check_preferences(Context& cx);
 void check_tests(Context& cx);
+void lint(Context& cx);
 
 // Shared with check_preferences (conditions of `when` clauses).
 // `scope` receives the variables that positive conditions bind.

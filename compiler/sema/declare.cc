@@ -33,7 +33,7 @@ void declare_names(Context& cx) {
   Program& p = cx.program;
   cx.each<ast::Enum>([&](const ast::Enum& e) {
     if (!declare(cx, cx.enums, "enum", e.name, static_cast<Index>(p.enums.size()))) return;
-    EnumType t{e.name.text, {}, e.loc};
+    EnumType t{e.name.text, {}, e.name.loc};
     std::map<std::string, Loc, std::less<>> seen;
     for (const ast::Name& v : e.values) {
       auto [it, fresh] = seen.try_emplace(v.text, v.loc);

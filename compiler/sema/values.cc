@@ -22,7 +22,9 @@ std::string describe_written(const ast::Value& v) {
   return "the value";
 }
 
-std::string article_type(const Program& p, const Type& t) {
+}  // namespace
+
+std::string describe_type(const Program& p, const Type& t) {
   switch (t.kind) {
     case TypeKind::Enum: return fmt::format("one of enum `{}`", p.format(t));
     case TypeKind::Object: return fmt::format("an object (`{}`)", p.format(t));
@@ -33,6 +35,8 @@ std::string article_type(const Program& p, const Type& t) {
     default: return fmt::format("a {}", p.format(t));
   }
 }
+
+namespace {
 
 std::optional<Value> resolve_number(Context& cx, const ast::Value& v, const Type& t,
                                     const std::string& subject) {
@@ -55,7 +59,7 @@ std::optional<Value> resolve_number(Context& cx, const ast::Value& v, const Type
   if (t.kind != TypeKind::Real) {
     cx.diags.error("type-mismatch", v.loc,
                    fmt::format("{}, but {} is {}", describe_written(v), subject,
-                               article_type(cx.program, t)));
+                               describe_type(cx.program, t)));
     return std::nullopt;
   }
   Value out;
@@ -82,7 +86,7 @@ std::optional<Value> resolve_number(Context& cx, const ast::Value& v, const Type
   if (u->dim != t.dim) {
     cx.diags.error("unit-mismatch", v.loc,
                    fmt::format("`{} {}` is a {}, but {} is {}", q.number_text, q.unit,
-                               dim_name(u->dim), subject, article_type(cx.program, t)));
+                               dim_name(u->dim), subject, describe_type(cx.program, t)));
     return std::nullopt;
   }
   out.real = q.number * u->to_si;
@@ -147,7 +151,7 @@ std::optional<Value> resolve_value(Context& cx, const ast::Value& v, const Type&
           if (val == v.text) {
             cx.diags.error("type-mismatch", v.loc,
                            fmt::format("`{}` is a value of enum `{}`, but {} is {}", v.text, e.name,
-                                       subject, article_type(cx.program, t)));
+                                       subject, describe_type(cx.program, t)));
             return std::nullopt;
           }
       std::vector<std::string> cands;
@@ -159,7 +163,7 @@ std::optional<Value> resolve_value(Context& cx, const ast::Value& v, const Type&
   }
   cx.diags.error("type-mismatch", v.loc,
                  fmt::format("{}, but {} is {}", describe_written(v), subject,
-                             article_type(cx.program, t)));
+                             describe_type(cx.program, t)));
   return std::nullopt;
 }
 

@@ -6,6 +6,7 @@
 
 #include "NormLexer.h"
 #include "NormParser.h"
+#include "compiler/diag/utf8.h"
 #include "compiler/syntax/ast_builder.h"
 #include "compiler/syntax/syntax_errors.h"
 
@@ -33,7 +34,7 @@ std::string printable(const std::string& text) {
 // not add a second error for the same typo: bad characters are dropped, bad
 // strings become strings. Refuses nesting deeper than the limit.
 bool precheck(std::vector<std::unique_ptr<antlr4::Token>>& tokens, FileId file, DiagnosticBag& diags,
-              const ParseLimits& limits) {
+              const ParseLimits& limits, std::vector<std::pair<std::size_t, std::size_t>>& places) {
   bool ok = true;
   std::vector<std::unique_ptr<antlr4::Token>> kept;
   kept.reserve(tokens.size());
@@ -43,6 +44,7 @@ bool precheck(std::vector<std::unique_ptr<antlr4::Token>>& tokens, FileId file, 
       case NormLexer::BAD_CHAR:
         diags.error("bad-character", token_loc(file, *t),
                     fmt::format("unexpected character {}", printable(t->getText())));
+        places.emplace_back(t->getLine(), t->getCharPositionInLine() + 1);
         ok = false;
         continue;
       case NormLexer::BAD_STRING: {
@@ -70,6 +72,7 @@ bool precheck(std::vector<std::unique_ptr<antlr4::Token>>& tokens, FileId file, 
           diags.error("unterminated-string", loc, "string is not closed before the end of the line");
         }
         ok = false;
+        places.emplace_back(t->getLine(), t->getCharPositionInLine() + 1);
         static_cast<antlr4::CommonToken*>(t.get())->setType(NormLexer::STRING);
         break;
       }
@@ -102,11 +105,8 @@ bool check_text(const SourceManager& sm, FileId id, DiagnosticBag& diags) {
   std::uint32_t line = 1, col = 1;
   for (std::size_t i = 0; i < s.size();) {
     auto c = static_cast<unsigned char>(s[i]);
-    std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-    bool bad = n == 0 || c == 0 || i + n > s.size();
-    for (std::size_t k = 1; !bad && k < n; ++k)
-      bad = (static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80;
-    if (bad) {
+    std::size_t n = utf8_length(s, i);
+    if (n == 0 || c == 0) {
       diags.error("not-text", Loc{id, line, col, 1},
                   c == 0 ? "file contains a NUL byte: it is not a text file"
                          : "file is not valid UTF-8 text");
@@ -123,9 +123,10 @@ bool check_text(const SourceManager& sm, FileId id, DiagnosticBag& diags) {
   return true;
 }
 
-std::optional<ast::File> parse_file(const SourceManager& sm, FileId id, DiagnosticBag& diags,
-                                    ParseLimits limits) {
-  if (!check_text(sm, id, diags)) return std::nullopt;
+namespace {
+
+std::optional<ast::File> parse_checked(const SourceManager& sm, FileId id, DiagnosticBag& diags,
+                                       const ParseLimits& limits) {
   antlr4::ANTLRInputStream input(sm.text(id));
   NormLexer lexer(&input);
   lexer.removeErrorListeners();
@@ -138,18 +139,53 @@ std::optional<ast::File> parse_file(const SourceManager& sm, FileId id, Diagnost
                 "file has no declarations (expected a `norm` header, an import or a declaration)");
     return std::nullopt;
   }
-  bool lex_ok = precheck(tokens, id, diags, limits);
+  std::vector<std::pair<std::size_t, std::size_t>> lexical;
+  bool lex_ok = precheck(tokens, id, diags, limits, lexical);
   if (!lex_ok && diags.all().back().code == "too-deep") return std::nullopt;
 
   antlr4::ListTokenSource source(std::move(tokens));
   antlr4::CommonTokenStream stream(&source);
   normgen::NormParser parser(&stream);
   parser.removeErrorListeners();
+  // Two stages, as ANTLR recommends: the fast SLL prediction bails out at
+  // the first problem; only then is the file parsed again with full LL and
+  // the reporting, recovering strategy.
+  normgen::NormParser::FileContext* tree = nullptr;
+  if (lex_ok) {
+    parser.setErrorHandler(std::make_shared<antlr4::BailErrorStrategy>());
+    parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
+        antlr4::atn::PredictionMode::SLL);
+    try {
+      tree = parser.file();
+    } catch (const antlr4::ParseCancellationException&) {
+      tree = nullptr;
+    }
+    if (tree) return syntax::build_ast(tree, id, diags);
+    stream.seek(0);
+    parser.reset();
+  }
   auto strategy = std::make_shared<syntax::ErrorStrategy>(diags, id);
+  strategy->lexical_errors = std::move(lexical);
   parser.setErrorHandler(strategy);
-  normgen::NormParser::FileContext* tree = parser.file();
+  parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
+      antlr4::atn::PredictionMode::LL);
+  tree = parser.file();
   if (!lex_ok || strategy->errors() > 0) return std::nullopt;
   return syntax::build_ast(tree, id, diags);
+}
+
+}  // namespace
+
+std::optional<ast::File> parse_file(const SourceManager& sm, FileId id, DiagnosticBag& diags,
+                                    ParseLimits limits) {
+  if (!check_text(sm, id, diags)) return std::nullopt;
+  // The ANTLR runtime reports some failures by throwing; none may escape.
+  try {
+    return parse_checked(sm, id, diags, limits);
+  } catch (const std::exception& e) {
+    diags.error("internal", Loc{id, 0, 0, 0}, fmt::format("the parser failed: {}", e.what()));
+    return std::nullopt;
+  }
 }
 
 }  // namespace norm

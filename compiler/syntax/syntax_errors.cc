@@ -15,6 +15,20 @@ using normgen::NormParser;
 
 bool is_keyword(std::size_t t) { return t >= NormParser::NORM && t <= NormParser::IMPASSE; }
 
+// Keywords that begin a top-level declaration: the resynchronisation points.
+bool starts_declaration(std::size_t t) {
+  switch (t) {
+    case NormParser::NORM: case NormParser::IMPORT: case NormParser::CONST: case NormParser::ENUM:
+    case NormParser::INPUT: case NormParser::OUTPUT: case NormParser::DERIVED:
+    case NormParser::MEMORY: case NormParser::BEHAVIOR: case NormParser::OPERATOR:
+    case NormParser::RULE: case NormParser::PREFER: case NormParser::TIERS: case NormParser::ON:
+    case NormParser::TEST:
+      return true;
+    default:
+      return false;
+  }
+}
+
 // The top-level declaration being parsed, or null between declarations.
 antlr4::ParserRuleContext* top_decl(antlr4::Parser* p) {
   antlr4::ParserRuleContext* ctx = p->getContext();
@@ -143,6 +157,16 @@ void ErrorStrategy::emit(antlr4::Parser* p, antlr4::Token* found,
                                              : (found ? found->getTokenIndex() : 0);
   beginErrorCondition(p);
   if (key == last_decl_) return;  // one error per declaration
+  if (found) {
+    auto pos = [](antlr4::Token* t) { return std::pair<std::size_t, std::size_t>(t->getLine(), t->getCharPositionInLine() + 1); };
+    auto from = decl && decl->getStart() ? pos(decl->getStart()) : std::pair<std::size_t, std::size_t>(0, 0);
+    auto to = pos(found);
+    for (const auto& l : lexical_errors)
+      if (l >= from && l <= to) {
+        last_decl_ = key;
+        return;
+      }
+  }
   last_decl_ = key;
   ++errors_;
 
@@ -163,7 +187,6 @@ void ErrorStrategy::emit(antlr4::Parser* p, antlr4::Token* found,
   } else {
     message = fmt::format("expected {} in {}, found {}", exp, what, found_display(found));
   }
-  (void)missing;
 
   Loc loc{file_, 0, 0, 1};
   if (found) {
@@ -175,7 +198,9 @@ void ErrorStrategy::emit(antlr4::Parser* p, antlr4::Token* found,
     // A missing token at the start of a later line: point just past the
     // previous token, where the author forgot it.
     antlr4::Token* prev = p->getTokenStream()->LT(-1);
-    if (prev && (found->getType() == antlr4::Token::EOF || prev->getLine() < found->getLine()) &&
+    bool at_end = found->getType() == antlr4::Token::EOF;
+    bool forgotten = missing || at_end || starts_declaration(found->getType());
+    if (prev && forgotten && (at_end || prev->getLine() < found->getLine()) &&
         prev->getType() != antlr4::Token::EOF) {
       std::string t = prev->getText();
       std::size_t cps = 0;
@@ -205,6 +230,21 @@ void ErrorStrategy::reportFailedPredicate(antlr4::Parser* p,
 void ErrorStrategy::reportUnwantedToken(antlr4::Parser* p) {
   if (inErrorRecoveryMode(p)) return;
   emit(p, p->getCurrentToken(), getExpectedTokens(p), false);
+}
+
+antlr4::Token* ErrorStrategy::singleTokenDeletion(antlr4::Parser* p) {
+  if (starts_declaration(p->getCurrentToken()->getType())) return nullptr;
+  return DefaultErrorStrategy::singleTokenDeletion(p);
+}
+
+void ErrorStrategy::consumeUntil(antlr4::Parser* p, const antlr4::misc::IntervalSet& set) {
+  for (std::size_t t = p->getInputStream()->LA(1); t != antlr4::Token::EOF && !set.contains(t);
+       t = p->getInputStream()->LA(1)) {
+    if (starts_declaration(t) && p->getContext() &&
+        p->getContext()->getRuleIndex() != NormParser::RuleFile)
+      return;
+    p->consume();
+  }
 }
 
 void ErrorStrategy::reportMissingToken(antlr4::Parser* p) {

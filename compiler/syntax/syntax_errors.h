@@ -22,6 +22,15 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
   void reportFailedPredicate(antlr4::Parser* p, const antlr4::FailedPredicateException& e) override;
   void reportUnwantedToken(antlr4::Parser* p) override;
   void reportMissingToken(antlr4::Parser* p) override;
+  // Recovery never consumes the keyword that starts the next declaration,
+  // so an error stays inside the declaration that has it.
+  antlr4::Token* singleTokenDeletion(antlr4::Parser* p) override;
+  void consumeUntil(antlr4::Parser* p, const antlr4::misc::IntervalSet& set) override;
+
+ public:
+  // Places (line, column) of lexical errors already reported: a syntax error
+  // in the same declaration is their consequence and is not reported again.
+  std::vector<std::pair<std::size_t, std::size_t>> lexical_errors;
 
  private:
   void emit(antlr4::Parser* p, antlr4::Token* found, const antlr4::misc::IntervalSet& expected,

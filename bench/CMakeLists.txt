@@ -1,0 +1,14 @@
+find_package(benchmark REQUIRED)
+add_library(norm_bench_gen generate.cc)
+target_link_libraries(norm_bench_gen PUBLIC fmt::fmt)
+target_include_directories(norm_bench_gen PUBLIC ${PROJECT_SOURCE_DIR})
+norm_warnings(norm_bench_gen)
+
+add_executable(norm_gen_base gen_base_main.cc)
+target_link_libraries(norm_gen_base PRIVATE norm_bench_gen)
+norm_warnings(norm_gen_base)
+
+add_executable(norm_check_bench check_bench.cc)
+target_link_libraries(norm_check_bench PRIVATE norm_sema norm_bench_gen benchmark::benchmark)
+target_compile_definitions(norm_check_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+norm_warnings(norm_check_bench)

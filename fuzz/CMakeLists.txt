@@ -1,0 +1,9 @@
+# Configure with clang and -DNORM_FUZZ=ON (tools/fuzz.sh does this): the
+# project's libraries are instrumented for coverage and sanitizers.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "NORM_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+endif()
+add_executable(norm_front_end_fuzz front_end_fuzz.cc)
+target_link_libraries(norm_front_end_fuzz PRIVATE norm_sema)
+target_compile_options(norm_front_end_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(norm_front_end_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

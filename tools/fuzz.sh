@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Fuzzes the front end with libFuzzer for a bounded time.
+# Usage: tools/fuzz.sh [SECONDS=60] [BUILD_DIR=build-fuzz]
+# Seeds: every golden test input, the shipped norms and the stdlib. New
+# interesting inputs accumulate in BUILD_DIR/corpus; crashes are written to
+# BUILD_DIR/artifacts and make this script fail.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+dir=${2:-build-fuzz}
+cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
+  -DNORM_FUZZ=ON -DNORM_BUILD_TESTS=OFF -DNORM_BUILD_BENCH=OFF >/dev/null
+cmake --build "$dir" --target norm_front_end_fuzz
+mkdir -p "$dir/corpus" "$dir/seeds" "$dir/artifacts"
+i=0
+for f in tests/golden/*/input.norm tests/golden/*/*/*.norm norms/*.norm stdlib/std/*.norm; do
+  [ -f "$f" ] && cp "$f" "$dir/seeds/seed-$i.norm" && i=$((i + 1))
+done
+cd "$dir"
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ./fuzz/norm_front_end_fuzz corpus seeds -max_total_time="$seconds" -timeout=10 \
+  -rss_limit_mb=2048 -max_len=65536 -artifact_prefix=artifacts/ -print_final_stats=1 2>&1 |
+  grep -E "^#[0-9]+ *(INITED|DONE)|stat::|ERROR|SUMMARY|Test unit written|deadly" || true
+# libFuzzer writes crash-*, leak-*, timeout-* or oom-* files for each failure.
+if ls artifacts/* >/dev/null 2>&1; then
+  echo "fuzz: failures found in $dir/artifacts:" >&2
+  ls artifacts >&2
+  exit 1
+fi
+echo "fuzz: no crash, leak or hang in ${seconds}s"
