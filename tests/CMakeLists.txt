@@ -35,6 +35,6 @@ endforeach()
 find_program(NORM_CLANGXX clang++-14)
 if(NORM_CLANGXX AND EXISTS /usr/lib/llvm-14/lib/clang/14.0.6/lib/linux/libclang_rt.fuzzer-x86_64.a)
   add_test(NAME fuzz/front-end-smoke
-           COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh 60 ${CMAKE_BINARY_DIR}/fuzz-build)
+           COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh 300 ${CMAKE_BINARY_DIR}/fuzz-build 40000)
   set_tests_properties(fuzz/front-end-smoke PROPERTIES TIMEOUT 1200 LABELS fuzz)
 endif()

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Fuzzes the front end with libFuzzer for a bounded time.
-# Usage: tools/fuzz.sh [SECONDS=60] [BUILD_DIR=build-fuzz]
+# Usage: tools/fuzz.sh [SECONDS=60] [BUILD_DIR=build-fuzz] [RUNS]
+# With RUNS, the run is reproducible: a fixed seed and that many inputs (the
+# test suite does this, so CI does not depend on luck); the time is a bound.
 # Seeds: every golden test input, the shipped norms and the stdlib. New
 # interesting inputs accumulate in BUILD_DIR/corpus; crashes are written to
 # BUILD_DIR/artifacts and make this script fail.
@@ -8,6 +10,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 dir=${2:-build-fuzz}
+runs=${3:-}
+extra=()
+[ -n "$runs" ] && extra=(-seed=1 -runs="$runs")
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
   -DNORM_FUZZ=ON -DNORM_BUILD_TESTS=OFF -DNORM_BUILD_BENCH=OFF >/dev/null
@@ -20,7 +25,7 @@ done
 cd "$dir"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ./fuzz/norm_front_end_fuzz corpus seeds -max_total_time="$seconds" -timeout=10 \
-  -rss_limit_mb=2048 -max_len=65536 -artifact_prefix=artifacts/ -print_final_stats=1 2>&1 |
+  -rss_limit_mb=2048 -max_len=65536 -artifact_prefix=artifacts/ -print_final_stats=1 "${extra[@]}" 2>&1 |
   grep -E "^#[0-9]+ *(INITED|DONE)|stat::|ERROR|SUMMARY|Test unit written|deadly" || true
 # libFuzzer writes crash-*, leak-*, timeout-* or oom-* files for each failure.
 if ls artifacts/* >/dev/null 2>&1; then
@@ -28,4 +33,4 @@ if ls artifacts/* >/dev/null 2>&1; then
   ls artifacts >&2
   exit 1
 fi
-echo "fuzz: no crash, leak or hang in ${seconds}s"
+echo "fuzz: no crash, leak or hang (${runs:-unbounded} runs, at most ${seconds}s)"

@@ -39,13 +39,26 @@ bool precheck(std::vector<std::unique_ptr<antlr4::Token>>& tokens, FileId file, 
   std::vector<std::unique_ptr<antlr4::Token>> kept;
   kept.reserve(tokens.size());
   std::size_t depth = 0;
+  Diagnostic* run = nullptr;  // a run of adjacent bad characters is one error
+  std::size_t run_end = 0, reported = 0;
+  std::string run_first;
   for (auto& t : tokens) {
+    if (t->getType() != NormLexer::BAD_CHAR) run = nullptr;
     switch (t->getType()) {
       case NormLexer::BAD_CHAR:
-        diags.error("bad-character", token_loc(file, *t),
-                    fmt::format("unexpected character {}", printable(t->getText())));
-        places.emplace_back(t->getLine(), t->getCharPositionInLine() + 1);
         ok = false;
+        if (run && t->getStartIndex() == run_end && run->loc.line == t->getLine()) {
+          ++run->loc.len;
+          ++run_end;
+          run->message = fmt::format("{} unexpected characters, starting with {}", run->loc.len, run_first);
+          continue;
+        }
+        if (++reported > 20) continue;  // the file is not norm text; enough said
+        run = &diags.error("bad-character", token_loc(file, *t),
+                           fmt::format("unexpected character {}", printable(t->getText())));
+        run_first = printable(t->getText());
+        run_end = t->getStopIndex() + 1;
+        places.emplace_back(t->getLine(), t->getCharPositionInLine() + 1);
         continue;
       case NormLexer::BAD_STRING: {
         std::string s = t->getText();
@@ -142,6 +155,7 @@ std::optional<ast::File> parse_checked(const SourceManager& sm, FileId id, Diagn
   std::vector<std::pair<std::size_t, std::size_t>> lexical;
   bool lex_ok = precheck(tokens, id, diags, limits, lexical);
   if (!lex_ok && diags.all().back().code == "too-deep") return std::nullopt;
+  if (tokens.empty()) return std::nullopt;  // every token was a reported bad character
 
   antlr4::ListTokenSource source(std::move(tokens));
   antlr4::CommonTokenStream stream(&source);
@@ -184,6 +198,9 @@ std::optional<ast::File> parse_file(const SourceManager& sm, FileId id, Diagnost
     return parse_checked(sm, id, diags, limits);
   } catch (const std::exception& e) {
     diags.error("internal", Loc{id, 0, 0, 0}, fmt::format("the parser failed: {}", e.what()));
+    return std::nullopt;
+  } catch (...) {
+    diags.error("internal", Loc{id, 0, 0, 0}, "the parser failed");
     return std::nullopt;
   }
 }
