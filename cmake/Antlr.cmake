@@ -12,7 +12,10 @@ set(NORM_ANTLR_RUNTIME_DIR /usr/include/antlr4-runtime)
 set(NORM_ANTLR_SHIM_DIR ${CMAKE_BINARY_DIR}/antlr_shim)
 file(READ ${NORM_ANTLR_RUNTIME_DIR}/antlr4-runtime.h umbrella)
 string(REPLACE "#include \"misc/InterpreterDataReader.h\"" "" umbrella "${umbrella}")
-file(WRITE ${NORM_ANTLR_SHIM_DIR}/antlr4-runtime.h "${umbrella}")
+file(WRITE ${NORM_ANTLR_SHIM_DIR}/antlr4-runtime.h.tmp "${umbrella}")
+# Rewritten only when it changes, so a re-configure does not rebuild the parser.
+file(COPY_FILE ${NORM_ANTLR_SHIM_DIR}/antlr4-runtime.h.tmp ${NORM_ANTLR_SHIM_DIR}/antlr4-runtime.h
+     ONLY_IF_DIFFERENT)
 set(NORM_ANTLR_INCLUDE_DIRS ${NORM_ANTLR_SHIM_DIR} ${NORM_ANTLR_RUNTIME_DIR})
 
 # norm_antlr_generate(<grammar.g4> <namespace> <out-var-sources> <out-var-dir>)

@@ -35,3 +35,11 @@ add_library(norm_sema
   sema/lint.cc sema/dump.cc sema/pipeline.cc ${CMAKE_CURRENT_BINARY_DIR}/stdlib_files.cc)
 target_link_libraries(norm_sema PUBLIC norm_syntax)
 norm_warnings(norm_sema)
+
+# The preference analysis: concrete matching, Soar's decision procedure, and
+# the symbolic search over working memories.
+add_library(norm_analysis
+  analysis/wm.cc analysis/match.cc analysis/decision.cc analysis/formula.cc analysis/solver.cc
+  analysis/analyze.cc analysis/matrix.cc analysis/findings.cc)
+target_link_libraries(norm_analysis PUBLIC norm_sema)
+norm_warnings(norm_analysis)

@@ -5,8 +5,13 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
+#include "compiler/analysis/findings.h"
+#include "compiler/analysis/matrix.h"
 #include "compiler/diag/render.h"
+#include "tools/norm/sarif.h"
 #include "compiler/sema/compile.h"
 #include "compiler/sema/dump.h"
 
@@ -15,15 +20,22 @@ namespace norm::cli {
 int run_check(const CheckArgs& args) {
   bool color = isatty(fileno(stderr)) && std::getenv("NO_COLOR") == nullptr;
   int status = 0;
+  Sarif sarif;
   for (const std::string& file : args.files) {
     SourceManager sm;
     DiagnosticBag diags(args.diag);
     CompileOptions opts;
     opts.stdlib_dir = args.stdlib_dir;
     std::optional<Program> program = compile_file(file, sm, diags, opts);
+    if (program && args.analysis) {
+      Analysis a = analyze(*program);
+      report_findings(*program, a, diags);
+      diags.sort();
+    }
+    if (args.format == "sarif") sarif.add(diags, sm);
     for (const Diagnostic& d : diags.all()) {
       if (args.format == "json") fmt::print(stdout, "{}\n", render_json(d, sm));
-      else fmt::print(stderr, "{}", render_text(d, sm, color));
+      else if (args.format == "text") fmt::print(stderr, "{}", render_text(d, sm, color));
     }
     if (args.format == "text") {
       std::string summary = render_summary(diags);
@@ -35,7 +47,46 @@ int run_check(const CheckArgs& args) {
     }
     if (args.dump == "ast") fmt::print(stdout, "{}", dump_program(*program));
   }
+  if (args.format == "sarif") fmt::print(stdout, "{}", sarif.str());
   return status;
+}
+
+int run_matrix(const MatrixArgs& args) {
+  SourceManager sm;
+  DiagnosticBag diags;
+  CompileOptions opts;
+  opts.stdlib_dir = args.stdlib_dir;
+  std::optional<Program> program = compile_file(args.file, sm, diags, opts);
+  bool color = isatty(fileno(stderr)) && std::getenv("NO_COLOR") == nullptr;
+  for (const Diagnostic& d : diags.all()) fmt::print(stderr, "{}", render_text(d, sm, color));
+  if (!program) return 1;
+  Analysis a = analyze(*program);
+  for (const std::string& u : a.unknowns) fmt::print(stderr, "norm: warning: the matrix is not exact: {}\n", u);
+  Matrix m = build_matrix(*program, a);
+  std::string title = program->module.empty() ? args.file : program->module;
+  if (!args.compare.empty()) {
+    std::ifstream in(args.compare);
+    if (!in) {
+      fmt::print(stderr, "norm: error: cannot open `{}`\n", args.compare);
+      return 1;
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string error;
+    std::string md = matrix_compare_markdown(m, ss.str(), error);
+    if (!error.empty()) {
+      fmt::print(stderr, "{}: error: {}\n", args.compare, error);
+      return 1;
+    }
+    fmt::print("{}", md);
+    return 0;
+  }
+  if (args.format == "markdown") fmt::print("{}", matrix_markdown(m));
+  else if (args.format == "csv") fmt::print("{}", matrix_csv(m));
+  else if (args.format == "json") fmt::print("{}", matrix_json(m));
+  else if (args.format == "html") fmt::print("{}", matrix_html(m, "Decision matrix: " + title));
+  else fmt::print("{}", matrix_text(m));
+  return 0;
 }
 
 }  // namespace norm::cli

@@ -14,7 +14,16 @@ struct CheckArgs {
   std::string dump;             // "" | ast
   DiagnosticOptions diag;
   std::string stdlib_dir;
+  bool analysis = true;  // run the preference analysis on a clean program
 };
+
+struct MatrixArgs {
+  std::string file;
+  std::string format = "text";  // text | markdown | csv | json | html
+  std::string stdlib_dir;
+  std::string compare;  // a hand-made matrix (CSV) to compare with
+};
+int run_matrix(const MatrixArgs& args);
 
 // Returns the exit code: 0 clean (warnings allowed), 1 errors.
 int run_check(const CheckArgs& args);

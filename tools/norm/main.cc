@@ -53,11 +53,25 @@ int main(int argc, char** argv) {
       "check", "Check .norm files: syntax, names, types, units, variables.\n"
                "Warning flags: -Werror, -Werror=CODE, -Wno-CODE, -WCODE (as a C compiler's).");
   cmd_check->add_option("files", check.files, ".norm files to check")->required();
-  cmd_check->add_option("--format", check.format, "Diagnostics as text (stderr) or json (stdout, one object a line)")
-      ->check(CLI::IsMember({"text", "json"}));
+  cmd_check->add_option("--format", check.format,
+                        "Diagnostics as text (stderr), json (stdout, one object a line) or sarif (SARIF 2.1.0 on stdout)")
+      ->check(CLI::IsMember({"text", "json", "sarif"}));
+  cmd_check->add_flag("!--no-analysis", check.analysis, "Skip the preference analysis (conflict, missing, gap, ...)");
   cmd_check->add_option("--dump", check.dump, "Print the checked program: ast")
       ->check(CLI::IsMember({"ast"}));
   cmd_check->add_option("--stdlib", check.stdlib_dir, "Read std.* modules from this folder instead of the embedded ones");
+
+  norm::cli::MatrixArgs matrix;
+  CLI::App* cmd_matrix = app.add_subcommand(
+      "matrix", "Print the decision matrix of a norm file (the thesis's Table II, computed):\n"
+                "> < = from the preferences, X never proposed together, ? missing, ! contradicting.");
+  cmd_matrix->add_option("file", matrix.file, "the .norm file")->required();
+  cmd_matrix->add_option("--format", matrix.format, "text, markdown, csv, json or html (tooltips give witnesses)")
+      ->check(CLI::IsMember({"text", "markdown", "csv", "json", "html"}));
+  cmd_matrix->add_flag_callback("--html", [&] { matrix.format = "html"; }, "Same as --format=html");
+  cmd_matrix->add_option("--stdlib", matrix.stdlib_dir, "Read std.* modules from this folder");
+  cmd_matrix->add_option("--compare", matrix.compare,
+                         "Compare with a hand-made matrix (CSV as --format=csv writes it); prints Markdown");
 
   std::vector<const char*> cargv = {argv[0]};
   for (const std::string& a : args) cargv.push_back(a.c_str());
@@ -74,5 +88,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (cmd_check->parsed()) return norm::cli::run_check(check);
+  if (cmd_matrix->parsed()) return norm::cli::run_matrix(matrix);
   return 2;
 }

@@ -1,0 +1,48 @@
+// The preference analysis: every region of working memory the schema allows,
+// the exact set of operators proposed there, and the decision Soar would
+// make, found symbolically (exactly, for the language's fragment) with a
+// concrete witness for each region.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compiler/analysis/decision.h"
+#include "compiler/analysis/wm.h"
+
+namespace norm {
+
+struct AnalysisOptions {
+  // Objects of one multiple input the search may create for a witness. The
+  // analysis is exact when no region needs more; otherwise it says so.
+  int max_objects = 4;
+  std::size_t max_regions = 200000;
+};
+
+// One feasible combination: exactly these operators proposed, exactly these
+// conditional preferences active.
+struct Region {
+  std::vector<Index> candidates;
+  std::vector<bool> active;  // by preference index
+  Outcome outcome;
+  WorkingMemory witness;
+  std::string description;  // the witness, limited to what matters
+};
+
+struct Analysis {
+  std::vector<Region> regions;
+  bool exact = true;                  // false: see `unknowns`
+  std::vector<std::string> unknowns;  // why some part is not decided exactly
+  // co[a][b]: operators a and b are proposed together in some region (by
+  // operator position in p.operators()).
+  std::vector<Index> operators;
+  std::vector<std::vector<bool>> co;
+  // Gaps seen from each operator: a working memory where nothing is
+  // proposed and the operator misses by one test ("distance=4 m: pursuit
+  // needs ^distance > 4 m").
+  std::vector<std::string> near_misses;
+};
+
+Analysis analyze(const Program& p, const AnalysisOptions& opts = {});
+
+}  // namespace norm

@@ -1,0 +1,224 @@
+// Enumerates the regions of working memory: a depth-first search that
+// decides, operator by operator (then conditional preference by
+// preference), "proposed here or not", keeping only satisfiable choices.
+// The witness of a prefix is reused whenever it already agrees with the next
+// choice, so most steps cost one concrete match instead of a search.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <functional>
+#include <memory>
+#include <set>
+
+#include "compiler/analysis/analysis.h"
+#include "compiler/analysis/formula.h"
+#include "compiler/analysis/match.h"
+
+namespace norm {
+namespace {
+
+using analysis::NodeP;
+
+// The attributes that some condition tests, by object type: a witness
+// shows only these (the others cannot change what is proposed).
+std::set<std::pair<Index, Index>> tested_attributes(const Program& p) {
+  std::set<std::pair<Index, Index>> out;
+  std::function<void(const std::vector<Condition>&)> walk = [&](const std::vector<Condition>& cs) {
+    for (const Condition& c : cs) {
+      walk(c.conjunction);
+      for (const AttrCondition& ac : c.pattern.attrs) out.insert({c.pattern.type, ac.attr});
+    }
+  };
+  for (const Production& pr : p.productions) walk(pr.conditions);
+  return out;
+}
+
+// "topology=corridor density=sparse, agent 1: target=true distance=2 m".
+std::string describe(const Program& p, const WorkingMemory& wm,
+                     const std::set<std::pair<Index, Index>>& tested) {
+  std::string out;
+  auto add = [&](const std::string& s) { out += (out.empty() ? "" : " ") + s; };
+  const ObjectType& st = p.types[kStateType];
+  for (Index a = 0; a < st.attrs.size(); ++a) {
+    if (!tested.count({kStateType, a}) || st.attrs[a].type.kind == TypeKind::Object) continue;
+    if (st.attrs[a].origin == AttrOrigin::Derived) {
+      for (const Value& v : wm.derived[a]) add(fmt::format("{}={}", st.attrs[a].name, p.format(v)));
+      continue;
+    }
+    add(fmt::format("{}={}", st.attrs[a].name, wm.state[a] ? p.format(*wm.state[a]) : "(absent)"));
+  }
+  for (const Attribute& link : st.attrs) {
+    if (link.type.kind != TypeKind::Object || !tested.count({kStateType, st.find(link.name)})) continue;
+    const ObjectType& t = p.types[link.type.id];
+    int n = 0;
+    for (const WmObject& o : wm.objects) {
+      if (o.type != link.type.id) continue;
+      std::string part;
+      for (Index a = 0; a < t.attrs.size(); ++a)
+        if (tested.count({link.type.id, a}))
+          part += fmt::format("{}{}={}", part.empty() ? "" : " ", t.attrs[a].name,
+                              o.attrs[a] ? p.format(*o.attrs[a]) : "(absent)");
+      if (link.multiple) out += fmt::format("{}{} {}: {}", out.empty() ? "" : ", ", t.name, ++n, part);
+      else add(part);
+    }
+    if (link.multiple && n == 0) out += fmt::format("{}no {}", out.empty() ? "" : ", ", t.name);
+  }
+  return out.empty() ? "any working memory" : out;
+}
+
+class Enumerator {
+ public:
+  Enumerator(const Program& p, const AnalysisOptions& o, Analysis& out)
+      : p_(p), opts_(o), out_(out), lower_(p), domains_(analysis::collect_domains(p)), table_(p),
+        tested_(tested_attributes(p)) {
+    for (Index op : p.operators()) items_.push_back({op, true, kNone});
+    for (std::size_t i = 0; i < p.preferences.size(); ++i)
+      if (p.preferences[i].when != kNone)
+        items_.push_back({p.preferences[i].when, false, static_cast<Index>(i)});
+    for (const Item& it : items_) {
+      positive_.push_back(lower_.instance(it.prod));
+      negative_.push_back(analysis::negate(positive_.back()));
+    }
+  }
+
+  void run() {
+    analysis::SolveResult r = analysis::solve(p_, domains_, {}, opts_.max_objects);
+    if (!r.model) {
+      note("the schema itself has no working memory");
+      return;
+    }
+    std::vector<NodeP> chosen;
+    std::vector<bool> in;
+    dfs(0, chosen, in, *r.model);
+    near_misses();
+    for (const std::string& u : lower_.unknowns) note(u);
+  }
+
+  // For each operator and each test of its positive patterns: is there a
+  // gap (nothing proposed) where the operator lacks only that test?
+  void near_misses() {
+    bool has_gap = false;
+    for (const Region& r : out_.regions) has_gap = has_gap || r.candidates.empty();
+    if (!has_gap) return;
+    std::vector<NodeP> none;
+    for (std::size_t i = 0; i < items_.size(); ++i)
+      if (items_[i].is_operator) none.push_back(negative_[i]);
+    for (std::size_t i = 0; i < items_.size() && out_.near_misses.size() < 6; ++i) {
+      if (!items_[i].is_operator) continue;
+      const Production& pr = p_.productions[items_[i].prod];
+      for (std::size_t c = 0; c < pr.conditions.size(); ++c) {
+        if (pr.conditions[c].kind != Condition::Kind::Positive) continue;
+        const Pattern& pat = pr.conditions[c].pattern;
+        for (std::size_t a = 0; a < pat.attrs.size(); ++a)
+          for (std::size_t t = 0; t < pat.attrs[a].tests.size(); ++t) {
+            const ValueTest& vt = pat.attrs[a].tests[t];
+            if (vt.binds) continue;
+            variants_.push_back(std::make_unique<Production>(pr));
+            Production& v = *variants_.back();
+            auto& tests = v.conditions[c].pattern.attrs[a].tests;
+            tests.erase(tests.begin() + static_cast<std::ptrdiff_t>(t));
+            std::vector<NodeP> f = none;
+            f.push_back(lower_.instance_of(v));
+            analysis::SolveResult r = analysis::solve(p_, domains_, f, opts_.max_objects);
+            if (!r.model) continue;
+            const Attribute& attr = p_.types[pat.type].attrs[pat.attrs[a].attr];
+            std::string test = vt.is_var ? fmt::format("{} <{}>", rel_text(vt.rel), pr.vars[vt.var].name)
+                               : !vt.disjuncts.empty() ? std::string("<< ... >>")
+                                                       : fmt::format("{} {}", rel_text(vt.rel), p_.format(vt.value));
+            out_.near_misses.push_back(fmt::format("{} (`{}` needs ^{} {})", describe(p_, r.model->wm, tested_),
+                                                   pr.name, attr.name, test));
+            if (out_.near_misses.size() >= 6) return;
+          }
+      }
+    }
+  }
+
+ private:
+  struct Item {
+    Index prod;
+    bool is_operator;
+    Index preference;
+  };
+
+  void note(const std::string& why) {
+    out_.exact = false;
+    if (std::find(out_.unknowns.begin(), out_.unknowns.end(), why) == out_.unknowns.end())
+      out_.unknowns.push_back(why);
+  }
+
+  void dfs(std::size_t i, std::vector<NodeP>& chosen, std::vector<bool>& in,
+           const analysis::Model& witness) {
+    if (out_.regions.size() >= opts_.max_regions) {
+      note(fmt::format("more than {} regions: the search stopped", opts_.max_regions));
+      return;
+    }
+    if (i == items_.size()) {
+      record(in, witness);
+      return;
+    }
+    bool holds = matches(p_, items_[i].prod, witness.wm);
+    for (bool choice : {true, false}) {
+      chosen.push_back(choice ? positive_[i] : negative_[i]);
+      in.push_back(choice);
+      if (choice == holds) {
+        dfs(i + 1, chosen, in, witness);
+      } else {
+        analysis::SolveResult r = analysis::solve(p_, domains_, chosen, opts_.max_objects);
+        if (r.model) dfs(i + 1, chosen, in, *r.model);
+        else if (r.capped)
+          note(fmt::format("some combinations need more than {} objects of one input to decide",
+                           opts_.max_objects));
+      }
+      chosen.pop_back();
+      in.pop_back();
+    }
+  }
+
+  void record(const std::vector<bool>& in, const analysis::Model& witness) {
+    Region r;
+    r.active.assign(p_.preferences.size(), true);
+    for (std::size_t i = 0; i < items_.size(); ++i) {
+      if (items_[i].is_operator && in[i]) r.candidates.push_back(items_[i].prod);
+      if (!items_[i].is_operator) r.active[items_[i].preference] = in[i];
+    }
+    r.outcome = decide(p_, table_, r.candidates, r.active);
+    r.witness = witness.wm;
+    r.description = describe(p_, r.witness, tested_);
+    // The witness must be one: checked concretely, so a bug in the symbolic
+    // search shows as an inexact analysis instead of a wrong answer.
+    if (proposed(p_, r.witness) != r.candidates || active_preferences(p_, r.witness) != r.active)
+      note(fmt::format("internal: a witness does not reproduce its region ({})", r.description));
+    out_.regions.push_back(std::move(r));
+  }
+
+  const Program& p_;
+  const AnalysisOptions& opts_;
+  Analysis& out_;
+  analysis::Lowering lower_;
+  analysis::Domains domains_;
+  PreferenceTable table_;
+  std::set<std::pair<Index, Index>> tested_;
+  std::vector<Item> items_;
+  std::vector<NodeP> positive_, negative_;
+  std::vector<std::unique_ptr<Production>> variants_;  // near-miss variants, kept alive for their formulas
+};
+
+}  // namespace
+
+Analysis analyze(const Program& p, const AnalysisOptions& opts) {
+  Analysis out;
+  out.operators = p.operators();
+  Enumerator(p, opts, out).run();
+  std::size_t n = out.operators.size();
+  out.co.assign(n, std::vector<bool>(n, false));
+  for (const Region& r : out.regions)
+    for (Index a : r.candidates)
+      for (Index b : r.candidates) {
+        auto ia = std::find(out.operators.begin(), out.operators.end(), a) - out.operators.begin();
+        auto ib = std::find(out.operators.begin(), out.operators.end(), b) - out.operators.begin();
+        out.co[static_cast<std::size_t>(ia)][static_cast<std::size_t>(ib)] = true;
+      }
+  return out;
+}
+
+}  // namespace norm

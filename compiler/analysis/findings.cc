@@ -1,0 +1,237 @@
+// Diagnostics from the analysis: what the decision procedure would do in
+// each region, turned into findings an author can act on, each with a
+// witness working memory.
+#include "compiler/analysis/findings.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace norm {
+namespace {
+
+std::string names(const Program& p, const std::vector<Index>& ops) {
+  std::string out;
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    if (i) out += i + 1 == ops.size() ? " and " : ", ";
+    out += "`" + p.productions[ops[i]].name + "`";
+  }
+  return out;
+}
+
+bool same_actions(const Production& a, const Production& b) {
+  if (a.actions.size() != b.actions.size()) return false;
+  for (std::size_t i = 0; i < a.actions.size(); ++i) {
+    const Action &x = a.actions[i], &y = b.actions[i];
+    if (x.kind != y.kind || x.target != y.target || x.is_var != y.is_var || (!x.is_var && !(x.value == y.value)))
+      return false;
+  }
+  return true;
+}
+
+// The value an operator sets for an output, if it sets it to a constant.
+std::optional<Value> sets(const Program& p, Index op, Index output) {
+  std::optional<Value> v;
+  for (const Action& a : p.productions[op].actions)
+    if (a.kind == Action::Kind::SetOutput && a.target == output && !a.is_var) v = a.value;
+  if (!v && output < p.outputs.size()) v = p.outputs[output].default_value;
+  return v;
+}
+
+// A preference to paste for two operators that tie: the one that drives
+// more slowly wins (the thesis's principle: slower is the socially safer
+// choice); operators that do the same thing are indifferent.
+std::string suggestion(const Program& p, Index a, Index b) {
+  const std::string &na = p.productions[a].name, &nb = p.productions[b].name;
+  if (same_actions(p.productions[a], p.productions[b])) return fmt::format("prefer {} = {}", na, nb);
+  Index speed = p.find_output("max-speed");
+  if (speed != kNone) {
+    auto va = sets(p, a, speed), vb = sets(p, b, speed);
+    if (va && vb && va->kind == TypeKind::Real && va->real != vb->real)
+      return va->real < vb->real ? fmt::format("prefer {} > {}    # the slower one wins", na, nb)
+                                 : fmt::format("prefer {} > {}    # the slower one wins", nb, na);
+  }
+  return fmt::format("prefer {} > {}    # or the other way round", na, nb);
+}
+
+}  // namespace
+
+void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) {
+  if (a.operators.empty()) return;  // a module of declarations only: nothing to decide
+  PreferenceTable table(p);
+  auto op_loc = [&](Index op) { return p.productions[op].loc; };
+  auto note_ops = [&](Diagnostic& d, const std::vector<Index>& ops) {
+    for (Index o : ops) d.notes.push_back({op_loc(o), fmt::format("`{}` is declared here", p.productions[o].name)});
+  };
+
+  if (!a.exact)
+    for (const std::string& u : a.unknowns)
+      diags.warning("analysis-unknown", Loc{}, fmt::format("the preference analysis is not exact: {}", u));
+
+  // Conflicts and ties, once per set of operators involved; ties only for
+  // the smallest sets (a bigger set that contains a tying pair adds nothing).
+  std::set<std::vector<Index>> conflicts, ties;
+  for (const Region& r : a.regions) {
+    if (r.outcome.kind == Outcome::Kind::Conflict) conflicts.insert(r.outcome.involved);
+    if (r.outcome.kind == Outcome::Kind::Tie) ties.insert(r.outcome.involved);
+  }
+  auto witness_of = [&](Outcome::Kind k, const std::vector<Index>& involved) {
+    for (const Region& r : a.regions)
+      if (r.outcome.kind == k && r.outcome.involved == involved) return r.description;
+    return std::string{};
+  };
+  for (const auto& set : conflicts) {
+    Loc loc = op_loc(set[0]);
+    for (const auto& e : table.entries())
+      if (e.source != kNone && std::count(set.begin(), set.end(), e.left) &&
+          std::count(set.begin(), set.end(), e.right)) {
+        loc = p.preferences[e.source].loc;
+        break;
+      }
+    Diagnostic& d = diags.warning(
+        "conflict", loc,
+        fmt::format("preferences contradict each other when {} are proposed together (a conflict "
+                    "impasse): {}",
+                    names(p, set), witness_of(Outcome::Kind::Conflict, set)));
+    for (const auto& e : table.entries())
+      if (e.source != kNone && std::count(set.begin(), set.end(), e.left) &&
+          std::count(set.begin(), set.end(), e.right) && p.preferences[e.source].loc != loc)
+        d.notes.push_back({p.preferences[e.source].loc, "this preference takes part"});
+  }
+  for (const auto& set : ties) {
+    bool minimal = true;
+    for (const auto& other : ties)
+      if (other != set && std::includes(set.begin(), set.end(), other.begin(), other.end()))
+        minimal = false;
+    if (!minimal) continue;
+    Diagnostic& d = diags.warning(
+        "missing", op_loc(set[0]),
+        fmt::format("no preference decides between {} (a tie impasse) when: {}", names(p, set),
+                    witness_of(Outcome::Kind::Tie, set)));
+    note_ops(d, {set.begin() + 1, set.end()});
+    // A fix for each pair nothing orders.
+    std::string fix;
+    for (std::size_t i = 0; i < set.size(); ++i)
+      for (std::size_t j = i + 1; j < set.size(); ++j) {
+        bool related = false;
+        for (const auto& e : table.entries())
+          if ((e.kind == Preference::Kind::Better || e.kind == Preference::Kind::Indifferent) &&
+              ((e.left == set[i] && e.right == set[j]) || (e.left == set[j] && e.right == set[i])))
+            related = true;
+        if (!related) fix += (fix.empty() ? "" : "\n       ") + suggestion(p, set[i], set[j]);
+      }
+    if (fix.empty() && set.size() > 2)
+      fix = fmt::format("prefer {} > {}    # `=` is binary: {} candidates are not all indifferent",
+                        p.productions[set[0]].name, p.productions[set[1]].name, set.size());
+    d.fixit = fix;
+  }
+
+  // Gaps: regions where nothing is proposed (or everything is rejected).
+  if (!p.policies.none_declared) {
+    std::size_t gaps = 0;
+    const Region* first = nullptr;
+    for (const Region& r : a.regions)
+      if (r.outcome.kind == Outcome::Kind::None) {
+        ++gaps;
+        if (!first) first = &r;
+      }
+    if (first) {
+      Loc loc = p.operators().empty() ? Loc{} : op_loc(p.operators()[0]);
+      Diagnostic& d = diags.warning(
+          "gap", loc,
+          fmt::format("no operator is proposed when: {}", first->description));
+      // A few more, different, witnesses: boundaries (4 m exactly) and
+      // interactions nothing handles show up here.
+      for (const std::string& miss : a.near_misses) d.notes.push_back({Loc{}, "also when: " + miss});
+      d.fixit = p.behaviors.empty() ? "on none keep-previous"
+                                    : fmt::format("on none {}", p.behaviors[0].name);
+    }
+  }
+
+  // Unreachable and dead operators.
+  for (std::size_t i = 0; i < a.operators.size(); ++i) {
+    Index op = a.operators[i];
+    bool proposed = false, wins = false;
+    for (const Region& r : a.regions) {
+      if (!std::count(r.candidates.begin(), r.candidates.end(), op)) continue;
+      proposed = true;
+      if ((r.outcome.kind == Outcome::Kind::Selected || r.outcome.kind == Outcome::Kind::Indifferent) &&
+          std::count(r.outcome.winners.begin(), r.outcome.winners.end(), op))
+        wins = true;
+    }
+    if (!proposed)
+      diags.warning("unreachable", op_loc(op),
+                    fmt::format("operator `{}` is never proposed: its conditions cannot hold together",
+                                p.productions[op].name));
+    else if (!wins)
+      diags.warning("dead", op_loc(op),
+                    fmt::format("operator `{}` is never selected: wherever it is proposed, another "
+                                "operator wins or an impasse occurs",
+                                p.productions[op].name));
+  }
+
+  // Subsumed operators: same actions, and never proposed without the other.
+  for (Index x : a.operators)
+    for (Index y : a.operators) {
+      if (x == y || !same_actions(p.productions[x], p.productions[y])) continue;
+      bool seen = false, always = true;
+      for (const Region& r : a.regions) {
+        bool hx = std::count(r.candidates.begin(), r.candidates.end(), x) > 0;
+        bool hy = std::count(r.candidates.begin(), r.candidates.end(), y) > 0;
+        seen = seen || hx;
+        if (hx && !hy) always = false;
+      }
+      if (seen && always && (x > y || [&] {
+            for (const Region& r : a.regions)
+              if (std::count(r.candidates.begin(), r.candidates.end(), y) &&
+                  !std::count(r.candidates.begin(), r.candidates.end(), x))
+                return true;
+            return false;
+          }()))
+        diags.warning("redundant", op_loc(x),
+                      fmt::format("operator `{}` is subsumed by `{}`: it does the same and is never "
+                                  "proposed without it",
+                                  p.productions[x].name, p.productions[y].name));
+    }
+
+  // Redundant preferences: between operators never proposed together, or
+  // said twice.
+  auto pos = [&](Index op) {
+    return static_cast<std::size_t>(std::find(a.operators.begin(), a.operators.end(), op) -
+                                    a.operators.begin());
+  };
+  std::map<std::tuple<int, Index, Index>, Loc> seen;
+  for (const Preference& pf : p.preferences) {
+    if (pf.right == kNone) continue;
+    if (!a.co[pos(pf.left)][pos(pf.right)]) {
+      diags.warning("redundant", pf.loc,
+                    fmt::format("`{}` and `{}` are never proposed together, so this preference never "
+                                "applies (an X cell)",
+                                p.productions[pf.left].name, p.productions[pf.right].name));
+      continue;
+    }
+    if (pf.when != kNone) continue;
+    Index l = pf.left, r = pf.right;
+    if (pf.kind == Preference::Kind::Indifferent && l > r) std::swap(l, r);
+    auto [it, fresh] = seen.try_emplace({static_cast<int>(pf.kind), l, r}, pf.loc);
+    if (!fresh) {
+      Diagnostic& d = diags.warning("redundant", pf.loc, "this preference is stated twice");
+      d.notes.push_back({it->second, "first stated here"});
+    }
+  }
+
+  // Explicit preferences that override the tier order.
+  for (const auto& [x, y] : table.overridden()) {
+    for (const Preference& pf : p.preferences)
+      if ((pf.left == x && pf.right == y) || (pf.left == y && pf.right == x)) {
+        diags.report(Severity::Note, "tier-override", pf.loc,
+                     fmt::format("this preference overrides the tier order between `{}` and `{}`",
+                                 p.productions[x].name, p.productions[y].name));
+        break;
+      }
+  }
+}
+
+}  // namespace norm

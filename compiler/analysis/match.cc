@@ -1,0 +1,194 @@
+// A from-scratch backtracking matcher over a concrete working memory.
+#include "compiler/analysis/match.h"
+
+#include <algorithm>
+#include <functional>
+
+namespace norm {
+namespace {
+
+// A variable's binding: an object (index into wm.objects, or kStateObj for
+// the state) or a value.
+constexpr std::size_t kStateObj = static_cast<std::size_t>(-2);
+constexpr std::size_t kUnbound = static_cast<std::size_t>(-1);
+struct Binding {
+  std::size_t object = kUnbound;
+  std::optional<Value> value;
+  bool bound() const { return object != kUnbound || value.has_value(); }
+};
+using Bindings = std::vector<Binding>;
+
+// A candidate for an attribute: an object or a value.
+struct Item {
+  std::size_t object = kUnbound;
+  Value value;
+};
+
+class Matcher {
+ public:
+  Matcher(const Program& p, const WorkingMemory& wm) : p_(p), wm_(wm) {}
+
+  // Calls `done` for every extension of `b` that satisfies conds[i..].
+  // Returns true to stop early when `done` returns true.
+  bool conds(const Production& pr, const std::vector<Condition>& cs, std::size_t i, Bindings& b,
+             const std::function<bool(Bindings&)>& done) {
+    if (i == cs.size()) return done(b);
+    const Condition& c = cs[i];
+    switch (c.kind) {
+      case Condition::Kind::Positive:
+        return pattern(pr, c.pattern, 0, b, [&](Bindings& nb) { return conds(pr, cs, i + 1, nb, done); });
+      case Condition::Kind::Negative: {
+        Bindings copy = b;
+        bool found = pattern(pr, c.pattern, 0, copy, [](Bindings&) { return true; });
+        return found ? false : conds(pr, cs, i + 1, b, done);
+      }
+      case Condition::Kind::NegatedConjunction: {
+        Bindings copy = b;
+        bool found = conds(pr, c.conjunction, 0, copy, [](Bindings&) { return true; });
+        return found ? false : conds(pr, cs, i + 1, b, done);
+      }
+    }
+    return false;
+  }
+
+ private:
+  std::vector<Item> items(const Pattern& pat, std::size_t obj, Index attr) const {
+    std::vector<Item> out;
+    if (pat.type == kStateType) {
+      const Attribute& a = p_.types[kStateType].attrs[attr];
+      if (a.type.kind == TypeKind::Object) {
+        for (std::size_t o = 0; o < wm_.objects.size(); ++o)
+          if (wm_.objects[o].type == a.type.id) out.push_back({o, {}});
+      } else if (a.origin == AttrOrigin::Derived) {
+        for (const Value& v : wm_.derived[attr]) out.push_back({kUnbound, v});
+      } else if (wm_.state[attr]) {
+        out.push_back({kUnbound, *wm_.state[attr]});
+      }
+      return out;
+    }
+    const WmObject& o = wm_.objects[obj];
+    if (attr < o.attrs.size() && o.attrs[attr]) out.push_back({kUnbound, *o.attrs[attr]});
+    return out;
+  }
+
+  bool test(const ValueTest& t, const Item& it, Bindings& b) const {
+    if (t.is_var) {
+      Binding& v = b[t.var];
+      if (t.binds && !v.bound()) {
+        if (it.object != kUnbound) v.object = it.object;
+        else v.value = it.value;
+        return true;
+      }
+      if (!v.bound()) return false;
+      if (it.object != kUnbound || v.object != kUnbound) {
+        bool same = it.object == v.object;
+        if (t.rel == Rel::Eq) return same;
+        if (t.rel == Rel::Ne) return !same;
+        if (t.rel == Rel::SameType) return (it.object != kUnbound) == (v.object != kUnbound);
+        return false;
+      }
+      return compare(it.value, t.rel, *v.value);
+    }
+    if (it.object != kUnbound) return false;
+    if (!t.disjuncts.empty()) {
+      for (const Value& d : t.disjuncts)
+        if (compare(it.value, Rel::Eq, d)) return true;
+      return false;
+    }
+    return compare(it.value, t.rel, t.value);
+  }
+
+  bool pattern(const Production& pr, const Pattern& pat, std::size_t ai, Bindings& b,
+               const std::function<bool(Bindings&)>& done) {
+    if (ai == pat.attrs.size()) return done(b);
+    std::size_t obj = b[pat.id].object;
+    if (pat.id == 0) obj = kStateObj;
+    if (obj == kUnbound) return false;
+    const AttrCondition& ac = pat.attrs[ai];
+    for (const Item& it : items(pat, obj, ac.attr)) {
+      Bindings nb = b;
+      bool ok = true;
+      for (const ValueTest& t : ac.tests)
+        if (!test(t, it, nb)) {
+          ok = false;
+          break;
+        }
+      if (ok && pattern(pr, pat, ai + 1, nb, done)) return true;
+    }
+    return false;
+  }
+
+  const Program& p_;
+  const WorkingMemory& wm_;
+};
+
+bool for_each_instance(const Program& p, const Production& pr, const WorkingMemory& wm,
+                       const std::function<bool(Bindings&)>& done) {
+  Matcher m(p, wm);
+  Bindings b(pr.vars.size());
+  b[0].object = kStateObj;
+  return m.conds(pr, pr.conditions, 0, b, done);
+}
+
+}  // namespace
+
+bool compare(const Value& a, Rel rel, const Value& b) {
+  if (rel == Rel::SameType) return a.kind == b.kind && a.dim == b.dim && a.enum_id == b.enum_id;
+  if (a.kind != b.kind) return rel == Rel::Ne;
+  int c = 0;
+  switch (a.kind) {
+    case TypeKind::Real: c = a.real < b.real ? -1 : a.real > b.real ? 1 : 0; break;
+    case TypeKind::String: c = a.text < b.text ? -1 : a.text > b.text ? 1 : 0; break;
+    default: c = a.integer < b.integer ? -1 : a.integer > b.integer ? 1 : 0; break;
+  }
+  switch (rel) {
+    case Rel::Eq: return c == 0;
+    case Rel::Ne: return c != 0;
+    case Rel::Lt: return c < 0;
+    case Rel::Le: return c <= 0;
+    case Rel::Gt: return c > 0;
+    case Rel::Ge: return c >= 0;
+    case Rel::SameType: return true;
+  }
+  return false;
+}
+
+void elaborate(const Program& p, WorkingMemory& wm) {
+  wm.derived.assign(p.types[kStateType].attrs.size(), {});
+  for (int round = 0; round < 64; ++round) {
+    std::vector<std::vector<Value>> next(wm.derived.size());
+    for (const Production& pr : p.productions) {
+      if (pr.kind != Production::Kind::Rule) continue;
+      for_each_instance(p, pr, wm, [&](Bindings& b) {
+        for (const Action& a : pr.actions) {
+          Value v = a.is_var ? b[a.var].value.value_or(Value{}) : a.value;
+          auto& vals = next[a.target];
+          if (std::find(vals.begin(), vals.end(), v) == vals.end()) vals.push_back(v);
+        }
+        return false;
+      });
+    }
+    if (next == wm.derived) return;
+    wm.derived = std::move(next);
+  }
+}
+
+bool matches(const Program& p, Index prod, const WorkingMemory& wm) {
+  return for_each_instance(p, p.productions[prod], wm, [](Bindings&) { return true; });
+}
+
+std::vector<Index> proposed(const Program& p, const WorkingMemory& wm) {
+  std::vector<Index> out;
+  for (Index o : p.operators())
+    if (matches(p, o, wm)) out.push_back(o);
+  return out;
+}
+
+std::vector<bool> active_preferences(const Program& p, const WorkingMemory& wm) {
+  std::vector<bool> out(p.preferences.size(), true);
+  for (std::size_t i = 0; i < p.preferences.size(); ++i)
+    if (p.preferences[i].when != kNone) out[i] = matches(p, p.preferences[i].when, wm);
+  return out;
+}
+
+}  // namespace norm

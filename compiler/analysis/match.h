@@ -1,0 +1,32 @@
+// Concrete matching: does a production match a working memory? Evaluated
+// from scratch by backtracking over the conditions. Slow and obviously
+// right: the reference for the symbolic analysis and for the RETE.
+#pragma once
+
+#include <vector>
+
+#include "compiler/analysis/wm.h"
+
+namespace norm {
+
+// Computes the derived attributes: runs every rule to quiescence (rules
+// are monotone here: they only add derived values). Rules that depend on
+// themselves through negation are evaluated in declaration order, once per
+// round, until nothing changes (bounded).
+void elaborate(const Program& p, WorkingMemory& wm);
+
+// True when production `prod` has at least one instance in `wm` (which
+// must be elaborated when the program has rules).
+bool matches(const Program& p, Index prod, const WorkingMemory& wm);
+
+// The operators proposed in `wm`, in index order.
+std::vector<Index> proposed(const Program& p, const WorkingMemory& wm);
+
+// For each preference, whether it applies in `wm` (its `when` holds, or it
+// has none).
+std::vector<bool> active_preferences(const Program& p, const WorkingMemory& wm);
+
+// Compares two values of the same type with a relation.
+bool compare(const Value& a, Rel rel, const Value& b);
+
+}  // namespace norm

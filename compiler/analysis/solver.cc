@@ -1,0 +1,618 @@
+// The search for a working memory that satisfies a set of formulas. For a
+// given number of objects of each multiple input (smallest first), the
+// quantifiers are expanded over those objects and the ground formula is
+// solved as a finite-domain constraint problem: each attribute of each
+// object is a variable, and the formula is evaluated three-valued on every
+// partial assignment to prune. The value domains are exact: order and
+// equality tests cannot tell a value from another in the same gap between
+// constants, so a few points per gap stand for all values.
+//
+// How many objects are enough: a formula whose existentials are not under a
+// universal (the ∃*∀* case) has a model with at most one object per
+// existential if it has one at all, so the search is complete up to that
+// number; past `max_objects`, or with ∀∃ alternation, it reports `capped`.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "compiler/analysis/formula.h"
+#include "compiler/analysis/match.h"
+
+namespace norm::analysis {
+namespace {
+
+struct Slot {  // one term's value in a model
+  bool present = true;
+  Value value;
+};
+
+enum class Tv : std::uint8_t { False, True, Unknown };
+
+class Ground {
+ public:
+  Ground(const Program& p, const Domains& d) : p_(p), d_(d) {
+    for (const Attribute& a : p.types[kStateType].attrs)
+      if (a.type.kind == TypeKind::Object) multiple_[a.type.id] = a.multiple;
+  }
+
+  std::vector<Index> multiple_types() const {
+    std::vector<Index> out;
+    for (const auto& [t, m] : multiple_)
+      if (m) out.push_back(t);
+    return out;
+  }
+
+  // Objects: the state, one per single input, then `counts[i]` of the i-th
+  // multiple type.
+  void set_objects(const std::vector<Index>& multi, const std::vector<int>& counts) {
+    obj_type_.assign(1, kStateType);
+    for (const auto& [t, m] : multiple_)
+      if (!m) obj_type_.push_back(t);
+    for (std::size_t i = 0; i < multi.size(); ++i)
+      for (int k = 0; k < counts[i]; ++k) obj_type_.push_back(multi[i]);
+  }
+
+  // Expands quantifiers over the current objects. Counts, per type, the
+  // existentials met outside any universal; notes any ∀∃ alternation.
+  NodeP expand(const NodeP& n, bool under_forall) {
+    switch (n->kind) {
+      case Node::Kind::True:
+      case Node::Kind::False:
+      case Node::Kind::Atom: return n;
+      case Node::Kind::And:
+      case Node::Kind::Or: {
+        std::vector<NodeP> kids;
+        for (const NodeP& k : n->kids) kids.push_back(expand(k, under_forall));
+        return n->kind == Node::Kind::And ? mk_and(std::move(kids)) : mk_or(std::move(kids));
+      }
+      case Node::Kind::Exists:
+      case Node::Kind::Forall: {
+        bool ex = n->kind == Node::Kind::Exists;
+        if (ex && under_forall) alternation = true;
+        if (ex && !under_forall) ++existentials[n->type];
+        std::vector<NodeP> kids;
+        for (ObjId x = 0; x < obj_type_.size(); ++x)
+          if (obj_type_[x] == n->type) kids.push_back(expand(n->body(x), under_forall || !ex));
+        return ex ? mk_or(std::move(kids)) : mk_and(std::move(kids));
+      }
+    }
+    return n;
+  }
+
+  // Uniqueness among the objects of each multiple type.
+  NodeP uniqueness() const {
+    std::vector<NodeP> out;
+    for (ObjId x = 0; x < obj_type_.size(); ++x)
+      for (ObjId y = 0; y < x; ++y) {
+        if (obj_type_[x] != obj_type_[y]) continue;
+        const ObjectType& t = p_.types[obj_type_[x]];
+        for (Index a = 0; a < t.attrs.size(); ++a) {
+          if (!t.attrs[a].unique) continue;
+          Term tx{x, a}, ty{y, a};
+          std::vector<NodeP> alts = {mk_atom({Atom::Kind::Absent, tx, {}, Rel::Eq, {}, {}}),
+                                     mk_atom({Atom::Kind::Absent, ty, {}, Rel::Eq, {}, {}})};
+          if (t.attrs[a].type.kind == TypeKind::Bool) {
+            Value yes;
+            yes.kind = TypeKind::Bool;
+            yes.integer = 1;
+            alts.push_back(mk_atom({Atom::Kind::NotIn, tx, {}, Rel::Eq, {}, {yes}}));
+            alts.push_back(mk_atom({Atom::Kind::NotIn, ty, {}, Rel::Eq, {}, {yes}}));
+          } else {
+            alts.push_back(mk_atom({Atom::Kind::CmpTerm, tx, ty, Rel::Ne, {}, {}}));
+          }
+          out.push_back(mk_or(std::move(alts)));
+        }
+      }
+    return mk_and(std::move(out));
+  }
+
+  // Solves the ground formula; fills `model` on success. A DPLL-style
+  // search: conjunctions narrow the terms' domains, disjunctions that are
+  // already decided by the domains are dropped or reduced (unit
+  // propagation), the others are split; comparisons between two terms are
+  // solved last over the narrowed domains.
+  bool solve(const NodeP& f, std::map<std::pair<ObjId, Index>, Slot>& model) {
+    terms_.clear();
+    atoms_.clear();
+    index_atoms(f);
+    std::size_t n = terms_.size();
+    vals_.assign(n, nullptr);
+    Branch root;
+    root.dom.assign(n, {});
+    for (std::size_t i = 0; i < n; ++i) {
+      const Type& ti = type_of(terms_[i]);
+      std::size_t same = 0;
+      for (const Term& t : terms_) {
+        const Type& tt = type_of(t);
+        same += tt.kind == ti.kind && tt.dim == ti.dim;
+      }
+      vals_[i] = &domain(ti, same + 1);
+      if (may_be_absent(obj_type_[terms_[i].obj], terms_[i].attr)) root.dom[i].push_back(-1);
+      for (std::size_t v = 0; v < vals_[i]->size(); ++v) root.dom[i].push_back(static_cast<int>(v));
+    }
+    root.pending.push_back(f);
+    if (!search(root)) return false;
+    model.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      Slot s;
+      s.present = assign_[i] >= 0;
+      if (s.present) s.value = (*vals_[i])[static_cast<std::size_t>(assign_[i])];
+      model[{terms_[i].obj, terms_[i].attr}] = s;
+    }
+    return true;
+  }
+
+  const std::vector<Index>& obj_type() const { return obj_type_; }
+  std::map<Index, int> existentials;
+  bool alternation = false;
+
+ private:
+  static constexpr int kUnassigned = -2;
+
+  const Type& type_of(const Term& t) const { return p_.types[obj_type_[t.obj]].attrs[t.attr].type; }
+  bool may_be_absent(Index type, Index attr) const {
+    const Attribute& a = p_.types[type].attrs[attr];
+    if (a.origin == AttrOrigin::Memory) return !a.initial.has_value();
+    return a.optional;
+  }
+
+  std::size_t term_id(const Term& t) {
+    for (std::size_t i = 0; i < terms_.size(); ++i)
+      if (terms_[i] == t) return i;
+    terms_.push_back(t);
+    return terms_.size() - 1;
+  }
+
+  void index_atoms(const NodeP& n) {
+    if (n->kind == Node::Kind::Atom) {
+      if (atoms_.count(n.get())) return;
+      std::size_t a = term_id(n->atom.a);
+      std::size_t b = n->atom.kind == Atom::Kind::CmpTerm ? term_id(n->atom.b) : a;
+      atoms_[n.get()] = {a, b};
+      return;
+    }
+    for (const NodeP& k : n->kids) index_atoms(k);
+  }
+
+  struct Branch {
+    std::vector<std::vector<int>> dom;  // per term: value indices, -1 = absent
+    std::vector<NodeP> pending;          // to process
+    std::vector<NodeP> open;             // undecided disjunctions
+    std::vector<const Node*> binary;     // comparisons between two terms
+  };
+
+  bool holds(const Atom& a, std::size_t t, int v) const {
+    bool present = v >= 0;
+    const Value* value = present ? &(*vals_[t])[static_cast<std::size_t>(v)] : nullptr;
+    switch (a.kind) {
+      case Atom::Kind::Present: return present;
+      case Atom::Kind::Absent: return !present;
+      case Atom::Kind::In:
+      case Atom::Kind::NotIn: {
+        if (!present) return false;
+        bool in = false;
+        for (const Value& x : a.values) in = in || compare(*value, Rel::Eq, x);
+        return a.kind == Atom::Kind::In ? in : !in;
+      }
+      case Atom::Kind::Cmp: return present && compare(*value, a.rel, a.value);
+      case Atom::Kind::CmpTerm: return true;
+    }
+    return true;
+  }
+
+  // What the domains already say about a formula.
+  Tv status(const Branch& b, const NodeP& n) const {
+    switch (n->kind) {
+      case Node::Kind::True: return Tv::True;
+      case Node::Kind::False: return Tv::False;
+      case Node::Kind::Atom: {
+        auto [ta, tb] = atoms_.at(n.get());
+        if (n->atom.kind == Atom::Kind::CmpTerm) {
+          const auto &da = b.dom[ta], &db = b.dom[tb];
+          bool any = false, all = true;
+          for (int x : da)
+            for (int y : db) {
+              bool r = x >= 0 && y >= 0 &&
+                       compare((*vals_[ta])[static_cast<std::size_t>(x)], n->atom.rel,
+                               (*vals_[tb])[static_cast<std::size_t>(y)]);
+              any = any || r;
+              all = all && r;
+            }
+          return all ? Tv::True : any ? Tv::Unknown : Tv::False;
+        }
+        bool any = false, all = true;
+        for (int v : b.dom[ta]) {
+          bool r = holds(n->atom, ta, v);
+          any = any || r;
+          all = all && r;
+        }
+        return all ? Tv::True : any ? Tv::Unknown : Tv::False;
+      }
+      case Node::Kind::And: {
+        Tv r = Tv::True;
+        for (const NodeP& k : n->kids) {
+          Tv x = status(b, k);
+          if (x == Tv::False) return Tv::False;
+          if (x == Tv::Unknown) r = Tv::Unknown;
+        }
+        return r;
+      }
+      case Node::Kind::Or: {
+        Tv r = Tv::False;
+        for (const NodeP& k : n->kids) {
+          Tv x = status(b, k);
+          if (x == Tv::True) return Tv::True;
+          if (x == Tv::Unknown) r = Tv::Unknown;
+        }
+        return r;
+      }
+      default: return Tv::Unknown;
+    }
+  }
+
+  // Processes pending formulas and simplifies open disjunctions until
+  // nothing changes. False: the branch is inconsistent.
+  bool propagate(Branch& b) {
+    for (bool changed = true; changed;) {
+      changed = false;
+      while (!b.pending.empty()) {
+        NodeP n = std::move(b.pending.back());
+        b.pending.pop_back();
+        switch (n->kind) {
+          case Node::Kind::True: break;
+          case Node::Kind::False: return false;
+          case Node::Kind::And:
+            for (const NodeP& k : n->kids) b.pending.push_back(k);
+            break;
+          case Node::Kind::Or: b.open.push_back(std::move(n)); break;
+          case Node::Kind::Atom: {
+            if (n->atom.kind == Atom::Kind::CmpTerm) {
+              b.binary.push_back(n.get());
+              break;
+            }
+            std::size_t t = atoms_.at(n.get()).first;
+            auto& d = b.dom[t];
+            std::size_t before = d.size();
+            d.erase(std::remove_if(d.begin(), d.end(), [&](int v) { return !holds(n->atom, t, v); }),
+                    d.end());
+            if (d.empty()) return false;
+            changed = changed || d.size() != before;
+            break;
+          }
+          default: return false;
+        }
+      }
+      // Drop decided disjunctions; a disjunction with one live option is
+      // that option.
+      std::vector<NodeP> still;
+      for (NodeP& o : b.open) {
+        std::vector<NodeP> live;
+        bool done = false;
+        for (const NodeP& k : o->kids) {
+          Tv x = status(b, k);
+          if (x == Tv::True) {
+            done = true;
+            break;
+          }
+          if (x == Tv::Unknown) live.push_back(k);
+        }
+        if (done) continue;
+        if (live.empty()) return false;
+        if (live.size() == 1) {
+          b.pending.push_back(live[0]);
+          changed = true;
+          continue;
+        }
+        if (live.size() < o->kids.size()) {
+          still.push_back(mk_or(std::move(live)));
+        } else {
+          still.push_back(std::move(o));
+        }
+      }
+      b.open = std::move(still);
+      if (!b.pending.empty()) changed = true;
+    }
+    return true;
+  }
+
+  bool search(Branch b) {
+    if (!propagate(b)) return false;
+    if (b.open.empty()) return finish(b);
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < b.open.size(); ++i)
+      if (b.open[i]->kids.size() < b.open[best]->kids.size()) best = i;
+    NodeP o = b.open[best];
+    b.open.erase(b.open.begin() + static_cast<std::ptrdiff_t>(best));
+    for (const NodeP& k : o->kids) {
+      Branch c = b;
+      c.pending.push_back(k);
+      if (search(std::move(c))) return true;
+    }
+    return false;
+  }
+
+  // Every disjunction is decided: assign values, searching only over the
+  // terms that two-term comparisons tie together.
+  bool finish(const Branch& b) {
+    std::size_t n = terms_.size();
+    assign_.assign(n, kUnassigned);
+    std::vector<std::size_t> tied;
+    for (const Node* a : b.binary) {
+      auto [x, y] = atoms_.at(a);
+      for (std::size_t t : {x, y})
+        if (std::find(tied.begin(), tied.end(), t) == tied.end()) tied.push_back(t);
+    }
+    for (std::size_t t = 0; t < n; ++t)
+      if (std::find(tied.begin(), tied.end(), t) == tied.end()) assign_[t] = b.dom[t][0];
+    return assign_tied(b, tied, 0);
+  }
+
+  bool assign_tied(const Branch& b, const std::vector<std::size_t>& tied, std::size_t i) {
+    if (i == tied.size()) return true;
+    std::size_t t = tied[i];
+    for (int v : b.dom[t]) {
+      assign_[t] = v;
+      bool ok = true;
+      for (const Node* a : b.binary) {
+        auto [x, y] = atoms_.at(a);
+        int vx = assign_[x], vy = assign_[y];
+        if (vx == kUnassigned || vy == kUnassigned) continue;
+        if (vx < 0 || vy < 0 ||
+            !compare((*vals_[x])[static_cast<std::size_t>(vx)], a->atom.rel,
+                     (*vals_[y])[static_cast<std::size_t>(vy)])) {
+          ok = false;
+          break;
+        }
+      }
+      if (ok && assign_tied(b, tied, i + 1)) return true;
+    }
+    assign_[t] = kUnassigned;
+    return false;
+  }
+
+  const std::vector<Value>& domain(const Type& t, std::size_t points) const {
+    auto key = std::make_tuple(static_cast<int>(t.kind), static_cast<int>(t.dim), t.id, points);
+    auto it = domains_.find(key);
+    if (it == domains_.end()) it = domains_.emplace(key, value_domain(t, points)).first;
+    return it->second;
+  }
+
+  std::vector<Value> value_domain(const Type& t, std::size_t points) const {
+    std::vector<Value> out;
+    auto real = [&](double x) {
+      Value v;
+      v.kind = TypeKind::Real;
+      v.dim = t.dim;
+      v.real = x;
+      out.push_back(v);
+    };
+    switch (t.kind) {
+      case TypeKind::Bool:
+        for (int b = 0; b < 2; ++b) {
+          Value v;
+          v.kind = TypeKind::Bool;
+          v.integer = b;
+          out.push_back(v);
+        }
+        break;
+      case TypeKind::Enum:
+        for (std::size_t i = 0; i < p_.enums[t.id].values.size(); ++i) {
+          Value v;
+          v.kind = TypeKind::Enum;
+          v.enum_id = t.id;
+          v.integer = static_cast<std::int64_t>(i);
+          out.push_back(v);
+        }
+        break;
+      case TypeKind::String: {
+        for (const std::string& s : d_.strings) {
+          Value v;
+          v.kind = TypeKind::String;
+          v.text = s;
+          out.push_back(v);
+        }
+        for (std::size_t i = 0; i < points; ++i) {
+          Value v;
+          v.kind = TypeKind::String;
+          v.text = fmt::format("other-{}", i + 1);
+          out.push_back(v);
+        }
+        break;
+      }
+      case TypeKind::Real: {
+        const auto& cs = d_.reals[static_cast<int>(t.dim)];
+        double step = 1.0;
+        if (cs.empty()) {
+          for (std::size_t i = 0; i < points; ++i) real(static_cast<double>(i));
+          break;
+        }
+        for (std::size_t i = points; i > 0; --i) real(cs.front().real - step * static_cast<double>(i));
+        for (std::size_t c = 0; c < cs.size(); ++c) {
+          real(cs[c].real);
+          if (c + 1 < cs.size()) {
+            double a = cs[c].real, b = cs[c + 1].real;
+            for (std::size_t i = 1; i <= points; ++i)
+              real(a + (b - a) * static_cast<double>(i) / static_cast<double>(points + 1));
+          }
+        }
+        for (std::size_t i = 1; i <= points; ++i) real(cs.back().real + step * static_cast<double>(i));
+        break;
+      }
+      case TypeKind::Int: {
+        std::set<std::int64_t> vals;
+        auto n = static_cast<std::int64_t>(points);
+        if (d_.ints.empty())
+          for (std::int64_t i = 0; i < n; ++i) vals.insert(i);
+        for (std::size_t c = 0; c < d_.ints.size(); ++c) {
+          std::int64_t a = d_.ints[c];
+          vals.insert(a);
+          if (c == 0)
+            for (std::int64_t i = 1; i <= n; ++i) vals.insert(a - i);
+          std::int64_t hi = c + 1 < d_.ints.size() ? d_.ints[c + 1] : a + n + 1;
+          for (std::int64_t i = 1; i <= n && a + i < hi; ++i) vals.insert(a + i);
+        }
+        for (std::int64_t x : vals) {
+          Value v;
+          v.kind = TypeKind::Int;
+          v.integer = x;
+          out.push_back(v);
+        }
+        break;
+      }
+      case TypeKind::Object: break;
+    }
+    return out;
+  }
+
+
+  const Program& p_;
+  const Domains& d_;
+  std::map<Index, bool> multiple_;
+  std::vector<Index> obj_type_;
+  std::vector<Term> terms_;
+  std::map<const Node*, std::pair<std::size_t, std::size_t>> atoms_;
+  std::vector<const std::vector<Value>*> vals_;
+  std::vector<int> assign_;
+  mutable std::map<std::tuple<int, int, Index, std::size_t>, std::vector<Value>> domains_;
+};
+
+// Every vector of counts with each entry in [0, max] and the given total.
+void counts_with_total(std::size_t types, int total, int max, std::vector<int>& cur,
+                       std::vector<std::vector<int>>& out) {
+  if (cur.size() == types) {
+    if (total == 0) out.push_back(cur);
+    return;
+  }
+  for (int c = 0; c <= std::min(total, max); ++c) {
+    cur.push_back(c);
+    counts_with_total(types, total - c, max, cur, out);
+    cur.pop_back();
+  }
+}
+
+}  // namespace
+
+Domains collect_domains(const Program& p) {
+  Domains d;
+  std::set<std::int64_t> ints;
+  std::set<std::string> strings;
+  std::map<int, std::set<double>> reals;
+  auto add = [&](const Value& v) {
+    if (v.kind == TypeKind::Real) reals[static_cast<int>(v.dim)].insert(v.real);
+    else if (v.kind == TypeKind::Int) ints.insert(v.integer);
+    else if (v.kind == TypeKind::String) strings.insert(v.text);
+  };
+  std::function<void(const std::vector<Condition>&)> walk = [&](const std::vector<Condition>& cs) {
+    for (const Condition& c : cs) {
+      walk(c.conjunction);
+      for (const AttrCondition& ac : c.pattern.attrs)
+        for (const ValueTest& t : ac.tests) {
+          if (!t.is_var && t.disjuncts.empty()) add(t.value);
+          for (const Value& v : t.disjuncts) add(v);
+        }
+    }
+  };
+  for (const Production& pr : p.productions) {
+    walk(pr.conditions);
+    for (const Action& a : pr.actions)
+      if (!a.is_var && pr.kind == Production::Kind::Rule) add(a.value);
+  }
+  for (const auto& [dim, vals] : reals)
+    for (double x : vals) {
+      Value v;
+      v.kind = TypeKind::Real;
+      v.dim = static_cast<Dim>(dim);
+      v.real = x;
+      d.reals[dim].push_back(v);
+    }
+  d.ints.assign(ints.begin(), ints.end());
+  d.strings.assign(strings.begin(), strings.end());
+  return d;
+}
+
+SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& formulas,
+                  int max_objects) {
+  SolveResult r;
+  Ground g(p, d);
+  std::vector<Index> multi = g.multiple_types();
+  NodeP all = mk_and(std::vector<NodeP>(formulas.begin(), formulas.end()));
+
+  // How many objects of each type the existentials can ask for (probe with
+  // one object of each type).
+  g.set_objects(multi, std::vector<int>(multi.size(), 1));
+  g.expand(all, false);
+  int need = 0;
+  for (Index t : multi) need = std::max(need, g.existentials[t]);
+  bool alternation = g.alternation;
+  int limit = alternation ? max_objects : std::min(need, max_objects);
+
+  std::map<std::pair<ObjId, Index>, Slot> found;
+  bool ok = false;
+  for (int total = 0; total <= limit * static_cast<int>(multi.size()) && !ok; ++total) {
+    std::vector<std::vector<int>> options;
+    std::vector<int> cur;
+    counts_with_total(multi.size(), total, limit, cur, options);
+    for (const auto& counts : options) {
+      g.set_objects(multi, counts);
+      NodeP ground = mk_and({g.expand(all, false), g.uniqueness()});
+      if (ground->kind == Node::Kind::False) continue;
+      if (g.solve(ground, found)) {
+        ok = true;
+        break;
+      }
+    }
+  }
+  if (!ok) {
+    r.capped = alternation || need > max_objects;
+    return r;
+  }
+  struct {
+    const std::vector<Index>& obj_type;
+  } f{g.obj_type()};
+  struct {
+    std::map<std::pair<ObjId, Index>, Slot>& model;
+  } s{found};
+  // The model as a working memory; attributes no formula constrains get a
+  // default value (they cannot change any outcome).
+  Model m;
+  m.wm = WorkingMemory::empty(p);
+  std::map<ObjId, std::size_t> wm_index;
+  for (ObjId x = 1; x < f.obj_type.size(); ++x) {
+    wm_index[x] = m.wm.objects.size();
+    WmObject o;
+    o.type = f.obj_type[x];
+    o.attrs.resize(p.types[o.type].attrs.size());
+    m.wm.objects.push_back(std::move(o));
+  }
+  auto fill = [&](ObjId x, Index type, std::vector<std::optional<Value>>& attrs) {
+    const ObjectType& t = p.types[type];
+    for (Index a = 0; a < t.attrs.size(); ++a) {
+      const Attribute& at = t.attrs[a];
+      if (at.type.kind == TypeKind::Object || at.origin == AttrOrigin::Derived) continue;
+      auto it = s.model.find({x, a});
+      if (it != s.model.end()) {
+        if (it->second.present) attrs[a] = it->second.value;
+        continue;
+      }
+      bool optional = at.origin == AttrOrigin::Memory ? !at.initial.has_value() : at.optional;
+      if (at.initial) attrs[a] = *at.initial;
+      else if (!optional) {
+        Value v;
+        v.kind = at.type.kind;
+        v.dim = at.type.dim;
+        v.enum_id = at.type.kind == TypeKind::Enum ? at.type.id : kNone;
+        attrs[a] = v;
+      }
+    }
+  };
+  fill(kStateObject, kStateType, m.wm.state);
+  for (auto& [x, i] : wm_index) fill(x, f.obj_type[x], m.wm.objects[i].attrs);
+  elaborate(p, m.wm);
+
+  r.model = std::move(m);
+  return r;
+}
+
+}  // namespace norm::analysis
