@@ -72,10 +72,11 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
 
   // Conflicts and ties, once per set of operators involved; ties only for
   // the smallest sets (a bigger set that contains a tying pair adds nothing).
-  std::set<std::vector<Index>> conflicts, ties;
+  std::set<std::vector<Index>> conflicts, ties, failures;
   for (const Region& r : a.regions) {
     if (r.outcome.kind == Outcome::Kind::Conflict) conflicts.insert(r.outcome.involved);
     if (r.outcome.kind == Outcome::Kind::Tie) ties.insert(r.outcome.involved);
+    if (r.outcome.kind == Outcome::Kind::ConstraintFailure) failures.insert(r.outcome.involved);
   }
   auto witness_of = [&](Outcome::Kind k, const std::vector<Index>& involved) {
     for (const Region& r : a.regions)
@@ -99,6 +100,16 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
       if (e.source != kNone && std::count(set.begin(), set.end(), e.left) &&
           std::count(set.begin(), set.end(), e.right) && p.preferences[e.source].loc != loc)
         d.notes.push_back({p.preferences[e.source].loc, "this preference takes part"});
+  }
+  for (const auto& set : failures) {
+    Diagnostic& d = diags.warning(
+        "conflict", op_loc(set[0]),
+        set.size() > 1
+            ? fmt::format("{} are all required and proposed together (a constraint failure) when: {}",
+                          names(p, set), witness_of(Outcome::Kind::ConstraintFailure, set))
+            : fmt::format("{} is required and prohibited (a constraint failure) when: {}",
+                          names(p, set), witness_of(Outcome::Kind::ConstraintFailure, set)));
+    note_ops(d, {set.begin() + 1, set.end()});
   }
   for (const auto& set : ties) {
     bool minimal = true;
@@ -130,15 +141,23 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
 
   // Gaps: regions where nothing is proposed (or everything is rejected).
   if (!p.policies.none_declared) {
-    std::size_t gaps = 0;
     const Region* first = nullptr;
+    const Region* all_rejected = nullptr;
     for (const Region& r : a.regions)
       if (r.outcome.kind == Outcome::Kind::None) {
-        ++gaps;
-        if (!first) first = &r;
+        if (r.candidates.empty() && !first) first = &r;
+        if (!r.candidates.empty() && !all_rejected) all_rejected = &r;
       }
+    if (all_rejected) {
+      Diagnostic& d = diags.warning(
+          "gap", op_loc(all_rejected->candidates[0]),
+          fmt::format("every proposed operator ({}) is rejected or prohibited when: {}",
+                      names(p, all_rejected->candidates), all_rejected->description));
+      d.fixit = p.behaviors.empty() ? "on none keep-previous"
+                                    : fmt::format("on none {}", p.behaviors[0].name);
+    }
     if (first) {
-      Loc loc = p.operators().empty() ? Loc{} : op_loc(p.operators()[0]);
+      Loc loc = op_loc(p.operators()[0]);
       Diagnostic& d = diags.warning(
           "gap", loc,
           fmt::format("no operator is proposed when: {}", first->description));
@@ -157,6 +176,9 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
     for (const Region& r : a.regions) {
       if (!std::count(r.candidates.begin(), r.candidates.end(), op)) continue;
       proposed = true;
+      // An impasse it takes part in is reported already; a missing
+      // preference there may well make it win.
+      if (std::count(r.outcome.involved.begin(), r.outcome.involved.end(), op)) wins = true;
       if ((r.outcome.kind == Outcome::Kind::Selected || r.outcome.kind == Outcome::Kind::Indifferent) &&
           std::count(r.outcome.winners.begin(), r.outcome.winners.end(), op))
         wins = true;

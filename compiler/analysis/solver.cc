@@ -70,11 +70,18 @@ class Ground {
       case Node::Kind::Exists:
       case Node::Kind::Forall: {
         bool ex = n->kind == Node::Kind::Exists;
-        if (ex && under_forall) alternation = true;
-        if (ex && !under_forall) ++existentials[n->type];
+        // A single input has exactly one object: quantifying over it
+        // neither creates objects nor ranges over many.
+        bool single = !multiple_[n->type];
+        if (ex && !single && under_forall) {
+          alternation = true;
+          ++inner_existentials[n->type];
+        }
+        if (ex && !single && !under_forall) ++existentials[n->type];
         std::vector<NodeP> kids;
         for (ObjId x = 0; x < obj_type_.size(); ++x)
-          if (obj_type_[x] == n->type) kids.push_back(expand(n->body(x), under_forall || !ex));
+          if (obj_type_[x] == n->type)
+            kids.push_back(expand(n->body(x), under_forall || (!ex && !single)));
         return ex ? mk_or(std::move(kids)) : mk_and(std::move(kids));
       }
     }
@@ -145,8 +152,11 @@ class Ground {
   }
 
   const std::vector<Index>& obj_type() const { return obj_type_; }
-  std::map<Index, int> existentials;
+  std::map<Index, int> existentials, inner_existentials;
   bool alternation = false;
+  // Branches the search may take before it gives up (reported as capped).
+  long budget = 0;
+  bool exhausted = false;
 
  private:
   static constexpr int kUnassigned = -2;
@@ -318,6 +328,10 @@ class Ground {
   }
 
   bool search(Branch b) {
+    if (--budget < 0) {
+      exhausted = true;
+      return false;
+    }
     if (!propagate(b)) return false;
     if (b.open.empty()) return finish(b);
     std::size_t best = 0;
@@ -543,10 +557,17 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
   // one object of each type).
   g.set_objects(multi, std::vector<int>(multi.size(), 1));
   g.expand(all, false);
-  int need = 0;
-  for (Index t : multi) need = std::max(need, g.existentials[t]);
+  int need = 0, inner = 0;
+  for (Index t : multi) {
+    need = std::max(need, g.existentials[t]);
+    inner = std::max(inner, g.inner_existentials[t]);
+  }
   bool alternation = g.alternation;
-  int limit = alternation ? max_objects : std::min(need, max_objects);
+  // With alternation (an existential under a universal) no bound is known:
+  // the search tries as many objects as all existentials together could
+  // ask for, within max_objects, and says so when it finds nothing.
+  int limit = std::min(alternation ? need + inner : need, max_objects);
+  g.budget = 20000;
 
   std::map<std::pair<ObjId, Index>, Slot> found;
   bool ok = false;
@@ -565,7 +586,7 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
     }
   }
   if (!ok) {
-    r.capped = alternation || need > max_objects;
+    r.capped = alternation || need > max_objects || g.exhausted;
     return r;
   }
   struct {
