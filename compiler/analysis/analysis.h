@@ -41,6 +41,7 @@ struct Analysis {
   // proposed and the operator misses by one test ("distance=4 m: pursuit
   // needs ^distance > 4 m").
   std::vector<std::string> near_misses;
+  std::size_t searches = 0;  // symbolic searches run (the rest reused a witness)
 };
 
 Analysis analyze(const Program& p, const AnalysisOptions& opts = {});

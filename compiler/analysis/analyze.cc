@@ -164,6 +164,7 @@ class Enumerator {
         dfs(i + 1, chosen, in, witness);
       } else {
         analysis::SolveResult r = analysis::solve(p_, domains_, chosen, opts_.max_objects);
+        ++out_.searches;
         if (r.model) dfs(i + 1, chosen, in, *r.model);
         else if (r.capped)
           note(fmt::format("some combinations need more than {} objects of one input to decide",

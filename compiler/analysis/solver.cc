@@ -23,6 +23,47 @@
 namespace norm::analysis {
 namespace {
 
+// A set of domain positions: value i of a term's domain is bit i, and the
+// bit after the last value stands for "absent".
+struct Bits {
+  std::vector<std::uint64_t> w;
+  void resize(std::size_t n) { w.assign((n + 63) / 64, 0); }
+  void set(std::size_t i) { w[i >> 6] |= std::uint64_t{1} << (i & 63); }
+  bool test(std::size_t i) const { return (w[i >> 6] >> (i & 63)) & 1; }
+  bool none() const {
+    for (auto x : w)
+      if (x) return false;
+    return true;
+  }
+  bool subset_of(const Bits& m) const {
+    for (std::size_t i = 0; i < w.size(); ++i)
+      if (w[i] & ~m.w[i]) return false;
+    return true;
+  }
+  bool intersects(const Bits& m) const {
+    for (std::size_t i = 0; i < w.size(); ++i)
+      if (w[i] & m.w[i]) return true;
+    return false;
+  }
+  // this &= m; true when something was removed.
+  bool narrow(const Bits& m) {
+    bool changed = false;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      std::uint64_t x = w[i] & m.w[i];
+      changed = changed || x != w[i];
+      w[i] = x;
+    }
+    return changed;
+  }
+  template <typename F>
+  bool each(F&& f) const {  // stops when f returns true
+    for (std::size_t i = 0; i < w.size(); ++i)
+      for (std::uint64_t x = w[i]; x; x &= x - 1)
+        if (f(i * 64 + static_cast<std::size_t>(__builtin_ctzll(x)))) return true;
+    return false;
+  }
+};
+
 struct Slot {  // one term's value in a model
   bool present = true;
   Value value;
@@ -123,21 +164,28 @@ class Ground {
   bool solve(const NodeP& f, std::map<std::pair<ObjId, Index>, Slot>& model) {
     terms_.clear();
     atoms_.clear();
+    compared_.clear();
     index_atoms(f);
+    compared_.resize(terms_.size(), false);
     std::size_t n = terms_.size();
     vals_.assign(n, nullptr);
+    masks_.clear();
     Branch root;
     root.dom.assign(n, {});
     for (std::size_t i = 0; i < n; ++i) {
+      // Points per gap: one, plus one for every term of the same kind that
+      // is compared with another term (so any order among those fits).
       const Type& ti = type_of(terms_[i]);
       std::size_t same = 0;
-      for (const Term& t : terms_) {
-        const Type& tt = type_of(t);
-        same += tt.kind == ti.kind && tt.dim == ti.dim;
+      for (std::size_t j = 0; j < n; ++j) {
+        const Type& tt = type_of(terms_[j]);
+        same += compared_[j] && tt.kind == ti.kind && tt.dim == ti.dim;
       }
       vals_[i] = &domain(ti, same + 1);
-      if (may_be_absent(obj_type_[terms_[i].obj], terms_[i].attr)) root.dom[i].push_back(-1);
-      for (std::size_t v = 0; v < vals_[i]->size(); ++v) root.dom[i].push_back(static_cast<int>(v));
+      std::size_t nv = vals_[i]->size();
+      root.dom[i].resize(nv + 1);
+      for (std::size_t v = 0; v < nv; ++v) root.dom[i].set(v);
+      if (may_be_absent(obj_type_[terms_[i].obj], terms_[i].attr)) root.dom[i].set(nv);
     }
     root.pending.push_back(f);
     if (!search(root)) return false;
@@ -180,14 +228,34 @@ class Ground {
       if (atoms_.count(n.get())) return;
       std::size_t a = term_id(n->atom.a);
       std::size_t b = n->atom.kind == Atom::Kind::CmpTerm ? term_id(n->atom.b) : a;
+      compared_.resize(terms_.size(), false);
+      if (n->atom.kind == Atom::Kind::CmpTerm) compared_[a] = compared_[b] = true;
       atoms_[n.get()] = {a, b};
       return;
     }
     for (const NodeP& k : n->kids) index_atoms(k);
   }
 
+  // Value position -> the value index (-1: absent).
+  int value_at(std::size_t t, std::size_t bit) const {
+    return bit >= vals_[t]->size() ? -1 : static_cast<int>(bit);
+  }
+
+  // The positions of a term's domain where a unary atom holds, once.
+  const Bits& mask(const Node* n) {
+    auto it = masks_.find(n);
+    if (it != masks_.end()) return it->second;
+    std::size_t t = atoms_.at(n).first;
+    std::size_t nv = vals_[t]->size();
+    Bits m;
+    m.resize(nv + 1);
+    for (std::size_t v = 0; v <= nv; ++v)
+      if (holds(n->atom, t, value_at(t, v))) m.set(v);
+    return masks_.emplace(n, std::move(m)).first->second;
+  }
+
   struct Branch {
-    std::vector<std::vector<int>> dom;  // per term: value indices, -1 = absent
+    std::vector<Bits> dom;  // per term: the positions still possible
     std::vector<NodeP> pending;          // to process
     std::vector<NodeP> open;             // undecided disjunctions
     std::vector<const Node*> binary;     // comparisons between two terms
@@ -213,32 +281,32 @@ class Ground {
   }
 
   // What the domains already say about a formula.
-  Tv status(const Branch& b, const NodeP& n) const {
+  Tv status(const Branch& b, const NodeP& n) {
     switch (n->kind) {
       case Node::Kind::True: return Tv::True;
       case Node::Kind::False: return Tv::False;
       case Node::Kind::Atom: {
         auto [ta, tb] = atoms_.at(n.get());
         if (n->atom.kind == Atom::Kind::CmpTerm) {
-          const auto &da = b.dom[ta], &db = b.dom[tb];
           bool any = false, all = true;
-          for (int x : da)
-            for (int y : db) {
+          b.dom[ta].each([&](std::size_t bx) {
+            int x = value_at(ta, bx);
+            b.dom[tb].each([&](std::size_t by) {
+              int y = value_at(tb, by);
               bool r = x >= 0 && y >= 0 &&
                        compare((*vals_[ta])[static_cast<std::size_t>(x)], n->atom.rel,
                                (*vals_[tb])[static_cast<std::size_t>(y)]);
               any = any || r;
               all = all && r;
-            }
+              return false;
+            });
+            return false;
+          });
           return all ? Tv::True : any ? Tv::Unknown : Tv::False;
         }
-        bool any = false, all = true;
-        for (int v : b.dom[ta]) {
-          bool r = holds(n->atom, ta, v);
-          any = any || r;
-          all = all && r;
-        }
-        return all ? Tv::True : any ? Tv::Unknown : Tv::False;
+        const Bits& m = mask(n.get());
+        if (b.dom[ta].subset_of(m)) return Tv::True;
+        return b.dom[ta].intersects(m) ? Tv::Unknown : Tv::False;
       }
       case Node::Kind::And: {
         Tv r = Tv::True;
@@ -283,12 +351,9 @@ class Ground {
               break;
             }
             std::size_t t = atoms_.at(n.get()).first;
-            auto& d = b.dom[t];
-            std::size_t before = d.size();
-            d.erase(std::remove_if(d.begin(), d.end(), [&](int v) { return !holds(n->atom, t, v); }),
-                    d.end());
-            if (d.empty()) return false;
-            changed = changed || d.size() != before;
+            bool narrowed = b.dom[t].narrow(mask(n.get()));
+            if (b.dom[t].none()) return false;
+            changed = changed || narrowed;
             break;
           }
           default: return false;
@@ -359,14 +424,22 @@ class Ground {
         if (std::find(tied.begin(), tied.end(), t) == tied.end()) tied.push_back(t);
     }
     for (std::size_t t = 0; t < n; ++t)
-      if (std::find(tied.begin(), tied.end(), t) == tied.end()) assign_[t] = b.dom[t][0];
+      if (std::find(tied.begin(), tied.end(), t) == tied.end()) {
+        std::size_t first = 0;
+        b.dom[t].each([&](std::size_t bit) {
+          first = bit;
+          return true;
+        });
+        assign_[t] = value_at(t, first);
+      }
     return assign_tied(b, tied, 0);
   }
 
   bool assign_tied(const Branch& b, const std::vector<std::size_t>& tied, std::size_t i) {
     if (i == tied.size()) return true;
     std::size_t t = tied[i];
-    for (int v : b.dom[t]) {
+    bool found = b.dom[t].each([&](std::size_t bit) {
+      int v = value_at(t, bit);
       assign_[t] = v;
       bool ok = true;
       for (const Node* a : b.binary) {
@@ -380,8 +453,9 @@ class Ground {
           break;
         }
       }
-      if (ok && assign_tied(b, tied, i + 1)) return true;
-    }
+      return ok && assign_tied(b, tied, i + 1);
+    });
+    if (found) return true;
     assign_[t] = kUnassigned;
     return false;
   }
@@ -489,6 +563,8 @@ class Ground {
   std::map<const Node*, std::pair<std::size_t, std::size_t>> atoms_;
   std::vector<const std::vector<Value>*> vals_;
   std::vector<int> assign_;
+  std::vector<bool> compared_;
+  std::map<const Node*, Bits> masks_;
   mutable std::map<std::tuple<int, int, Index, std::size_t>, std::vector<Value>> domains_;
 };
 

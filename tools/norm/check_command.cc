@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -28,7 +29,13 @@ int run_check(const CheckArgs& args) {
     opts.stdlib_dir = args.stdlib_dir;
     std::optional<Program> program = compile_file(file, sm, diags, opts);
     if (program && args.analysis) {
+      auto t0 = std::chrono::steady_clock::now();
       Analysis a = analyze(*program);
+      auto t1 = std::chrono::steady_clock::now();
+      if (args.stats)
+        fmt::print(stderr, "{}: analysis: {} operators, {} regions, {} searches, {:.2f} ms\n", file,
+                   a.operators.size(), a.regions.size(), a.searches,
+                   std::chrono::duration<double, std::milli>(t1 - t0).count());
       report_findings(*program, a, diags);
       diags.sort();
     }

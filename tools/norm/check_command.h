@@ -15,6 +15,7 @@ struct CheckArgs {
   DiagnosticOptions diag;
   std::string stdlib_dir;
   bool analysis = true;  // run the preference analysis on a clean program
+  bool stats = false;    // print the analysis' size and time
 };
 
 struct MatrixArgs {

@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
                         "Diagnostics as text (stderr), json (stdout, one object a line) or sarif (SARIF 2.1.0 on stdout)")
       ->check(CLI::IsMember({"text", "json", "sarif"}));
   cmd_check->add_flag("!--no-analysis", check.analysis, "Skip the preference analysis (conflict, missing, gap, ...)");
+  cmd_check->add_flag("--stats", check.stats, "Print the size and time of the preference analysis");
   cmd_check->add_option("--dump", check.dump, "Print the checked program: ast")
       ->check(CLI::IsMember({"ast"}));
   cmd_check->add_option("--stdlib", check.stdlib_dir, "Read std.* modules from this folder instead of the embedded ones");
