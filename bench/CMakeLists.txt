@@ -12,3 +12,8 @@ add_executable(norm_check_bench check_bench.cc)
 target_link_libraries(norm_check_bench PRIVATE norm_sema norm_bench_gen benchmark::benchmark)
 target_compile_definitions(norm_check_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 norm_warnings(norm_check_bench)
+
+add_executable(norm_analysis_bench analysis_bench.cc)
+target_link_libraries(norm_analysis_bench PRIVATE norm_analysis norm_bench_gen benchmark::benchmark)
+target_compile_definitions(norm_analysis_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+norm_warnings(norm_analysis_bench)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -162,6 +163,8 @@ class Enumerator {
       in.push_back(choice);
       if (choice == holds) {
         dfs(i + 1, chosen, in, witness);
+      } else if (choice && !compatible(i, in)) {
+        // Some item already chosen can never hold together with this one.
       } else {
         analysis::SolveResult r = analysis::solve(p_, domains_, chosen, opts_.max_objects);
         ++out_.searches;
@@ -173,6 +176,33 @@ class Enumerator {
       chosen.pop_back();
       in.pop_back();
     }
+  }
+
+  // Whether item i can hold together with every item chosen true so far,
+  // from a table of pairs filled on demand (a pair is one small search).
+  bool compatible(std::size_t i, const std::vector<bool>& in) {
+    // Alone first: an item that can never hold is refuted exactly here,
+    // even where the full formula would be too hard to refute.
+    auto solo = solo_.find(i);
+    if (solo == solo_.end()) {
+      analysis::SolveResult r = analysis::solve(p_, domains_, {positive_[i]}, opts_.max_objects);
+      ++out_.searches;
+      solo = solo_.emplace(i, r.model.has_value() || r.capped).first;
+    }
+    if (!solo->second) return false;
+    for (std::size_t j = 0; j + 1 < in.size(); ++j) {
+      if (!in[j]) continue;
+      auto key = std::make_pair(std::min(i, j), std::max(i, j));
+      auto it = pairs_.find(key);
+      if (it == pairs_.end()) {
+        analysis::SolveResult r =
+            analysis::solve(p_, domains_, {positive_[i], positive_[j]}, opts_.max_objects);
+        ++out_.searches;
+        it = pairs_.emplace(key, r.model.has_value() || r.capped).first;
+      }
+      if (!it->second) return false;
+    }
+    return true;
   }
 
   void record(const std::vector<bool>& in, const analysis::Model& witness) {
@@ -201,7 +231,9 @@ class Enumerator {
   std::set<std::pair<Index, Index>> tested_;
   std::vector<Item> items_;
   std::vector<NodeP> positive_, negative_;
-  std::vector<std::unique_ptr<Production>> variants_;  // near-miss variants, kept alive for their formulas
+  std::vector<std::unique_ptr<Production>> variants_;
+  std::map<std::pair<std::size_t, std::size_t>, bool> pairs_;
+  std::map<std::size_t, bool> solo_;  // near-miss variants, kept alive for their formulas
 };
 
 }  // namespace

@@ -29,16 +29,22 @@ class ConditionChecker {
     // bound variable); binding its value variables may make others ready.
     std::vector<const ast::Condition*> order;
     std::set<const ast::Condition*> done;
-    for (bool progress = true; progress;) {
-      progress = false;
-      for (const ast::Condition* c : positives) {
-        if (done.count(c) || !ready(*c, scope)) continue;
-        bind_values(*c, scope);
-        done.insert(c);
-        order.push_back(c);
-        progress = true;
+    for (int pass = 0; pass < 2; ++pass) {
+      // The second pass places what only waits for a comparison's variable
+      // that nothing binds; value_test reports it as unbound.
+      relax_ = pass == 1;
+      for (bool progress = true; progress;) {
+        progress = false;
+        for (const ast::Condition* c : positives) {
+          if (done.count(c) || !ready(*c, scope)) continue;
+          bind_values(*c, scope);
+          done.insert(c);
+          order.push_back(c);
+          progress = true;
+        }
       }
     }
+    relax_ = false;
     std::vector<Condition> result;
     for (const ast::Condition* c : positives)
       if (!done.count(c)) {
@@ -81,8 +87,20 @@ class ConditionChecker {
     return did_you_mean(name, names);
   }
 
+  // A pattern is placed once its object is known and every variable it
+  // compares with (other than by binding it) is bound by an earlier one, so
+  // matching left to right never meets an unbound variable.
   bool ready(const ast::Condition& c, const std::map<std::string, VarId>& scope) const {
-    return c.on_state || (c.id && scope.count(c.id->name));
+    if (!(c.on_state || (c.id && scope.count(c.id->name)))) return false;
+    if (relax_) return true;
+    for (const ast::AttrTest& at : c.attrs)
+      for (const ast::SimpleTest& st : at.tests) {
+        const ast::Var* v = std::get_if<ast::Var>(&st.operand);
+        if (!st.is_disjunction && v && st.has_relation && st.rel != ast::Relation::Eq &&
+            !scope.count(v->name))
+          return false;
+      }
+    return true;
   }
 
   VarId id_var(const ast::Condition& c, std::map<std::string, VarId>& scope) {
@@ -308,6 +326,7 @@ class ConditionChecker {
   Program& p_;
   Production& out_;
   std::set<VarId> bound_;
+  bool relax_ = false;
 };
 
 }  // namespace

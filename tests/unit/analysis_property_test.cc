@@ -1,0 +1,1201 @@
+// Property test of the preference analysis: random small .norm programs,
+// each analysed symbolically (analyze()) and by brute force over a grid of
+// working memories (the concrete matcher and decide()). The two must find
+// the same regions: the same (candidates, active preferences, outcome kind)
+// keys. Every region's witness must really be a witness.
+//
+// NORM_PROPERTY_PROGRAMS sets the number of random programs (default
+// 10000), NORM_PROPERTY_SEED the base seed (default fixed): runs are
+// deterministic, and program number i is reproducible from (seed, i).
+// NORM_PROPERTY_FIRST skips to program i; NORM_PROPERTY_TRACE=1 prints each
+// program before it is checked, and its times after (on stderr);
+// NORM_PROPERTY_TIMEOUT (seconds, default 30) aborts the run, printing the
+// program, when one program takes longer (a hung analysis);
+// NORM_PROPERTY_THREADS sets the worker threads (default 2, or 1 on one
+// core). The report is in program order whatever the threads.
+//
+// The grid: one object per single input, 0 to 2 objects of the multiple
+// input (3 when that stays under a few thousand memories), every value of
+// every enum and bool, and for each numeric attribute the constants the
+// program compares it with, the midpoints between them and a point beyond
+// each end. Where a variable compares two numeric values (two agents'
+// ^d), every open interval gets a second interior point and each end a
+// second outside point, so two objects can be strictly ordered within one
+// interval; without such a comparison one point per interval is enough,
+// since only the constants can tell values apart. Attributes no condition
+// tests take one value. Objects of a multiple input are interchangeable, so
+// they are enumerated as multisets.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdint>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "compiler/analysis/analysis.h"
+#include "compiler/analysis/match.h"
+#include "tests/unit/test_util.h"
+
+using namespace norm;
+
+namespace {
+
+// ---------------------------------------------------------------------------
+// A deterministic PRNG (splitmix64): never std::random_device.
+
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : s_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
+  bool chance(unsigned percent) { return below(100) < percent; }
+  // An index drawn with the given weights.
+  std::size_t weighted(std::initializer_list<unsigned> weights) {
+    unsigned total = 0;
+    for (unsigned w : weights) total += w;
+    std::size_t x = below(total), i = 0;
+    for (unsigned w : weights) {
+      if (x < w) return i;
+      x -= w;
+      ++i;
+    }
+    return i - 1;
+  }
+  template <class T>
+  const T& pick(const std::vector<T>& v) {
+    return v[below(v.size())];
+  }
+  template <class T>
+  void shuffle(std::vector<T>& v) {
+    for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[below(i)]);
+  }
+
+ private:
+  std::uint64_t s_;
+};
+
+std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
+  Rng r(a ^ (b * 0xd1342543de82ef95ull));
+  r.next();
+  return r.next();
+}
+
+// ---------------------------------------------------------------------------
+// The generator: a random small program as source text. One condition or
+// declaration per line, so that the shrinker below can drop lines.
+
+class Generator {
+ public:
+  explicit Generator(std::uint64_t seed) : r_(seed) {}
+
+  std::string program() {
+    nmode_ = 2 + r_.below(2);
+    nkind_ = r_.chance(65) ? 2 : 3;
+    dpool_ = pool(r_.weighted({40, 48, 12}) + 1);
+    lpool_ = pool(r_.weighted({70, 30}) + 1);
+    nops_ = 2 + r_.weighted({40, 40, 20});
+
+    std::string out;
+    out += "enum mode {";
+    for (std::size_t i = 0; i < nmode_; ++i) out += " " + mode(i);
+    out += " }\nenum kind {";
+    for (std::size_t i = 0; i < nkind_; ++i) out += " " + kind(i);
+    out += " }\n";
+    out += "input env { ^mode mode ^level length }\n";
+    out += "input agent multiple { ^target bool unique ^kind kind ^d length }\n";
+    out += "output { ^max-speed speed = 1 m/s }\n";
+
+    std::size_t ntiers = r_.chance(20) ? 2 + r_.below(2) : 0;
+    if (ntiers) {
+      out += "tiers t1";
+      for (std::size_t t = 1; t < ntiers; ++t) out += " > t" + std::to_string(t + 1);
+      out += "\n";
+    }
+    for (std::size_t o = 0; o < nops_; ++o) {
+      out += "operator " + op(o);
+      if (ntiers && r_.chance(75)) out += " in t" + std::to_string(r_.below(ntiers) + 1);
+      out += "\n";
+      for (const std::string& c : conditions()) out += "  " + c + "\n";
+      out += "--> (^max-speed 0.4 m/s)\n";
+    }
+    std::size_t nprefs = r_.weighted({15, 25, 25, 20, 15});
+    for (std::size_t i = 0; i < nprefs; ++i) out += preference() + "\n";
+    return out;
+  }
+
+ private:
+  static std::string mode(std::size_t i) { return "m" + std::to_string(i + 1); }
+  static std::string kind(std::size_t i) { return "k" + std::to_string(i + 1); }
+  static std::string op(std::size_t i) { return "o" + std::to_string(i + 1); }
+  static std::string metres(int c) { return std::to_string(c) + " m"; }
+
+  // n distinct constants out of 1, 2, 3 (metres).
+  std::vector<int> pool(std::size_t n) {
+    std::vector<int> all = {1, 2, 3};
+    r_.shuffle(all);
+    all.resize(n);
+    std::sort(all.begin(), all.end());
+    return all;
+  }
+
+  std::string enum_test(std::size_t n, std::string (*name)(std::size_t)) {
+    switch (r_.weighted({55, 25, 20})) {
+      case 0: return name(r_.below(n));
+      case 1: {
+        std::size_t a = r_.below(n), b = (a + 1 + r_.below(n - 1)) % n;
+        return "<< " + name(a) + " " + name(b) + " >>";
+      }
+      default: return "<> " + name(r_.below(n));
+    }
+  }
+
+  // A relation before a constant ("" is a plain value: equality).
+  std::string rel() {
+    static const std::vector<std::string> rels = {"", "= ", "<> ", "< ", "<= ", "> ", ">= "};
+    return rels[r_.weighted({10, 5, 10, 20, 15, 20, 15})];
+  }
+
+  std::string num_test(const std::vector<int>& p) {
+    if (r_.chance(75)) return rel() + metres(r_.pick(p));
+    int a = r_.pick(p), b = r_.pick(p);
+    if (a > b) std::swap(a, b);
+    std::string lo = r_.chance(50) ? "> " : ">= ", hi = r_.chance(50) ? "< " : "<= ";
+    if (r_.chance(15)) return "{ " + rel() + metres(a) + " " + rel() + metres(b) + " }";
+    return "{ " + lo + metres(a) + " " + hi + metres(b) + " }";
+  }
+
+  // n (1..3) tests on distinct attributes of an agent.
+  std::string agent_tests(std::size_t n) {
+    std::vector<int> attrs = {0, 1, 2};
+    r_.shuffle(attrs);
+    std::string out;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!out.empty()) out += " ";
+      switch (attrs[i]) {
+        case 0: out += r_.chance(75) ? "^target true" : "^target false"; break;
+        case 1: out += "^kind " + enum_test(nkind_, kind); break;
+        default: out += "^d " + num_test(dpool_); break;
+      }
+    }
+    return out;
+  }
+
+  std::string env_test() {
+    if (r_.chance(50)) return "^mode " + enum_test(nmode_, mode);
+    return "^level " + num_test(lpool_);
+  }
+
+  std::vector<std::string> conditions() {
+    std::vector<std::string> cs;
+    std::size_t na = r_.weighted({25, 50, 25});
+    bool e_bound = false;
+    std::size_t nenv = na == 0 ? 1 + r_.below(2) : (r_.chance(40) ? 1 : 0);
+    for (std::size_t i = 0; i < nenv; ++i) {
+      if (r_.chance(50)) {
+        std::string t = env_test();
+        cs.push_back("(state ^env." + t.substr(1) + ")");
+      } else {
+        if (!e_bound) cs.push_back("(state ^env <e>)");
+        e_bound = true;
+        std::string t = env_test();
+        if (r_.chance(30)) t += " " + env_test();
+        cs.push_back("(<e> " + t + ")");
+      }
+    }
+    std::vector<std::string> vars;
+    if (na == 1) cs.push_back("(state ^agent <a>)");
+    if (na == 2) {
+      if (r_.chance(50)) {
+        cs.push_back("(state ^agent <a> ^agent <b>)");
+      } else {
+        cs.push_back("(state ^agent <a>)");
+        cs.push_back("(state ^agent <b>)");
+      }
+    }
+    if (na >= 1) vars.push_back("a");
+    if (na >= 2) vars.push_back("b");
+    for (const std::string& v : vars) {
+      std::size_t k = r_.weighted({30, 45, 25});
+      if (k) cs.push_back("(<" + v + "> " + agent_tests(k) + ")");
+    }
+    bool dd = false;
+    if (na == 2 && r_.chance(55)) {
+      static const std::vector<std::string> rels = {"", "< ", "<= ", "> ", ">= ", "<> "};
+      if (r_.chance(20)) {
+        cs.push_back("(<a> ^d { " + rel() + metres(r_.pick(dpool_)) + " <dd> })");
+      } else {
+        cs.push_back("(<a> ^d <dd>)");
+      }
+      dd = true;
+      cs.push_back("(<b> ^d " + rels[r_.weighted({10, 30, 15, 15, 10, 20})] + "<dd>)");
+    }
+    if (na == 2 && r_.chance(15)) {
+      static const std::vector<std::string> rels = {"", "= ", "<> "};
+      cs.push_back("(<a> ^kind <kk>)");
+      cs.push_back("(<b> ^kind " + r_.pick(rels) + "<kk>)");
+    }
+    for (const std::string& v : vars)
+      if (r_.chance(25)) cs.push_back("-(<" + v + "> " + agent_tests(1) + ")");
+    if (e_bound && r_.chance(20)) {
+      cs.push_back("-(<e> " + env_test() + ")");
+    } else if (r_.chance(8)) {
+      cs.push_back("-(state ^env.mode " + enum_test(nmode_, mode) + ")");
+    }
+    if (r_.chance(20)) {
+      std::string inner;
+      if (na >= 1 && r_.chance(35)) {
+        if (!dd) cs.push_back("(<a> ^d <dd>)");
+        dd = true;
+        static const std::vector<std::string> rels = {"< ", "<= ", "> ", ">= ", "<> "};
+        inner = "^d " + r_.pick(rels) + "<dd>";
+        if (r_.chance(30)) inner += " " + agent_tests(1);  // may test ^d again: a conjunction
+      } else {
+        inner = agent_tests(1 + r_.below(2));
+      }
+      cs.push_back("-{ (state ^agent <x1>) (<x1> " + inner + ") }");
+    }
+    if (r_.chance(25)) r_.shuffle(cs);
+    return cs;
+  }
+
+  std::string when_condition() {
+    switch (r_.weighted({45, 40, 15})) {
+      case 0: return "(state ^env." + env_test().substr(1) + ")";
+      case 1: return "(state ^agent <a>) (<a> " + agent_tests(1 + r_.below(2)) + ")";
+      default: return "(state ^env <e>) -{ (state ^agent <x1>) (<x1> " + agent_tests(1) + ") }";
+    }
+  }
+
+  std::string preference() {
+    std::size_t a = r_.below(nops_), b = (a + 1 + r_.below(nops_ - 1)) % nops_;
+    std::string out = "prefer " + op(a) + " ";
+    switch (r_.weighted({30, 6, 12, 3, 8, 8, 8, 7, 6, 2, 2})) {
+      case 0: out += "> " + op(b); break;
+      case 1: out += "< " + op(b); break;
+      case 2: out += "= " + op(b); break;
+      case 3: out += "= 0.3"; break;
+      case 4: out += "best"; break;
+      case 5: out += "worst"; break;
+      case 6: out += "reject"; break;
+      case 7: out += "require"; break;
+      case 8: out += "prohibit"; break;
+      case 9: out += "!"; break;
+      default: out += "~"; break;
+    }
+    if (r_.chance(15)) out += " when " + when_condition();
+    return out;
+  }
+
+  Rng r_;
+  std::size_t nmode_ = 2, nkind_ = 2, nops_ = 2;
+  std::vector<int> dpool_, lpool_;
+};
+
+// ---------------------------------------------------------------------------
+// The brute force: every working memory on a grid.
+
+// A region's key: the candidate operators and the active preferences as
+// bit sets (by position in p.operators() and by preference index); the
+// outcome kind goes with it.
+using Mask = std::uint64_t;
+using CA = std::pair<Mask, Mask>;
+
+std::string key_text(const Program& p, const std::vector<Index>& ops, Mask cands, Mask active,
+                     std::optional<Outcome::Kind> kind) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < ops.size(); ++i)
+    if (cands >> i & 1) out += (out.size() > 1 ? " " : "") + p.productions[ops[i]].name;
+  out += "} active=";
+  for (std::size_t i = 0; i < p.preferences.size(); ++i) out += (active >> i & 1) ? "1" : "0";
+  if (kind) out += std::string(" -> ") + outcome_kind_text(*kind);
+  return out;
+}
+
+int position(const std::vector<Index>& ops, Index op) {
+  for (std::size_t i = 0; i < ops.size(); ++i)
+    if (ops[i] == op) return static_cast<int>(i);
+  return -1;
+}
+
+// Bit sets of a candidate list and of an active vector; false when they do
+// not fit (or name something that is not an operator).
+bool cand_mask(const std::vector<Index>& ops, const std::vector<Index>& cands, Mask& out) {
+  out = 0;
+  for (Index c : cands) {
+    int i = position(ops, c);
+    if (i < 0) return false;
+    out |= Mask{1} << i;
+  }
+  return true;
+}
+Mask active_mask(const std::vector<bool>& active) {
+  Mask m = 0;
+  for (std::size_t i = 0; i < active.size() && i < 64; ++i)
+    if (active[i]) m |= Mask{1} << i;
+  return m;
+}
+
+// Walks every attribute condition of a condition list, negations included.
+template <class F>
+void walk(const std::vector<Condition>& cs, F&& f) {
+  for (const Condition& c : cs) {
+    if (c.kind == Condition::Kind::NegatedConjunction) {
+      walk(c.conjunction, f);
+      continue;
+    }
+    for (const AttrCondition& ac : c.pattern.attrs) f(c.pattern, ac);
+  }
+}
+
+// The grid of every input object type: every combination of its attributes'
+// grid values. Unreferenced attributes take one value (they cannot matter).
+struct TypeGrid {
+  Index type = kNone;
+  bool multiple = false;
+  std::vector<WmObject> objects;
+  std::vector<Index> unique_attrs;
+};
+
+struct Grid {
+  std::vector<TypeGrid> types;  // the input types
+  std::string error;            // an attribute type the grid does not support
+};
+
+Grid build_grid(const Program& p, std::size_t points) {
+  Grid g;
+  // Attributes as (type, attr) keys; classes of numeric attributes that
+  // variables connect (their constants are shared), by union-find.
+  std::map<std::pair<Index, Index>, std::pair<Index, Index>> parent;
+  auto find = [&](std::pair<Index, Index> k) {
+    if (!parent.count(k)) parent[k] = k;
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  std::set<std::pair<Index, Index>> referenced;
+  std::map<std::pair<Index, Index>, std::set<double>> constants;
+  std::set<std::pair<Index, Index>> compared;  // a variable compared on it
+  for (const Production& pr : p.productions) {
+    std::map<VarId, std::pair<Index, Index>> var_attr;
+    walk(pr.conditions, [&](const Pattern& pat, const AttrCondition& ac) {
+      std::pair<Index, Index> k{pat.type, ac.attr};
+      referenced.insert(k);
+      const Attribute& at = p.types[pat.type].attrs[ac.attr];
+      if (at.type.kind != TypeKind::Real) return;
+      find(k);
+      for (const ValueTest& t : ac.tests) {
+        if (t.is_var) {
+          if (!t.binds) compared.insert(k);
+          auto it = var_attr.find(t.var);
+          if (it == var_attr.end()) var_attr[t.var] = k;
+          else parent[find(k)] = find(it->second);
+          continue;
+        }
+        if (t.disjuncts.empty()) {
+          if (t.value.kind == TypeKind::Real) constants[k].insert(t.value.real);
+        } else {
+          for (const Value& d : t.disjuncts)
+            if (d.kind == TypeKind::Real) constants[k].insert(d.real);
+        }
+      }
+    });
+  }
+  std::map<std::pair<Index, Index>, std::set<double>> class_constants;
+  std::set<std::pair<Index, Index>> class_compared;
+  for (const auto& [k, cs] : constants) class_constants[find(k)].insert(cs.begin(), cs.end());
+  for (const auto& k : compared) class_compared.insert(find(k));
+
+  // `points` distinct values in each open interval and beyond each end,
+  // where a variable compares values (so `points` objects can be strictly
+  // ordered within one interval); one elsewhere.
+  auto real_grid = [&](std::pair<Index, Index> k, Dim dim) {
+    std::pair<Index, Index> root = find(k);
+    std::vector<double> c(class_constants[root].begin(), class_constants[root].end());
+    const std::size_t n = class_compared.count(root) ? points : 1;
+    const double parts = static_cast<double>(n + 1);
+    std::vector<double> pts;
+    if (c.empty()) {
+      for (std::size_t j = 0; j < n; ++j) pts.push_back(static_cast<double>(j));
+    } else {
+      for (std::size_t j = n; j >= 1; --j) pts.push_back(c.front() - static_cast<double>(j));
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        pts.push_back(c[i]);
+        if (i + 1 < c.size())
+          for (std::size_t j = 1; j <= n; ++j)
+            pts.push_back(c[i] + (c[i + 1] - c[i]) * static_cast<double>(j) / parts);
+      }
+      for (std::size_t j = 1; j <= n; ++j) pts.push_back(c.back() + static_cast<double>(j));
+    }
+    std::vector<std::optional<Value>> out;
+    for (double x : pts) {
+      Value v;
+      v.kind = TypeKind::Real;
+      v.dim = dim;
+      v.real = x;
+      out.push_back(v);
+    }
+    return out;
+  };
+
+  const ObjectType& st = p.types[kStateType];
+  for (const Attribute& sa : st.attrs) {
+    if (sa.type.kind != TypeKind::Object) continue;
+    TypeGrid tg;
+    tg.type = sa.type.id;
+    tg.multiple = sa.multiple;
+    const ObjectType& ot = p.types[tg.type];
+    std::vector<std::vector<std::optional<Value>>> values(ot.attrs.size());
+    for (std::size_t a = 0; a < ot.attrs.size(); ++a) {
+      const Attribute& at = ot.attrs[a];
+      std::pair<Index, Index> k{tg.type, static_cast<Index>(a)};
+      bool ref = referenced.count(k) > 0;
+      if (at.unique && tg.multiple) tg.unique_attrs.push_back(static_cast<Index>(a));
+      auto& vs = values[a];
+      switch (at.type.kind) {
+        case TypeKind::Bool:
+          for (int b = 0; b < 2; ++b) {
+            Value v;
+            v.kind = TypeKind::Bool;
+            v.integer = b;
+            vs.push_back(v);
+          }
+          break;
+        case TypeKind::Enum:
+          for (std::size_t e = 0; e < p.enums[at.type.id].values.size(); ++e) {
+            Value v;
+            v.kind = TypeKind::Enum;
+            v.enum_id = at.type.id;
+            v.integer = static_cast<std::int64_t>(e);
+            vs.push_back(v);
+          }
+          break;
+        case TypeKind::Real: vs = real_grid(k, at.type.dim); break;
+        default:
+          if (ref) g.error = "attribute " + ot.name + "." + at.name + " has a type the grid lacks";
+          vs.push_back(std::nullopt);
+          break;
+      }
+      if (at.optional) vs.push_back(std::nullopt);
+      if (!ref) vs.resize(1);
+    }
+    // The cartesian product.
+    std::vector<std::size_t> ix(values.size(), 0);
+    for (;;) {
+      WmObject o;
+      o.type = tg.type;
+      for (std::size_t a = 0; a < values.size(); ++a) o.attrs.push_back(values[a][ix[a]]);
+      tg.objects.push_back(std::move(o));
+      std::size_t a = 0;
+      while (a < ix.size() && ++ix[a] == values[a].size()) ix[a++] = 0;
+      if (a == ix.size()) break;
+    }
+    g.types.push_back(std::move(tg));
+  }
+  for (const Attribute& sa : st.attrs)
+    if (sa.type.kind != TypeKind::Object && sa.origin != AttrOrigin::Builtin &&
+        referenced.count({kStateType, st.find(sa.name)}))
+      g.error = "state attribute " + sa.name + " is not on the grid";
+  return g;
+}
+
+// Whether `o` may join the objects already in `wm` (unique attributes).
+bool unique_ok(const TypeGrid& tg, const WorkingMemory& wm, const WmObject& o) {
+  for (const WmObject& other : wm.objects) {
+    if (other.type != tg.type) continue;
+    for (Index a : tg.unique_attrs) {
+      const auto &x = o.attrs[a], &y = other.attrs[a];
+      if (!x || !y) continue;
+      if (x->kind == TypeKind::Bool ? (x->integer == 1 && y->integer == 1)
+                                    : compare(*x, Rel::Eq, *y))
+        return false;
+    }
+  }
+  return true;
+}
+
+struct BruteForce {
+  std::map<CA, std::pair<Outcome::Kind, std::string>> keys;  // with the first memory found
+  std::size_t memories = 0;
+};
+
+class Enumerator {
+ public:
+  Enumerator(const Program& p, const Grid& g, std::size_t max_multiple)
+      : p_(p), g_(g), max_(max_multiple), table_(p), ops_(p.operators()) {}
+
+  // By the largest number of objects of one multiple input, so that the
+  // first memory found for a key is a small one.
+  BruteForce run() {
+    WorkingMemory wm = WorkingMemory::empty(p_);
+    for (level_ = 0; level_ <= max_; ++level_) type(0, wm);
+    return std::move(out_);
+  }
+
+ private:
+  void type(std::size_t t, WorkingMemory& wm) {
+    if (t == g_.types.size()) {
+      if (level_ == 0 || at_level_ > 0) leaf(wm);
+      return;
+    }
+    const TypeGrid& tg = g_.types[t];
+    if (!tg.multiple) {
+      for (const WmObject& o : tg.objects) {
+        wm.objects.push_back(o);
+        type(t + 1, wm);
+        wm.objects.pop_back();
+      }
+      return;
+    }
+    multi(t, 0, 0, wm);
+  }
+
+  // Multisets of at most level_ objects of a multiple type (objects are
+  // interchangeable): indices in non-decreasing order, from `from`.
+  void multi(std::size_t t, std::size_t count, std::size_t from, WorkingMemory& wm) {
+    if (count == level_) {
+      ++at_level_;
+      type(t + 1, wm);
+      --at_level_;
+      return;
+    }
+    type(t + 1, wm);
+    const TypeGrid& tg = g_.types[t];
+    for (std::size_t i = from; i < tg.objects.size(); ++i) {
+      if (!unique_ok(tg, wm, tg.objects[i])) continue;
+      wm.objects.push_back(tg.objects[i]);
+      multi(t, count + 1, i, wm);
+      wm.objects.pop_back();
+    }
+  }
+
+  void leaf(WorkingMemory& wm) {
+    ++out_.memories;
+    elaborate(p_, wm);
+    std::vector<Index> cands = proposed(p_, wm);
+    std::vector<bool> active = active_preferences(p_, wm);
+    Mask cm = 0;
+    cand_mask(ops_, cands, cm);
+    CA ca{cm, active_mask(active)};
+    if (out_.keys.count(ca)) return;
+    Outcome oc = decide(p_, table_, cands, active);
+    out_.keys[ca] = {oc.kind, format_wm(p_, wm)};
+  }
+
+  const Program& p_;
+  const Grid& g_;
+  std::size_t max_;
+  std::size_t level_ = 0, at_level_ = 0;
+  PreferenceTable table_;
+  std::vector<Index> ops_;
+  BruteForce out_;
+};
+
+// Objects of a multiple input on the grid: 2, or 3 when that stays cheap.
+constexpr std::size_t kMaxAgents = 2;
+constexpr std::size_t kCheapMemories = 6000;
+
+// The number of working memories on the grid with up to `k` objects of each
+// multiple input (an upper bound: unique attributes are ignored).
+double grid_memories(const Grid& g, std::size_t k) {
+  double total = 1;
+  for (const TypeGrid& tg : g.types) {
+    double n = static_cast<double>(tg.objects.size());
+    if (!tg.multiple) {
+      total *= n;
+      continue;
+    }
+    double sets = 0, c = 1;  // c = multisets of size i: C(n + i - 1, i)
+    for (std::size_t i = 0; i <= k; ++i) {
+      sets += c;
+      c = c * (n + static_cast<double>(i)) / static_cast<double>(i + 1);
+    }
+    total *= sets;
+  }
+  return total;
+}
+
+// The grid for a program, and how many objects of a multiple input it
+// holds: 3 when that stays cheap, else 2.
+struct Sized {
+  Grid grid;
+  std::size_t agents = kMaxAgents;
+};
+Sized sized_grid(const Program& p) {
+  Sized s{build_grid(p, kMaxAgents + 1), kMaxAgents + 1};
+  if (grid_memories(s.grid, kMaxAgents + 1) <= kCheapMemories) return s;
+  return {build_grid(p, kMaxAgents), kMaxAgents};
+}
+
+// ---------------------------------------------------------------------------
+// One program: compile, analyse, brute-force, compare.
+
+struct Verdict {
+  enum class Kind { NoCompile, Inexact, Pass, Fail } kind = Kind::Pass;
+  std::string report;            // Fail: what differs
+  std::size_t memories = 0;      // brute-force working memories
+  std::size_t regions = 0;
+  std::size_t beyond_grid = 0;   // regions whose witness needs more objects than the grid
+  std::size_t agents = 0;        // objects of a multiple input on the grid
+  std::size_t lost = 0;          // Inexact: brute-force regions the analysis lacks
+  double t_compile = 0, t_analyze = 0, t_brute = 0;  // seconds
+};
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string join_indices(const Program& p, const std::vector<Index>& v) {
+  std::string out = "{";
+  for (Index i : v) {
+    if (out.size() > 1) out += " ";
+    out += i < p.productions.size() ? p.productions[i].name : "#" + std::to_string(i);
+  }
+  return out + "}";
+}
+
+// Checks that a region's witness is a working memory the schema allows
+// (one object per single input, at most max_objects per multiple input,
+// every required attribute present, unique respected), and that it really
+// proposes exactly the region's candidates with exactly its active
+// preferences. Returns "" or the problem.
+std::string check_witness(const Program& p, const Grid& g, const Region& r, std::size_t max_objects) {
+  std::string err;
+  for (const TypeGrid& tg : g.types) {
+    std::size_t n = 0;
+    for (const WmObject& o : r.witness.objects) n += o.type == tg.type;
+    if (!tg.multiple && n != 1)
+      err += "witness has " + std::to_string(n) + " objects of single input `" +
+             p.types[tg.type].name + "`; ";
+    if (tg.multiple && n > max_objects)
+      err += "witness has " + std::to_string(n) + " objects of `" + p.types[tg.type].name + "`; ";
+  }
+  for (std::size_t i = 0; i < r.witness.objects.size(); ++i) {
+    const WmObject& o = r.witness.objects[i];
+    if (o.type == kNone || o.type == kStateType || o.type >= p.types.size()) {
+      err += "witness object of a bad type; ";
+      continue;
+    }
+    const ObjectType& ot = p.types[o.type];
+    if (o.attrs.size() != ot.attrs.size()) {
+      err += "witness object with " + std::to_string(o.attrs.size()) + " attributes; ";
+      continue;
+    }
+    for (std::size_t a = 0; a < ot.attrs.size(); ++a)
+      if (!o.attrs[a] && !ot.attrs[a].optional)
+        err += "witness lacks required " + ot.name + "." + ot.attrs[a].name + "; ";
+    for (std::size_t j = 0; j < i; ++j) {
+      const WmObject& q = r.witness.objects[j];
+      if (q.type != o.type || q.attrs.size() != o.attrs.size()) continue;
+      for (std::size_t a = 0; a < ot.attrs.size(); ++a) {
+        if (!ot.attrs[a].unique || !o.attrs[a] || !q.attrs[a]) continue;
+        bool clash = ot.attrs[a].type.kind == TypeKind::Bool
+                         ? o.attrs[a]->integer == 1 && q.attrs[a]->integer == 1
+                         : compare(*o.attrs[a], Rel::Eq, *q.attrs[a]);
+        if (clash) err += "witness breaks unique " + ot.name + "." + ot.attrs[a].name + "; ";
+      }
+    }
+  }
+  if (r.witness.state.size() != p.types[kStateType].attrs.size())
+    err += "witness state has " + std::to_string(r.witness.state.size()) + " attributes; ";
+  if (!err.empty()) return err;
+  WorkingMemory wm = r.witness;
+  elaborate(p, wm);
+  std::vector<Index> cands = proposed(p, wm), want = r.candidates;
+  std::sort(want.begin(), want.end());
+  std::vector<bool> active = active_preferences(p, wm);
+  if (cands != want)
+    err += "the witness proposes " + join_indices(p, cands) + ", the region says " +
+           join_indices(p, want) + "; ";
+  if (active != r.active) {
+    std::string a, b;
+    for (bool x : active) a += x ? "1" : "0";
+    for (bool x : r.active) b += x ? "1" : "0";
+    err += "the witness activates " + a + ", the region says " + b + "; ";
+  }
+  return err;
+}
+
+Verdict check_program(const std::string& text) {
+  Verdict v;
+  auto t0 = Clock::now();
+  test::Result res;
+  {
+    // ANTLR's runtime shares its prediction caches between parsers: the
+    // workers parse one at a time.
+    static std::mutex compile_mu;
+    std::lock_guard<std::mutex> lock(compile_mu);
+    res = test::compile(text);
+  }
+  v.t_compile = since(t0);
+  if (!res.program) {
+    v.kind = Verdict::Kind::NoCompile;
+    v.report = res.text;
+    return v;
+  }
+  const Program& p = *res.program;
+  const std::vector<Index> ops = p.operators();
+  auto fail = [&](const std::string& what) {
+    v.kind = Verdict::Kind::Fail;
+    v.report += what + "\n";
+  };
+  if (ops.size() > 64 || p.preferences.size() > 64) {
+    fail("too many operators or preferences for the test's bit sets");
+    return v;
+  }
+  const Sized sg = sized_grid(p);
+  const Grid& g = sg.grid;
+  if (!g.error.empty()) {
+    fail("generator problem: " + g.error);
+    return v;
+  }
+
+  AnalysisOptions opts;
+  t0 = Clock::now();
+  Analysis an;
+  try {
+    an = analyze(p, opts);
+  } catch (const std::exception& e) {
+    fail(std::string("analyze() threw: ") + e.what());
+    return v;
+  }
+  v.t_analyze = since(t0);
+  v.regions = an.regions.size();
+
+  // The witnesses, and the analysis's keys.
+  const PreferenceTable table(p);
+  std::map<CA, std::pair<Outcome::Kind, std::size_t>> an_keys;  // region index
+  for (std::size_t i = 0; i < an.regions.size(); ++i) {
+    const Region& r = an.regions[i];
+    Mask cm = 0;
+    if (!cand_mask(ops, r.candidates, cm)) {
+      fail("region " + std::to_string(i) + " has a candidate that is no operator: " +
+           join_indices(p, r.candidates));
+      return v;
+    }
+    if (r.active.size() != p.preferences.size()) {
+      fail("region " + std::to_string(i) + " has " + std::to_string(r.active.size()) +
+           " active flags for " + std::to_string(p.preferences.size()) + " preferences");
+      return v;
+    }
+    CA ca{cm, active_mask(r.active)};
+    std::string key = key_text(p, ops, cm, ca.second, r.outcome.kind);
+    if (std::string w = check_witness(p, g, r, static_cast<std::size_t>(opts.max_objects)); !w.empty())
+      fail("region " + key + ": bad witness [" + format_wm(p, r.witness) + "]: " + w);
+    Outcome d = decide(p, table, r.candidates, r.active);
+    if (d.kind != r.outcome.kind || d.winners != r.outcome.winners || d.involved != r.outcome.involved)
+      fail("region " + key + ": decide() says " + outcome_kind_text(d.kind) + " " +
+           join_indices(p, d.winners) + " " + join_indices(p, d.involved) + ", the region " +
+           join_indices(p, r.outcome.winners) + " " + join_indices(p, r.outcome.involved));
+    if (an_keys.count(ca)) fail("region " + key + " appears twice");
+    an_keys[ca] = {r.outcome.kind, i};
+  }
+  // co[a][b] agrees with the regions.
+  if (an.operators == ops && an.co.size() == ops.size()) {
+    for (std::size_t a = 0; a < ops.size(); ++a)
+      for (std::size_t b = 0; b < ops.size(); ++b) {
+        bool together = false;
+        for (const auto& [ca, kv] : an_keys) together = together || ((ca.first >> a & 1) && (ca.first >> b & 1));
+        if (an.co[a].size() != ops.size() || an.co[a][b] != together) {
+          fail("co[" + p.productions[ops[a]].name + "][" + p.productions[ops[b]].name +
+               "] disagrees with the regions");
+          a = b = ops.size();
+        }
+      }
+  } else {
+    fail("analysis.operators / co do not list the program's operators");
+  }
+  if (v.kind == Verdict::Kind::Fail) return v;
+  // An inexact analysis may lack regions (counted, not failed); everything
+  // else is checked as for an exact one.
+
+  t0 = Clock::now();
+  const std::size_t agents = sg.agents;
+  v.agents = agents;
+  BruteForce bf = Enumerator(p, g, agents).run();
+  v.t_brute = since(t0);
+  v.memories = bf.memories;
+
+  for (const auto& [ca, kw] : bf.keys) {
+    auto it = an_keys.find(ca);
+    if (it == an_keys.end() && !an.exact) {
+      ++v.lost;
+    } else if (it == an_keys.end()) {
+      fail("brute force finds " + key_text(p, ops, ca.first, ca.second, kw.first) +
+           " (e.g. [" + kw.second + "]), the analysis has no such region");
+    } else if (it->second.first != kw.first) {
+      fail("brute force finds " + key_text(p, ops, ca.first, ca.second, kw.first) +
+           " (e.g. [" + kw.second + "]), the analysis says " + outcome_kind_text(it->second.first));
+    }
+  }
+  for (const auto& [ca, kr] : an_keys) {
+    if (bf.keys.count(ca)) continue;
+    const Region& r = an.regions[kr.second];
+    // A region that needs more objects than the grid holds is checked by its
+    // witness only.
+    bool beyond = false;
+    for (const TypeGrid& tg : g.types) {
+      std::size_t n = 0;
+      for (const WmObject& o : r.witness.objects) n += o.type == tg.type;
+      beyond = beyond || (tg.multiple && n > agents);
+    }
+    if (beyond) {
+      ++v.beyond_grid;
+      continue;
+    }
+    fail("the analysis has " + key_text(p, ops, ca.first, ca.second, kr.first) + " (witness [" +
+         format_wm(p, r.witness) + "]), brute force does not find it");
+  }
+  if (v.kind != Verdict::Kind::Fail && !an.exact) {
+    v.kind = Verdict::Kind::Inexact;
+    for (const std::string& u : an.unknowns) v.report += u + "\n";
+  }
+  return v;
+}
+
+// Drops lines of a failing program while it still compiles and still fails.
+// `guard(true)` / `guard(false)` is called around every trial.
+template <class Guard>
+std::string shrink(std::string text, std::size_t budget, Guard&& guard) {
+  auto lines_of = [](const std::string& t) {
+    std::vector<std::string> ls;
+    std::size_t s = 0;
+    while (s < t.size()) {
+      std::size_t e = t.find('\n', s);
+      if (e == std::string::npos) e = t.size();
+      ls.push_back(t.substr(s, e - s));
+      s = e + 1;
+    }
+    return ls;
+  };
+  auto text_of = [](const std::vector<std::string>& ls) {
+    std::string t;
+    for (const std::string& l : ls) t += l + "\n";
+    return t;
+  };
+  std::vector<std::string> ls = lines_of(text);
+  bool progress = true;
+  while (progress && budget > 0) {
+    progress = false;
+    for (std::size_t i = ls.size(); i-- > 0 && budget > 0;) {
+      std::vector<std::string> trial = ls;
+      trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(i));
+      --budget;
+      guard(true, text_of(trial));
+      bool still = check_program(text_of(trial)).kind == Verdict::Kind::Fail;
+      guard(false, std::string());
+      if (still) {
+        ls = std::move(trial);
+        progress = true;
+      }
+    }
+  }
+  return text_of(ls);
+}
+
+std::size_t env_size(const char* name, std::size_t dflt) {
+  const char* s = std::getenv(name);
+  if (!s || !*s) return dflt;
+  char* end = nullptr;
+  unsigned long long n = std::strtoull(s, &end, 10);
+  return end && *end == 0 ? static_cast<std::size_t>(n) : dflt;
+}
+
+// The regions of a hand-checked program, as "{ops} active=.. -> kind".
+std::set<std::string> analysis_keys(const Program& p) {
+  std::set<std::string> out;
+  std::vector<Index> ops = p.operators();
+  for (const Region& r : analyze(p).regions) {
+    Mask cm = 0;
+    CHECK(cand_mask(ops, r.candidates, cm));
+    out.insert(key_text(p, ops, cm, active_mask(r.active), r.outcome.kind));
+  }
+  return out;
+}
+std::set<std::string> brute_keys(const Program& p) {
+  std::set<std::string> out;
+  std::vector<Index> ops = p.operators();
+  Sized sg = sized_grid(p);
+  for (const auto& [ca, kw] : Enumerator(p, sg.grid, sg.agents).run().keys)
+    out.insert(key_text(p, ops, ca.first, ca.second, kw.first));
+  return out;
+}
+
+const char* kHandSchema = R"(
+enum mode { m1 m2 }
+enum kind { k1 k2 }
+input env { ^mode mode ^level length }
+input agent multiple { ^target bool unique ^kind kind ^d length }
+output { ^max-speed speed = 1 m/s }
+)";
+
+}  // namespace
+
+TEST_CASE("analysis property: hand-checked regions") {
+  struct Case {
+    const char* name;
+    const char* text;
+    std::set<std::string> regions;
+  };
+  const std::vector<Case> cases = {
+      // At exactly 2 m nothing is proposed; a and b are never together.
+      {"boundary",
+       R"(operator a (state ^env.level > 2 m) --> (^max-speed 0.4 m/s)
+operator b (state ^env.level < 2 m) --> (^max-speed 0.4 m/s)
+)",
+       {"{} active= -> none", "{a} active= -> selected", "{b} active= -> selected"}},
+      // b: no agent of kind k1. {a b}: the target has kind k2; prefer a > b.
+      {"negated conjunction",
+       R"(operator a (state ^agent <x>) (<x> ^target true) --> (^max-speed 0.4 m/s)
+operator b (state ^env <e>) -{ (state ^agent <y>) (<y> ^kind k1) } --> (^max-speed 0.4 m/s)
+prefer a > b
+)",
+       {"{} active=1 -> none", "{a} active=1 -> selected", "{b} active=1 -> selected",
+        "{a b} active=1 -> selected"}},
+      // The conditional preference holds above 3 m, where b is always proposed.
+      {"conditional preference",
+       R"(operator a (state ^env.mode m1) --> (^max-speed 0.4 m/s)
+operator b (state ^env.level >= 1 m) --> (^max-speed 0.4 m/s)
+prefer a > b when (state ^env.level > 3 m)
+)",
+       {"{a} active=0 -> selected", "{a b} active=0 -> tie", "{a b} active=1 -> selected",
+        "{} active=0 -> none", "{b} active=0 -> selected", "{b} active=1 -> selected"}},
+      // a needs two agents strictly ordered (a variable across agents).
+      {"two agents ordered",
+       R"(operator a (state ^agent <x> ^agent <y>) (<x> ^d <dd>) (<y> ^d < <dd>) --> (^max-speed 0.4 m/s)
+operator b (state ^agent <x>) (<x> ^kind k1 ^d > 1 m) --> (^max-speed 0.4 m/s)
+prefer a = b
+)",
+       {"{} active=1 -> none", "{a} active=1 -> selected", "{b} active=1 -> selected",
+        "{a b} active=1 -> indifferent"}},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.name);
+    auto r = test::compile(std::string(kHandSchema) + c.text);
+    INFO(r.text);
+    REQUIRE(r.program);
+    Analysis an = analyze(*r.program);
+    CHECK(an.exact);
+    CHECK(analysis_keys(*r.program) == c.regions);
+    CHECK(brute_keys(*r.program) == c.regions);  // the brute force agrees too
+    std::string text = std::string(kHandSchema) + c.text;
+    Verdict v = check_program(text);
+    INFO(v.report);
+    CHECK(v.kind == Verdict::Kind::Pass);
+  }
+}
+
+// Aborts the run, with the program, when one program takes longer than
+// `limit` seconds: a hung analysis fails loudly instead of hanging the suite.
+// One slot per worker thread.
+class Watchdog {
+ public:
+  Watchdog(double limit, std::size_t slots)
+      : limit_(limit), slots_(slots), thread_([this] { watch(); }) {}
+  ~Watchdog() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+  void start(std::size_t slot, std::size_t index, const std::string& text) {
+    std::lock_guard<std::mutex> lock(mu_);
+    slots_[slot] = {true, index, text, Clock::now()};
+  }
+  void done(std::size_t slot) {
+    std::lock_guard<std::mutex> lock(mu_);
+    slots_[slot].busy = false;
+  }
+
+ private:
+  struct Slot {
+    bool busy = false;
+    std::size_t index = 0;
+    std::string text;
+    Clock::time_point since;
+  };
+  void watch() {
+    std::unique_lock<std::mutex> lock(mu_);
+    while (!stop_) {
+      cv_.wait_for(lock, std::chrono::milliseconds(200));
+      for (const Slot& s : slots_)
+        if (s.busy && since(s.since) > limit_) {
+          std::fprintf(stderr,
+                       "analysis property: program %zu takes more than %.0f s "
+                       "(NORM_PROPERTY_TIMEOUT); aborting. The program:\n%s",
+                       s.index, limit_, s.text.c_str());
+          std::fflush(stderr);
+          std::abort();
+        }
+    }
+  }
+
+  double limit_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  bool stop_ = false;
+  std::vector<Slot> slots_;
+  std::thread thread_;  // last: starts once the rest is initialised
+};
+
+TEST_CASE("analysis property: random programs against brute force") {
+  const std::size_t n = env_size("NORM_PROPERTY_PROGRAMS", 10000);
+  const std::uint64_t seed = env_size("NORM_PROPERTY_SEED", 20240611);
+  const std::size_t first = env_size("NORM_PROPERTY_FIRST", 0);
+  const bool trace = env_size("NORM_PROPERTY_TRACE", 0) != 0;
+  const double timeout = static_cast<double>(env_size("NORM_PROPERTY_TIMEOUT", 30));
+  const std::size_t threads = std::max<std::size_t>(
+      1, env_size("NORM_PROPERTY_THREADS",
+                  std::min<std::size_t>(2, std::max(1u, std::thread::hardware_concurrency()))));
+  const std::size_t kMaxPrinted = 5;
+  const double kSlow = 1.0;  // seconds of analyze() that count as slow
+  auto program = [&](std::size_t i) { return Generator(mix(seed, i)).program(); };
+
+  // The workers check the programs; this thread reports, in program order.
+  auto t0 = Clock::now();
+  std::vector<Verdict> verdicts(n);
+  {
+    Watchdog dog(timeout, threads);
+    std::atomic<std::size_t> next{0};
+    auto work = [&](std::size_t slot) {
+      for (std::size_t k; (k = next++) < n;) {
+        std::size_t i = first + k;
+        std::string text = program(i);
+        if (trace) std::fprintf(stderr, "program %zu:\n%s", i, text.c_str());
+        dog.start(slot, i, text);
+        Verdict& v = verdicts[k];
+        try {
+          v = check_program(text);
+        } catch (const std::exception& e) {
+          v.kind = Verdict::Kind::Fail;
+          v.report = std::string("exception: ") + e.what() + "\n";
+        }
+        dog.done(slot);
+        if (trace)
+          std::fprintf(stderr,
+                       "program %zu: verdict %d, compile %.4f s, analyze %.4f s, brute force "
+                       "%.4f s (%zu memories)\n",
+                       i, static_cast<int>(v.kind), v.t_compile, v.t_analyze, v.t_brute,
+                       v.memories);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(work, t);
+    for (std::thread& t : pool) t.join();
+  }
+  double total = since(t0);
+
+  std::size_t compiled = 0, skipped = 0, inexact = 0, lossy = 0, lost = 0, failed = 0;
+  std::size_t beyond = 0, slow = 0, memories = 0, regions = 0, max_memories = 0, three = 0;
+  double t_compile = 0, t_analyze = 0, t_brute = 0, t_slowest = 0;
+  std::size_t smallest_index = 0, slowest_index = 0, smallest_size = 0;
+  std::string first_no_compile;
+  std::map<std::string, std::pair<std::size_t, std::string>> unknowns;  // count, shortest program
+  for (std::size_t k = 0; k < n; ++k) {
+    const Verdict& v = verdicts[k];
+    const std::size_t i = first + k;
+    t_compile += v.t_compile;
+    t_analyze += v.t_analyze;
+    t_brute += v.t_brute;
+    memories += v.memories;
+    max_memories = std::max(max_memories, v.memories);
+    regions += v.regions;
+    beyond += v.beyond_grid;
+    three += v.agents > kMaxAgents;
+    if (v.t_analyze > kSlow) ++slow;
+    if (v.t_analyze > t_slowest) {
+      t_slowest = v.t_analyze;
+      slowest_index = i;
+    }
+    switch (v.kind) {
+      case Verdict::Kind::NoCompile:
+        ++skipped;
+        if (first_no_compile.empty()) first_no_compile = program(i) + "\n" + v.report;
+        continue;
+      case Verdict::Kind::Inexact: {
+        ++compiled;
+        ++inexact;
+        lossy += v.lost > 0;
+        lost += v.lost;
+        std::string text = program(i);
+        std::set<std::string> seen;
+        for (std::size_t s = 0; s < v.report.size();) {
+          std::size_t e = std::min(v.report.find('\n', s), v.report.size());
+          seen.insert(v.report.substr(s, e - s));
+          s = e + 1;
+        }
+        for (const std::string& u : seen) {
+          auto& [count, shortest] = unknowns[u];
+          ++count;
+          if (shortest.empty() || text.size() < shortest.size()) shortest = text;
+        }
+        continue;
+      }
+      case Verdict::Kind::Pass: ++compiled; continue;
+      case Verdict::Kind::Fail: break;
+    }
+    ++compiled;
+    ++failed;
+    std::string text = program(i);
+    if (failed <= kMaxPrinted)
+      FAIL_CHECK("program " << i << " (seed " << seed << ") disagrees:\n"
+                            << text << "---\n"
+                            << v.report);
+    if (failed == 1 || text.size() < smallest_size) {
+      smallest_size = text.size();
+      smallest_index = i;
+    }
+  }
+  MESSAGE("analysis property: " << n << " programs on " << threads << " threads, " << compiled
+                                << " compiled, " << skipped << " skipped, " << inexact
+                                << " inexact (" << lossy << " of them lack " << lost
+                                << " regions brute force finds), " << failed << " disagree; "
+                                << regions << " regions (" << beyond << " beyond the grid), "
+                                << memories << " brute-force memories (max " << max_memories
+                                << " per program, " << three << " programs with 3 agents); "
+                                << total << " s (summed over threads: compile " << t_compile
+                                << " s, analyze " << t_analyze << " s, brute force " << t_brute
+                                << " s); " << slow << " analyses over " << kSlow
+                                << " s, the slowest " << t_slowest << " s");
+  if (!first_no_compile.empty() && skipped * 10 > n)
+    MESSAGE("first program that does not compile:\n" << first_no_compile);
+  for (const auto& [why, cs] : unknowns)
+    MESSAGE("inexact in " << cs.first << " programs: " << why << "; the shortest:\n" << cs.second);
+  if (t_slowest > kSlow)
+    MESSAGE("the slowest analysis (program " << slowest_index << ", " << t_slowest << " s):\n"
+                                             << program(slowest_index));
+  CHECK(compiled * 10 >= n * 9);
+  // The analysis says "not exact" (and is then skipped above) when a formula
+  // has a universal over agents with an existential inside, such as "no
+  // agent is farther than this one" under a negation: no bounded search can
+  // refute those. The generator makes such conditions often on purpose;
+  // they must stay a small minority.
+  CHECK(inexact * 10 < std::max<std::size_t>(compiled, 1));
+  CHECK(failed == 0);
+  if (failed > 0) {
+    Watchdog dog(timeout, 1);
+    std::string small = shrink(program(smallest_index), 400, [&](bool on, const std::string& t) {
+      if (on) dog.start(0, smallest_index, t);
+      else dog.done(0);
+    });
+    Verdict v = check_program(small);
+    MESSAGE("smallest disagreeing program (number " << smallest_index << ", shrunk):\n"
+                                                    << small << "---\n"
+                                                    << v.report);
+  }
+}
