@@ -17,6 +17,9 @@ struct AnalysisOptions {
   // analysis is exact when no region needs more; otherwise it says so.
   int max_objects = 4;
   std::size_t max_regions = 200000;
+  // Search steps for the whole analysis (deterministic, unlike a time
+  // limit); when spent, the analysis stops and says it is not exact.
+  long max_work = 2'000'000;
 };
 
 // One feasible combination: exactly these operators proposed, exactly these
@@ -42,6 +45,7 @@ struct Analysis {
   // needs ^distance > 4 m").
   std::vector<std::string> near_misses;
   std::size_t searches = 0;  // symbolic searches run (the rest reused a witness)
+  long steps = 0;            // search steps they took (the budget's unit)
 };
 
 Analysis analyze(const Program& p, const AnalysisOptions& opts = {});

@@ -83,7 +83,8 @@ class Enumerator {
   }
 
   void run() {
-    analysis::SolveResult r = analysis::solve(p_, domains_, {}, opts_.max_objects);
+    work_ = opts_.max_work;
+    analysis::SolveResult r = analysis::solve(p_, domains_, {}, opts_.max_objects, work_);
     if (!r.model) {
       note("the schema itself has no working memory");
       return;
@@ -92,12 +93,14 @@ class Enumerator {
     std::vector<bool> in;
     dfs(0, chosen, in, *r.model);
     near_misses();
+    out_.steps = opts_.max_work - work_;
     for (const std::string& u : lower_.unknowns) note(u);
   }
 
   // For each operator and each test of its positive patterns: is there a
   // gap (nothing proposed) where the operator lacks only that test?
   void near_misses() {
+    if (work_ <= 0) return;
     bool has_gap = false;
     for (const Region& r : out_.regions) has_gap = has_gap || r.candidates.empty();
     if (!has_gap) return;
@@ -120,7 +123,7 @@ class Enumerator {
             tests.erase(tests.begin() + static_cast<std::ptrdiff_t>(t));
             std::vector<NodeP> f = none;
             f.push_back(lower_.instance_of(v));
-            analysis::SolveResult r = analysis::solve(p_, domains_, f, opts_.max_objects);
+            analysis::SolveResult r = analysis::solve(p_, domains_, f, opts_.max_objects, work_);
             if (!r.model) continue;
             const Attribute& attr = p_.types[pat.type].attrs[pat.attrs[a].attr];
             std::string test = vt.is_var ? fmt::format("{} <{}>", rel_text(vt.rel), pr.vars[vt.var].name)
@@ -149,8 +152,10 @@ class Enumerator {
 
   void dfs(std::size_t i, std::vector<NodeP>& chosen, std::vector<bool>& in,
            const analysis::Model& witness) {
-    if (out_.regions.size() >= opts_.max_regions) {
-      note(fmt::format("more than {} regions: the search stopped", opts_.max_regions));
+    if (out_.regions.size() >= opts_.max_regions || work_ <= 0) {
+      note(fmt::format("the analysis stopped after {} regions, its budget of {} search steps spent "
+                       "(a larger norm base needs --analysis-budget, or --no-analysis)",
+                       out_.regions.size(), opts_.max_work));
       return;
     }
     if (i == items_.size()) {
@@ -166,7 +171,7 @@ class Enumerator {
       } else if (choice && !compatible(i, in)) {
         // Some item already chosen can never hold together with this one.
       } else {
-        analysis::SolveResult r = analysis::solve(p_, domains_, chosen, opts_.max_objects);
+        analysis::SolveResult r = analysis::solve(p_, domains_, chosen, opts_.max_objects, work_);
         ++out_.searches;
         if (r.model) dfs(i + 1, chosen, in, *r.model);
         else if (r.capped)
@@ -185,7 +190,7 @@ class Enumerator {
     // even where the full formula would be too hard to refute.
     auto solo = solo_.find(i);
     if (solo == solo_.end()) {
-      analysis::SolveResult r = analysis::solve(p_, domains_, {positive_[i]}, opts_.max_objects);
+      analysis::SolveResult r = analysis::solve(p_, domains_, {positive_[i]}, opts_.max_objects, work_);
       ++out_.searches;
       solo = solo_.emplace(i, r.model.has_value() || r.capped).first;
     }
@@ -196,7 +201,7 @@ class Enumerator {
       auto it = pairs_.find(key);
       if (it == pairs_.end()) {
         analysis::SolveResult r =
-            analysis::solve(p_, domains_, {positive_[i], positive_[j]}, opts_.max_objects);
+            analysis::solve(p_, domains_, {positive_[i], positive_[j]}, opts_.max_objects, work_);
         ++out_.searches;
         it = pairs_.emplace(key, r.model.has_value() || r.capped).first;
       }
@@ -233,7 +238,8 @@ class Enumerator {
   std::vector<NodeP> positive_, negative_;
   std::vector<std::unique_ptr<Production>> variants_;
   std::map<std::pair<std::size_t, std::size_t>, bool> pairs_;
-  std::map<std::size_t, bool> solo_;  // near-miss variants, kept alive for their formulas
+  std::map<std::size_t, bool> solo_;
+  long work_ = 0;  // near-miss variants, kept alive for their formulas
 };
 
 }  // namespace

@@ -169,6 +169,21 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
     }
   }
 
+  // Explicit preferences that override the tier order.
+  for (const auto& [x, y] : table.overridden()) {
+    for (const Preference& pf : p.preferences)
+      if ((pf.left == x && pf.right == y) || (pf.left == y && pf.right == x)) {
+        diags.report(Severity::Note, "tier-override", pf.loc,
+                     fmt::format("this preference overrides the tier order between `{}` and `{}`",
+                                 p.productions[x].name, p.productions[y].name));
+        break;
+      }
+  }
+
+  // What follows claims that something never happens: only an exact
+  // analysis (every region found) may say so.
+  if (!a.exact) return;
+
   // Unreachable and dead operators.
   for (std::size_t i = 0; i < a.operators.size(); ++i) {
     Index op = a.operators[i];
@@ -244,16 +259,6 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
     }
   }
 
-  // Explicit preferences that override the tier order.
-  for (const auto& [x, y] : table.overridden()) {
-    for (const Preference& pf : p.preferences)
-      if ((pf.left == x && pf.right == y) || (pf.left == y && pf.right == x)) {
-        diags.report(Severity::Note, "tier-override", pf.loc,
-                     fmt::format("this preference overrides the tier order between `{}` and `{}`",
-                                 p.productions[x].name, p.productions[y].name));
-        break;
-      }
-  }
 }
 
 }  // namespace norm

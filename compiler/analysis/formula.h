@@ -113,7 +113,9 @@ Domains collect_domains(const Program& p);
 
 // Finds a working memory that satisfies every formula, with at most
 // `max_objects` objects of each multiple input.
+// `work` is the analysis' remaining budget of search steps, shared by all
+// searches so that a run's extent does not depend on the machine.
 SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& formulas,
-                  int max_objects);
+                  int max_objects, long& work);
 
 }  // namespace norm::analysis

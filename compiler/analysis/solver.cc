@@ -98,6 +98,7 @@ class Ground {
   // Expands quantifiers over the current objects. Counts, per type, the
   // existentials met outside any universal; notes any ∀∃ alternation.
   NodeP expand(const NodeP& n, bool under_forall) {
+    --budget;
     switch (n->kind) {
       case Node::Kind::True:
       case Node::Kind::False:
@@ -623,7 +624,7 @@ Domains collect_domains(const Program& p) {
 }
 
 SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& formulas,
-                  int max_objects) {
+                  int max_objects, long& work) {
   SolveResult r;
   Ground g(p, d);
   std::vector<Index> multi = g.multiple_types();
@@ -643,7 +644,8 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
   // the search tries as many objects as all existentials together could
   // ask for, within max_objects, and says so when it finds nothing.
   int limit = std::min(alternation ? need + inner : need, max_objects);
-  g.budget = 20000;
+  const long start = std::max<long>(1, std::min<long>(20000, work));
+  g.budget = start;
 
   std::map<std::pair<ObjId, Index>, Slot> found;
   bool ok = false;
@@ -661,6 +663,7 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
       }
     }
   }
+  work -= start - g.budget + 1;  // the steps this search took
   if (!ok) {
     r.capped = alternation || need > max_objects || g.exhausted;
     return r;

@@ -30,11 +30,13 @@ int run_check(const CheckArgs& args) {
     std::optional<Program> program = compile_file(file, sm, diags, opts);
     if (program && args.analysis) {
       auto t0 = std::chrono::steady_clock::now();
-      Analysis a = analyze(*program);
+      AnalysisOptions aopts;
+      if (args.analysis_budget > 0) aopts.max_work = args.analysis_budget;
+      Analysis a = analyze(*program, aopts);
       auto t1 = std::chrono::steady_clock::now();
       if (args.stats)
-        fmt::print(stderr, "{}: analysis: {} operators, {} regions, {} searches, {:.2f} ms\n", file,
-                   a.operators.size(), a.regions.size(), a.searches,
+        fmt::print(stderr, "{}: analysis: {} operators, {} regions, {} searches, {} steps, {:.2f} ms\n", file,
+                   a.operators.size(), a.regions.size(), a.searches, a.steps,
                    std::chrono::duration<double, std::milli>(t1 - t0).count());
       report_findings(*program, a, diags);
       diags.sort();

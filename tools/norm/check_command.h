@@ -16,6 +16,7 @@ struct CheckArgs {
   std::string stdlib_dir;
   bool analysis = true;  // run the preference analysis on a clean program
   bool stats = false;    // print the analysis' size and time
+  long analysis_budget = 0;  // search steps; 0: the default
 };
 
 struct MatrixArgs {

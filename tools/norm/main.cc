@@ -58,6 +58,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"text", "json", "sarif"}));
   cmd_check->add_flag("!--no-analysis", check.analysis, "Skip the preference analysis (conflict, missing, gap, ...)");
   cmd_check->add_flag("--stats", check.stats, "Print the size and time of the preference analysis");
+  cmd_check->add_option("--analysis-budget", check.analysis_budget,
+                        "Search steps the analysis may take (deterministic; default 2000000, about 2 s)");
   cmd_check->add_option("--dump", check.dump, "Print the checked program: ast")
       ->check(CLI::IsMember({"ast"}));
   cmd_check->add_option("--stdlib", check.stdlib_dir, "Read std.* modules from this folder instead of the embedded ones");
