@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "bench/generate.h"
+#include "bench/ratio_reporter.h"
 #include "compiler/analysis/analysis.h"
 #include "compiler/sema/compile.h"
 
@@ -62,31 +63,13 @@ void BM_Analysis(benchmark::State& state) {
 BENCHMARK(BM_FrontEnd)->Arg(0)->Arg(25)->Arg(50)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Analysis)->Arg(0)->Arg(25)->Arg(50)->Unit(benchmark::kMillisecond);
 
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) times_[r.benchmark_name()] = r.GetAdjustedRealTime();
-    ConsoleReporter::ReportRuns(runs);
-  }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
-    fmt::print("\nanalysis / front end (same run):\n");
-    for (const char* arg : {"0", "25", "50"}) {
-      std::string a = fmt::format("BM_Analysis/{}", arg), f = fmt::format("BM_FrontEnd/{}", arg);
-      if (times_.count(a) && times_.count(f) && times_[f] > 0)
-        fmt::print("  {:<4} {:>8.2f}x   ({} = the thesis norms)\n", arg, times_[a] / times_[f], "0");
-    }
-  }
-
- private:
-  std::map<std::string, double> times_;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
+  return norm::bench::run_with_ratios(
+      argc, argv,
+      norm::bench::RatioReporter("analysis / front end (same run; 0 = the thesis norms)",
+                                 {{"BM_Analysis/0", "BM_FrontEnd/0", ""},
+                                  {"BM_Analysis/25", "BM_FrontEnd/25", ""},
+                                  {"BM_Analysis/50", "BM_FrontEnd/50", ""}}));
 }

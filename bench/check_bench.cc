@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "bench/generate.h"
+#include "bench/ratio_reporter.h"
 #include "compiler/sema/compile.h"
 
 namespace {
@@ -64,35 +65,15 @@ BENCHMARK(BM_Check_Thesis)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Parse_Generated)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Check_Generated)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 
-// Ratios against the baselines of the same run.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) times_[r.benchmark_name()] = r.GetAdjustedRealTime();
-    ConsoleReporter::ReportRuns(runs);
-  }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
-    auto ratio = [&](const std::string& a, const std::string& b) {
-      if (times_.count(a) && times_.count(b) && times_[b] > 0)
-        fmt::print("  {:<28} / {:<28} = {:.2f}x\n", a, b, times_[a] / times_[b]);
-    };
-    fmt::print("\nratios (same run):\n");
-    ratio("BM_Check_Thesis", "BM_Parse_Thesis");
-    ratio("BM_Check_Generated/1000", "BM_Parse_Generated/1000");
-    ratio("BM_Check_Generated/1000", "BM_Check_Generated/100");
-    fmt::print("  (1000/100 near 10x: the front end is linear in the norm base)\n");
-  }
-
- private:
-  std::map<std::string, double> times_;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
+  return norm::bench::run_with_ratios(
+      argc, argv,
+      norm::bench::RatioReporter(
+          "ratios (same run)",
+          {{"BM_Check_Thesis", "BM_Parse_Thesis", "checking on top of parsing"},
+           {"BM_Check_Generated/1000", "BM_Parse_Generated/1000", "checking on top of parsing"},
+           {"BM_Check_Generated/1000", "BM_Check_Generated/100", "10x the norm base"}},
+          "(1000/100 near 10x: the front end is linear in the norm base)"));
 }

@@ -32,7 +32,7 @@ add_custom_command(
 add_library(norm_sema
   sema/units.cc sema/program.cc sema/values.cc sema/loader.cc sema/declare.cc sema/schema.cc
   sema/conditions.cc sema/check_productions.cc sema/check_preferences.cc sema/check_tests.cc
-  sema/lint.cc sema/dump.cc sema/pipeline.cc ${CMAKE_CURRENT_BINARY_DIR}/stdlib_files.cc)
+  sema/lint.cc sema/pragmas.cc sema/dump.cc sema/pipeline.cc ${CMAKE_CURRENT_BINARY_DIR}/stdlib_files.cc)
 target_link_libraries(norm_sema PUBLIC norm_syntax)
 norm_warnings(norm_sema)
 

@@ -10,7 +10,7 @@ header      : NORM modulePath STRING? ;
 
 decl        : importDecl | constDecl | enumDecl | inputDecl | derivedDecl | memoryDecl
             | outputDecl | behaviorDecl | operatorDecl | ruleDecl | preferDecl | tiersDecl
-            | policyDecl | testDecl ;
+            | policyDecl | testDecl | pragmaDecl ;
 
 importDecl  : IMPORT (modulePath | STRING) ;
 modulePath  : name (DOT name)* ;
@@ -58,6 +58,7 @@ preference  : (GT | LT) name                                 # binaryPreference
             ;
 tiersDecl   : TIERS name (GT name)+ ;
 policyDecl  : ON name name ;                                 // on tie first, on none normal
+pragmaDecl  : PRAGMA name name name ;                        // pragma warning gap off
 
 testDecl    : TEST STRING LBRACE testStep* RBRACE ;
 testStep    : GIVEN givenObject*                             # givenStep
@@ -93,6 +94,7 @@ TEST      : 'test' ;
 GIVEN     : 'given' ;
 EXPECT    : 'expect' ;
 IMPASSE   : 'impasse' ;
+PRAGMA    : 'pragma' ;
 
 ARROW      : '-->' ;
 DISJ_OPEN  : '<<' ;

@@ -49,6 +49,12 @@ class DiagnosticBag {
     return report(Severity::Warning, std::move(code), loc, std::move(message));
   }
 
+  // A file's own level for a warning code (a pragma); flags given on the
+  // command line for that code still win.
+  void set_default(const std::string& code, std::optional<Severity> level) {
+    if (!opts_.per_code.count(code)) opts_.per_code[code] = level;
+  }
+
   const std::vector<Diagnostic>& all() const { return diags_; }
   std::size_t error_count() const;
   std::size_t warning_count() const;

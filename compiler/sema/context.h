@@ -67,6 +67,7 @@ void check_productions(Context& cx);
 void check_preferences(Context& cx);
 void check_tests(Context& cx);
 void lint(Context& cx);
+void apply_pragmas(Context& cx);
 
 // Shared with check_preferences (conditions of `when` clauses).
 // `scope` receives the variables that positive conditions bind.

@@ -21,6 +21,7 @@ std::optional<Program> run(const std::string& path, const std::string* text, Sou
   sema::check_productions(cx);
   sema::check_preferences(cx);
   sema::check_tests(cx);
+  sema::apply_pragmas(cx);
   if (!diags.has_errors()) sema::lint(cx);
   diags.sort();
   if (diags.has_errors()) return std::nullopt;

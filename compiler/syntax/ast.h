@@ -185,8 +185,16 @@ struct Test {
   Loc loc;
 };
 
+// pragma warning CODE off|note|warning|error
+struct Pragma {
+  Name kind;  // "warning"
+  Name code;
+  Name level;
+  Loc loc;
+};
+
 using Decl = std::variant<Import, Const, Enum, Schema, Behavior, Production, Preference, Tiers,
-                          Policy, Test>;
+                          Policy, Test, Pragma>;
 
 struct File {
   FileId file = kNoFile;

@@ -282,6 +282,10 @@ class Builder {
       auto names = x->name();
       return ast::Policy{name(names[0]), name(names[1]), loc(x)};
     }
+    if (auto* x = d->pragmaDecl()) {
+      auto names = x->name();
+      return ast::Pragma{name(names[0]), name(names[1]), name(names[2]), loc(x)};
+    }
     auto* x = d->testDecl();
     ast::Test t;
     t.name = unquote(x->STRING()->getText());

@@ -13,7 +13,7 @@ namespace {
 
 using normgen::NormParser;
 
-bool is_keyword(std::size_t t) { return t >= NormParser::NORM && t <= NormParser::IMPASSE; }
+bool is_keyword(std::size_t t) { return t >= NormParser::NORM && t <= NormParser::PRAGMA; }
 
 // Keywords that begin a top-level declaration: the resynchronisation points.
 bool starts_declaration(std::size_t t) {
@@ -22,7 +22,7 @@ bool starts_declaration(std::size_t t) {
     case NormParser::INPUT: case NormParser::OUTPUT: case NormParser::DERIVED:
     case NormParser::MEMORY: case NormParser::BEHAVIOR: case NormParser::OPERATOR:
     case NormParser::RULE: case NormParser::PREFER: case NormParser::TIERS: case NormParser::ON:
-    case NormParser::TEST:
+    case NormParser::TEST: case NormParser::PRAGMA:
       return true;
     default:
       return false;
@@ -65,6 +65,7 @@ std::string describe(antlr4::ParserRuleContext* decl) {
   if (d->importDecl()) return "an import";
   if (d->tiersDecl()) return "the tiers";
   if (d->policyDecl()) return "a policy";
+  if (d->pragmaDecl()) return "a pragma";
   if (auto* x = d->testDecl()) {
     if (x->STRING()) return fmt::format("test {}", x->STRING()->getText());
     return "a test";
@@ -102,6 +103,7 @@ std::string expected_display(const antlr4::misc::IntervalSet& set, const antlr4:
           t != NormParser::TRUE && t != NormParser::FALSE)
         take(t);
     take(NormParser::ON);
+    take(NormParser::PRAGMA);
     parts.push_back("a declaration");
   }
   if (contains(set, NormParser::LPAREN) && contains(set, NormParser::MINUS)) {
