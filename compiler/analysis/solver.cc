@@ -287,7 +287,9 @@ class Ground {
       case Node::Kind::True: return Tv::True;
       case Node::Kind::False: return Tv::False;
       case Node::Kind::Atom: {
-        auto [ta, tb] = atoms_.at(n.get());
+        // (plain variables: clang 14 cannot capture structured bindings)
+        const std::pair<std::size_t, std::size_t> ids = atoms_.at(n.get());
+        const std::size_t ta = ids.first, tb = ids.second;
         if (n->atom.kind == Atom::Kind::CmpTerm) {
           bool any = false, all = true;
           b.dom[ta].each([&](std::size_t bx) {
