@@ -121,10 +121,11 @@ class Enumerator {
             Production& v = *variants_.back();
             auto& tests = v.conditions[c].pattern.attrs[a].tests;
             tests.erase(tests.begin() + static_cast<std::ptrdiff_t>(t));
+            if (work_ <= 0) return;
             std::vector<NodeP> f = none;
             f.push_back(lower_.instance_of(v));
             analysis::SolveResult r = analysis::solve(p_, domains_, f, opts_.max_objects, work_);
-            if (!r.model) continue;
+            if (!r.model || !proposed(p_, r.model->wm).empty()) continue;  // (checked concretely)
             const Attribute& attr = p_.types[pat.type].attrs[pat.attrs[a].attr];
             std::string test = vt.is_var ? fmt::format("{} <{}>", rel_text(vt.rel), pr.vars[vt.var].name)
                                : !vt.disjuncts.empty() ? std::string("<< ... >>")
@@ -170,6 +171,10 @@ class Enumerator {
         dfs(i + 1, chosen, in, witness);
       } else if (choice && !compatible(i, in)) {
         // Some item already chosen can never hold together with this one.
+      } else if (work_ <= 0) {
+        note(fmt::format("the analysis stopped after {} regions, its budget of {} search steps spent "
+                         "(a larger norm base needs --analysis-budget, or --no-analysis)",
+                         out_.regions.size(), opts_.max_work));
       } else {
         analysis::SolveResult r = analysis::solve(p_, domains_, chosen, opts_.max_objects, work_);
         ++out_.searches;

@@ -364,6 +364,11 @@ class Ground {
       }
       // Drop decided disjunctions; a disjunction with one live option is
       // that option.
+      budget -= static_cast<long>(b.open.size());
+      if (budget < 0) {
+        exhausted = true;
+        return false;
+      }
       std::vector<NodeP> still;
       for (NodeP& o : b.open) {
         std::vector<NodeP> live;
@@ -441,24 +446,34 @@ class Ground {
   bool assign_tied(const Branch& b, const std::vector<std::size_t>& tied, std::size_t i) {
     if (i == tied.size()) return true;
     std::size_t t = tied[i];
+    // Only the comparisons whose other term is already assigned are checked
+    // here: each comparison is checked once, when its later term is placed.
+    std::vector<const Node*> here;
+    for (const Node* a : b.binary) {
+      auto ids = atoms_.at(a);
+      if (ids.first != t && ids.second != t) continue;
+      std::size_t other = ids.first == t ? ids.second : ids.first;
+      // (a term compared with itself is checked as soon as it is placed)
+      if (other == t || assign_[other] != kUnassigned) here.push_back(a);
+    }
     bool found = b.dom[t].each([&](std::size_t bit) {
+      if (--budget < 0) {
+        exhausted = true;
+        return true;  // stop; reported as not found below
+      }
       int v = value_at(t, bit);
       assign_[t] = v;
-      bool ok = true;
-      for (const Node* a : b.binary) {
-        auto [x, y] = atoms_.at(a);
-        int vx = assign_[x], vy = assign_[y];
-        if (vx == kUnassigned || vy == kUnassigned) continue;
+      for (const Node* a : here) {
+        auto ids = atoms_.at(a);
+        int vx = assign_[ids.first], vy = assign_[ids.second];
         if (vx < 0 || vy < 0 ||
-            !compare((*vals_[x])[static_cast<std::size_t>(vx)], a->atom.rel,
-                     (*vals_[y])[static_cast<std::size_t>(vy)])) {
-          ok = false;
-          break;
-        }
+            !compare((*vals_[ids.first])[static_cast<std::size_t>(vx)], a->atom.rel,
+                     (*vals_[ids.second])[static_cast<std::size_t>(vy)]))
+          return false;
       }
-      return ok && assign_tied(b, tied, i + 1);
+      return assign_tied(b, tied, i + 1);
     });
-    if (found) return true;
+    if (found && budget >= 0) return true;
     assign_[t] = kUnassigned;
     return false;
   }
@@ -658,6 +673,10 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
     for (const auto& counts : options) {
       g.set_objects(multi, counts);
       NodeP ground = mk_and({g.expand(all, false), g.uniqueness()});
+      if (g.budget < 0) {  // the expansion alone spent the budget
+        g.exhausted = true;
+        break;
+      }
       if (ground->kind == Node::Kind::False) continue;
       if (g.solve(ground, found)) {
         ok = true;
