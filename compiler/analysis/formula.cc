@@ -129,12 +129,6 @@ NodeP negate(const NodeP& n) {
   return mk_false();
 }
 
-bool Lowering::may_be_absent(Index type, Index attr) const {
-  const Attribute& a = p_.types[type].attrs[attr];
-  if (a.origin == AttrOrigin::Memory) return !a.initial.has_value();
-  return a.optional;
-}
-
 NodeP Lowering::instance(Index prod) const { return instance_of(p_.productions[prod]); }
 
 NodeP Lowering::instance_of(const Production& pr) const {
@@ -263,7 +257,7 @@ NodeP Lowering::pattern(const Production& pr, const Pattern& pat, std::size_t ai
   Bind nb = b;
   NodeP tests = value_tests(ac.tests, ValRef{true, term, {}}, attr.type, nb);
   std::vector<NodeP> parts;
-  if (may_be_absent(pat.type, ac.attr)) parts.push_back(mk_atom({Atom::Kind::Present, term, {}, Rel::Eq, {}, {}}));
+  if (attr.may_be_absent()) parts.push_back(mk_atom({Atom::Kind::Present, term, {}, Rel::Eq, {}, {}}));
   parts.push_back(tests);
   parts.push_back(pattern(pr, pat, ai + 1, nb, k, depth));
   return mk_and(std::move(parts));

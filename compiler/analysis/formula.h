@@ -86,7 +86,6 @@ class Lowering {
                 int depth) const;
   // The constraints of `tests` on a value (a term or a constant); binds.
   NodeP value_tests(const std::vector<ValueTest>& tests, const ValRef& v, const Type& type, Bind& b) const;
-  bool may_be_absent(Index type, Index attr) const;
 
   const Program& p_;
 };

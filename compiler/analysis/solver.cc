@@ -186,7 +186,7 @@ class Ground {
       std::size_t nv = vals_[i]->size();
       root.dom[i].resize(nv + 1);
       for (std::size_t v = 0; v < nv; ++v) root.dom[i].set(v);
-      if (may_be_absent(obj_type_[terms_[i].obj], terms_[i].attr)) root.dom[i].set(nv);
+      if (p_.types[obj_type_[terms_[i].obj]].attrs[terms_[i].attr].may_be_absent()) root.dom[i].set(nv);
     }
     root.pending.push_back(f);
     if (!search(root)) return false;
@@ -211,11 +211,7 @@ class Ground {
   static constexpr int kUnassigned = -2;
 
   const Type& type_of(const Term& t) const { return p_.types[obj_type_[t.obj]].attrs[t.attr].type; }
-  bool may_be_absent(Index type, Index attr) const {
-    const Attribute& a = p_.types[type].attrs[attr];
-    if (a.origin == AttrOrigin::Memory) return !a.initial.has_value();
-    return a.optional;
-  }
+
 
   std::size_t term_id(const Term& t) {
     for (std::size_t i = 0; i < terms_.size(); ++i)
@@ -717,9 +713,8 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
         if (it->second.present) attrs[a] = it->second.value;
         continue;
       }
-      bool optional = at.origin == AttrOrigin::Memory ? !at.initial.has_value() : at.optional;
       if (at.initial) attrs[a] = *at.initial;
-      else if (!optional) {
+      else if (!at.may_be_absent()) {
         Value v;
         v.kind = at.type.kind;
         v.dim = at.type.dim;

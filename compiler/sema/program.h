@@ -54,6 +54,12 @@ struct Attribute {
   std::optional<Value> initial;  // memory attributes
   Loc loc;
   bool optional = false;     // inputs: perception may leave it out
+
+  // Whether a working memory may lack this attribute: optional inputs, and
+  // memory attributes without an initial value.
+  bool may_be_absent() const {
+    return origin == AttrOrigin::Memory ? !initial.has_value() : optional;
+  }
 };
 
 // Object type 0 is the state; every input declares one more object type,
