@@ -222,14 +222,13 @@ NodeP Lowering::pattern(const Production& pr, const Pattern& pat, std::size_t ai
     const ValueTest* binder = nullptr;
     for (const ValueTest& t : ac.tests)
       if (t.is_var && t.binds) binder = &t;
-    auto check_rest = [&pr, &ac, binder](const Bind& nb, ObjId x) {
+    auto check_rest = [&ac, binder](const Bind& nb, ObjId x) {
       for (const ValueTest& t : ac.tests) {
         if (&t == binder || !t.is_var) continue;
         bool same = nb.obj[t.var] == x;
         if (t.rel == Rel::Eq && !same) return false;
         if (t.rel == Rel::Ne && same) return false;
       }
-      (void)pr;
       return true;
     };
     if (!binder) {

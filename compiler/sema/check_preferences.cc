@@ -80,9 +80,7 @@ void check_policy(Context& cx, const ast::Policy& pol, std::map<std::string, Loc
 
 void check_preferences(Context& cx) {
   Program& p = cx.program;
-  std::size_t n = 0;
   cx.each<ast::Preference>([&](const ast::Preference& src) {
-    ++n;
     Preference pref;
     pref.loc = src.loc;
     pref.left = find_operator(cx, src.left);
@@ -142,7 +140,6 @@ void check_preferences(Context& cx) {
     }
     if (ok) p.preferences.push_back(pref);
   });
-  (void)n;
   std::map<std::string, Loc> seen;
   cx.each<ast::Policy>([&](const ast::Policy& pol) { check_policy(cx, pol, seen); });
 }

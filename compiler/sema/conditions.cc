@@ -20,7 +20,7 @@ class ConditionChecker {
   // Checks a list of conditions; `scope` holds the variables visible from
   // outside (for a negated conjunction), and receives the new bindings.
   std::vector<Condition> check(const std::vector<ast::Condition>& conds,
-                               std::map<std::string, VarId>& scope, bool negated_scope) {
+                               std::map<std::string, VarId>& scope) {
     std::vector<const ast::Condition*> positives, negatives;
     for (const ast::Condition& c : conds)
       (c.kind == ast::Condition::Kind::Pattern ? positives : negatives).push_back(&c);
@@ -61,7 +61,7 @@ class ConditionChecker {
         Condition ncc;
         ncc.kind = Condition::Kind::NegatedConjunction;
         ncc.loc = c->loc;
-        ncc.conjunction = check(c->conjunction, inner, true);
+        ncc.conjunction = check(c->conjunction, inner);
         if (!ncc.conjunction.empty()) result.push_back(std::move(ncc));
         continue;
       }
@@ -76,7 +76,6 @@ class ConditionChecker {
       bind_values(*c, local);
       expand(*c, local, Condition::Kind::Negative, result);
     }
-    (void)negated_scope;
     return result;
   }
 
@@ -340,7 +339,7 @@ Production check_conditions(Context& cx, Production::Kind kind, const std::strin
   out.loc = loc;
   ConditionChecker checker(cx, out);
   std::map<std::string, VarId> scope;
-  out.conditions = checker.check(conditions, scope, false);
+  out.conditions = checker.check(conditions, scope);
   if (scope_out) *scope_out = std::move(scope);
   return out;
 }
