@@ -111,7 +111,10 @@ void check_actions(Context& cx, const ast::Production& src, Production& pr,
                    const std::map<std::string, VarId>& scope) {
   Program& p = cx.program;
   bool is_rule = pr.kind == Production::Kind::Rule;
-  Diagnostic* unknown = nullptr;  // names after an unknown one are most likely stray text
+  // Names after an unknown one are most likely stray text: one error for
+  // all of them, reported after the loop (a reference into the bag would not
+  // survive the diagnostics reported meanwhile).
+  const ast::Name* unknown = nullptr;
   std::size_t more_unknown = 0;
   for (const ast::Action& act : src.actions) {
     if (act.kind == ast::Action::Kind::Behavior) {
@@ -128,10 +131,7 @@ void check_actions(Context& cx, const ast::Production& src, Production& pr,
           ++more_unknown;
           continue;
         }
-        unknown = &cx.diags.error(
-            "unknown-behavior", act.behavior.loc,
-            fmt::format("unknown behavior `{}`{}", act.behavior.text,
-                        did_you_mean(act.behavior.text, Context::keys(cx.behaviors))));
+        unknown = &act.behavior;
         continue;
       }
       const Behavior& b = p.behaviors[it->second.index];
@@ -175,8 +175,12 @@ void check_actions(Context& cx, const ast::Production& src, Production& pr,
       }
     }
   }
-  if (unknown && more_unknown)
-    unknown->notes.push_back(
+  if (!unknown) return;
+  Diagnostic& d = cx.diags.error("unknown-behavior", unknown->loc,
+                                 fmt::format("unknown behavior `{}`{}", unknown->text,
+                                             did_you_mean(unknown->text, Context::keys(cx.behaviors))));
+  if (more_unknown)
+    d.notes.push_back(
         {Loc{}, fmt::format("{} more unknown name{} follow{} it; is a `-->` or a declaration "
                             "keyword missing?",
                             more_unknown, more_unknown == 1 ? "" : "s", more_unknown == 1 ? "s" : "")});

@@ -39,7 +39,9 @@ bool precheck(std::vector<std::unique_ptr<antlr4::Token>>& tokens, FileId file, 
   std::vector<std::unique_ptr<antlr4::Token>> kept;
   kept.reserve(tokens.size());
   std::size_t depth = 0;
-  Diagnostic* run = nullptr;  // a run of adjacent bad characters is one error
+  // A run of adjacent bad characters is one error. The pointer stays valid:
+  // nothing else is reported while a run goes on.
+  Diagnostic* run = nullptr;
   std::size_t run_end = 0, reported = 0;
   std::string run_first;
   for (auto& t : tokens) {
