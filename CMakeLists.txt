@@ -32,6 +32,7 @@ if(NORM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+add_subdirectory(runtime)
 add_subdirectory(compiler)
 add_subdirectory(tools/norm)
 

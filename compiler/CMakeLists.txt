@@ -43,3 +43,8 @@ add_library(norm_analysis
   analysis/analyze.cc analysis/matrix.cc analysis/findings.cc)
 target_link_libraries(norm_analysis PUBLIC norm_sema)
 norm_warnings(norm_analysis)
+
+# Lowering to the runtime's RETE network.
+add_library(norm_rete rete/lower.cc rete/norm_tests.cc rete/build_network.cc)
+target_link_libraries(norm_rete PUBLIC norm_sema norm_runtime)
+norm_warnings(norm_rete)

@@ -177,6 +177,15 @@ bool matches(const Program& p, Index prod, const WorkingMemory& wm) {
   return for_each_instance(p, p.productions[prod], wm, [](Bindings&) { return true; });
 }
 
+std::size_t count_instances(const Program& p, Index prod, const WorkingMemory& wm) {
+  std::size_t n = 0;
+  for_each_instance(p, p.productions[prod], wm, [&](Bindings&) {
+    ++n;
+    return false;
+  });
+  return n;
+}
+
 std::vector<Index> proposed(const Program& p, const WorkingMemory& wm) {
   std::vector<Index> out;
   for (Index o : p.operators())

@@ -19,6 +19,9 @@ void elaborate(const Program& p, WorkingMemory& wm);
 // must be elaborated when the program has rules).
 bool matches(const Program& p, Index prod, const WorkingMemory& wm);
 
+// The number of instances (distinct combinations of matched elements).
+std::size_t count_instances(const Program& p, Index prod, const WorkingMemory& wm);
+
 // The operators proposed in `wm`, in index order.
 std::vector<Index> proposed(const Program& p, const WorkingMemory& wm);
 

@@ -45,50 +45,13 @@
 
 #include "compiler/analysis/analysis.h"
 #include "compiler/analysis/match.h"
+#include "tests/unit/rng.h"
 #include "tests/unit/test_util.h"
 
 using namespace norm;
+using norm::test::Rng;
 
 namespace {
-
-// ---------------------------------------------------------------------------
-// A deterministic PRNG (splitmix64): never std::random_device.
-
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
-  bool chance(unsigned percent) { return below(100) < percent; }
-  // An index drawn with the given weights.
-  std::size_t weighted(std::initializer_list<unsigned> weights) {
-    unsigned total = 0;
-    for (unsigned w : weights) total += w;
-    std::size_t x = below(total), i = 0;
-    for (unsigned w : weights) {
-      if (x < w) return i;
-      x -= w;
-      ++i;
-    }
-    return i - 1;
-  }
-  template <class T>
-  const T& pick(const std::vector<T>& v) {
-    return v[below(v.size())];
-  }
-  template <class T>
-  void shuffle(std::vector<T>& v) {
-    for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[below(i)]);
-  }
-
- private:
-  std::uint64_t s_;
-};
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
   Rng r(a ^ (b * 0xd1342543de82ef95ull));

@@ -6,6 +6,7 @@
 
 #include "compiler/diag/diagnostic.h"
 #include "tools/norm/check_command.h"
+#include "tools/norm/runtime_commands.h"
 
 namespace {
 
@@ -55,13 +56,14 @@ int main(int argc, char** argv) {
   cmd_check->add_option("files", check.files, ".norm files to check")->required();
   cmd_check->add_option("--format", check.format,
                         "Diagnostics as text (stderr), json (stdout, one object a line) or sarif (SARIF 2.1.0 on stdout)")
-      ->check(CLI::IsMember({"text", "json", "sarif"}));
+      ->check(CLI::IsMember({"text", "json", "sarif", "dot"}));
   cmd_check->add_flag("!--no-analysis", check.analysis, "Skip the preference analysis (conflict, missing, gap, ...)");
   cmd_check->add_flag("--stats", check.stats, "Print the size and time of the preference analysis");
   cmd_check->add_option("--analysis-budget", check.analysis_budget,
                         "Search steps the analysis may take (deterministic; default 2000000, about 2 s)");
-  cmd_check->add_option("--dump", check.dump, "Print the checked program: ast")
-      ->check(CLI::IsMember({"ast"}));
+  cmd_check->add_option("--dump", check.dump,
+                        "Print the checked program (ast) or its RETE network (rete; --format=dot for Graphviz)")
+      ->check(CLI::IsMember({"ast", "rete"}));
   cmd_check->add_option("--stdlib", check.stdlib_dir, "Read std.* modules from this folder instead of the embedded ones");
 
   norm::cli::MatrixArgs matrix;
@@ -75,6 +77,32 @@ int main(int argc, char** argv) {
   cmd_matrix->add_option("--stdlib", matrix.stdlib_dir, "Read std.* modules from this folder");
   cmd_matrix->add_option("--compare", matrix.compare,
                          "Compare with a hand-made matrix (CSV as --format=csv writes it); prints Markdown");
+
+  norm::cli::BuildArgs build;
+  CLI::App* cmd_build = app.add_subcommand("build", "Compile a .norm file to a .normc network the runtime loads");
+  cmd_build->add_option("file", build.file, "the .norm file")->required();
+  cmd_build->add_option("-o,--output", build.out, "the .normc file (default: beside the input)");
+  cmd_build->add_option("--stdlib", build.stdlib_dir, "Read std.* modules from this folder");
+
+  norm::cli::RunArgs run;
+  CLI::App* cmd_run = app.add_subcommand(
+      "run", "Run the decision cycle over perception frames: one JSON object a line, e.g.\n"
+             "  {\"time\": 0.05, \"environment\": {\"topology\": \"open\", \"density\": \"sparse\"},\n"
+             "   \"agent\": [{\"id\": 1, \"target\": true, \"interaction\": \"following\", \"distance\": 6.0}]}\n"
+             "Numbers are in SI units (m, s, m/s, rad). One decision is printed per frame.");
+  cmd_run->add_option("file", run.file, "the .norm or .normc file")->required();
+  cmd_run->add_option("--facts", run.facts, "perception frames, JSON Lines (- for stdin)")->required();
+  cmd_run->add_option("--format", run.format, "text (default) or jsonl")->check(CLI::IsMember({"text", "jsonl"}));
+  cmd_run->add_flag("--trace", run.trace, "Print the working memory and the preference chain each cycle");
+  cmd_run->add_option("--explain", run.explain, "Explain an operator each cycle: which conditions match, which fails");
+  cmd_run->add_option("--seed", run.seed, "Seed of the selection among indifferent operators");
+  cmd_run->add_option("--stdlib", run.stdlib_dir, "Read std.* modules from this folder");
+
+  norm::cli::TestArgs test;
+  CLI::App* cmd_test = app.add_subcommand("test", "Run the `test` blocks of .norm files");
+  cmd_test->add_option("files", test.files, ".norm files")->required();
+  cmd_test->add_flag("-v,--verbose", test.verbose, "List the tests that pass too");
+  cmd_test->add_option("--stdlib", test.stdlib_dir, "Read std.* modules from this folder");
 
   std::vector<const char*> cargv = {argv[0]};
   for (const std::string& a : args) cargv.push_back(a.c_str());
@@ -90,7 +118,18 @@ int main(int argc, char** argv) {
     app.exit(e);
     return 2;
   }
-  if (cmd_check->parsed()) return norm::cli::run_check(check);
+  if (cmd_check->parsed()) {
+    if (check.dump == "rete") {
+      int status = 0;
+      for (const std::string& f : check.files)
+        status = std::max(status, norm::cli::dump_rete(f, check.format, check.stdlib_dir));
+      return status;
+    }
+    return norm::cli::run_check(check);
+  }
+  if (cmd_build->parsed()) return norm::cli::run_build(build);
+  if (cmd_run->parsed()) return norm::cli::run_run(run);
+  if (cmd_test->parsed()) return norm::cli::run_test(test);
   if (cmd_matrix->parsed()) return norm::cli::run_matrix(matrix);
   return 2;
 }

@@ -1,0 +1,148 @@
+// The embedding API: load a compiled norm program, create agents, feed them
+// perception, step the decision cycle, read the navigator settings and ask
+// why. No global state: agents are independent, each owns its working
+// memory; one agent is used by one thread at a time (thread-compatible).
+//
+//   auto net = norm::rt::load_normc("social-speed.normc");   // or compile_norm()
+//   norm::rt::Agent agent(*net);
+//   auto target = agent.attr("agent", "distance");
+//   norm::rt::ObjectId person;
+//   agent.add_object("agent", &person);
+//   agent.set(person, target, norm::rt::Val::real_(2.5));    // SI units
+//   const norm::rt::Decision& d = agent.step();
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "norm/value.h"
+
+namespace norm::rt {
+
+struct Network;
+class Rete;
+class Decider;
+
+// An error as a value: ok() when empty.
+struct Status {
+  std::string error;
+  bool ok() const { return error.empty(); }
+  static Status fail(std::string e) { return Status{std::move(e)}; }
+};
+
+// A program, loaded and validated, shared by any number of agents.
+using NetworkPtr = std::shared_ptr<const Network>;
+// Reads a `.normc` file (see runtime/normc.h); nullptr and `error` set when
+// it is missing, truncated, corrupted or of another version.
+NetworkPtr load_normc(const std::string& path, std::string& error);
+NetworkPtr load_normc_bytes(const std::vector<std::uint8_t>& bytes, std::string& error);
+
+struct AgentOptions {
+  std::uint64_t seed = 1;                // selection among indifferent operators
+  std::uint32_t max_elaborations = 100;  // rule waves per phase before "runaway rules"
+};
+
+using ObjectId = std::uint32_t;
+inline constexpr std::uint32_t kNoId = 0xffffffffu;
+
+// An attribute resolved once by name, then used on every update.
+struct AttrRef {
+  std::uint32_t slot = kNoId;
+  bool valid() const { return slot != kNoId; }
+};
+
+enum class OutcomeKind : std::uint8_t { Selected, Indifferent, Tie, Conflict, ConstraintFailure, None };
+const char* outcome_text(OutcomeKind k);
+
+struct Binding {
+  std::string_view name;  // the variable, without <>
+  Val value;
+};
+
+struct Decision {
+  std::uint64_t cycle = 0;
+  OutcomeKind outcome{};
+  std::uint32_t selected = kNoId;  // operator number applied this cycle, kNoId if none
+  bool by_policy = false;          // chosen or set by an impasse policy
+  std::vector<std::uint32_t> candidates;  // operators proposed, by number
+  std::vector<std::uint32_t> involved;    // impasse: the tied / conflicting / required ones
+  std::vector<Binding> bindings;          // the selected instance's variables
+  std::vector<Val> outputs;               // by output index, after apply
+  std::vector<std::uint32_t> fired;       // rules (production indices) that fired
+  std::string error;                      // runaway rules, `on ... error`
+  std::uint64_t nanos = 0;                // time spent in step()
+  bool impasse() const;
+};
+
+// A whole perception frame, by names (the JSON path). Objects of one input
+// keep their identity by position: the i-th `agent` of this frame updates
+// the i-th of the previous one.
+struct Frame {
+  struct Object {
+    std::string input;
+    std::vector<std::pair<std::string, Val>> attrs;  // enum values as Val::string(symbol) are resolved
+    std::vector<std::pair<std::string, std::string>> symbols;  // enum or string attributes by text
+  };
+  std::vector<Object> objects;
+  double time = -1;  // seconds; < 0: keep counting cycles
+};
+
+class Agent {
+ public:
+  explicit Agent(NetworkPtr net, AgentOptions opts = {});
+  ~Agent();
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
+
+  const Network& network() const;
+
+  // Schema lookups (kNoId / invalid when absent).
+  std::uint32_t input(std::string_view name) const;
+  AttrRef attr(std::string_view input, std::string_view attr) const;
+  std::uint32_t output(std::string_view name) const;
+  std::uint32_t operator_number(std::string_view name) const;
+  std::string_view operator_name(std::uint32_t op) const;
+  std::string_view output_name(std::uint32_t out) const;
+  // An enum value of an attribute by its name (Val::none() when unknown).
+  Val enum_value(AttrRef a, std::string_view name) const;
+  Val string_value(std::string_view text);
+  std::string format(const Val& v, AttrRef a) const;
+  std::string format_output(std::uint32_t out) const;
+
+  // Input objects. Every call checks the schema; numbers must be finite.
+  Status add_object(std::string_view input, ObjectId* out);
+  Status remove_object(ObjectId id);
+  Status set(ObjectId id, AttrRef a, const Val& v);
+  Status unset(ObjectId id, AttrRef a);
+  // Replaces the whole perception; an invalid frame changes nothing.
+  Status set_frame(const Frame& f);
+  void set_time(double seconds);
+
+  // One decision cycle: elaborate, propose, decide, apply.
+  const Decision& step();
+  const Decision& last() const;
+  const std::vector<Val>& outputs() const;
+
+  // Explanations of the current working memory (after the last step).
+  std::string why(std::string_view op) const;      // matched, or the first failing condition
+  std::string why_not(std::string_view op) const;  // same text; named for the CLI
+  std::string preference_chain() const;            // how the last winner won
+  std::string working_memory() const;              // every element, by timetag
+
+  // Instances (complete matches) of production p (index in the network).
+  std::uint32_t instance_count(std::uint32_t production) const;
+  // Counters for tests and benchmarks.
+  std::uint32_t live_elements() const;
+  std::uint32_t live_tokens() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace norm::rt

@@ -1,0 +1,65 @@
+// The runtime's values: what a working-memory element holds. Small, plain,
+// comparable without allocation. Numbers are in SI units, as in the checked
+// program; enum values are indices into their enum; strings are symbols of
+// the agent's symbol table (the network's symbols first).
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+namespace norm::rt {
+
+enum class VKind : std::uint8_t { None, Bool, Int, Real, Enum, String, Object };
+
+struct Val {
+  VKind kind = VKind::None;
+  std::uint32_t aux = 0;  // Enum: the enum's index; otherwise 0
+  union {
+    double real;
+    std::int64_t integer;  // Bool (0/1), Int, Enum (value index), String (symbol), Object (id)
+  };
+  Val() : integer(0) {}
+
+  static Val none() { return Val(); }
+  static Val boolean(bool b) { Val v; v.kind = VKind::Bool; v.integer = b; return v; }
+  static Val int_(std::int64_t i) { Val v; v.kind = VKind::Int; v.integer = i; return v; }
+  static Val real_(double d) { Val v; v.kind = VKind::Real; v.real = d; return v; }
+  static Val enum_(std::uint32_t e, std::int64_t i) {
+    Val v; v.kind = VKind::Enum; v.aux = e; v.integer = i; return v;
+  }
+  static Val string(std::uint32_t sym) { Val v; v.kind = VKind::String; v.integer = sym; return v; }
+  static Val object(std::uint32_t id) { Val v; v.kind = VKind::Object; v.integer = id; return v; }
+
+  // Bitwise identity (reals compare by bits: -0 and 0 are different keys,
+  // but NaN never gets into working memory).
+  bool same(const Val& o) const {
+    if (kind != o.kind || aux != o.aux) return false;
+    if (kind == VKind::Real) return real == o.real;
+    return integer == o.integer;
+  }
+  std::uint64_t bits() const {
+    std::uint64_t b;
+    std::memcpy(&b, &integer, sizeof b);
+    if (kind == VKind::Real && real == 0) b = 0;  // -0 == 0
+    return b;
+  }
+  std::uint64_t hash() const {
+    std::uint64_t h = bits() ^ (std::uint64_t(kind) << 56) ^ (std::uint64_t(aux) << 32);
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    return h;
+  }
+};
+
+// The relations of the language (same order as the compiler's Rel).
+enum class Rel : std::uint8_t { Eq, Ne, Lt, Le, Gt, Ge, SameType };
+
+// Compares two values. Strings compare by symbol for = and <>; ordering
+// of strings needs their text, which the caller supplies through `cmp`
+// (may be null: then strings are only equal or not).
+using StringOrder = int (*)(const void* ctx, std::int64_t a, std::int64_t b);
+bool compare(const Val& a, Rel rel, const Val& b, StringOrder order = nullptr,
+             const void* ctx = nullptr);
+
+}  // namespace norm::rt

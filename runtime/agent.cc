@@ -1,0 +1,443 @@
+// The decision cycle and the input API. See include/norm/agent.h.
+#include <algorithm>
+#include <cmath>
+
+#include "runtime/agent_impl.h"
+
+namespace norm::rt {
+
+namespace {
+int string_order(const void* ctx, std::int64_t a, std::int64_t b) {
+  const auto* impl = static_cast<const Agent::Impl*>(ctx);
+  auto text = [&](std::int64_t s) -> const std::string& {
+    std::size_t n = impl->net->symbols.size();
+    return static_cast<std::size_t>(s) < n ? impl->net->symbols[static_cast<std::size_t>(s)]
+                                           : impl->extra_symbols[static_cast<std::size_t>(s) - n];
+  };
+  int c = text(a).compare(text(b));
+  return c < 0 ? -1 : c > 0 ? 1 : 0;
+}
+}  // namespace
+
+const char* outcome_text(OutcomeKind k) {
+  switch (k) {
+    case OutcomeKind::Selected: return "selected";
+    case OutcomeKind::Indifferent: return "indifferent";
+    case OutcomeKind::Tie: return "tie";
+    case OutcomeKind::Conflict: return "conflict";
+    case OutcomeKind::ConstraintFailure: return "constraint-failure";
+    case OutcomeKind::None: return "none";
+  }
+  return "?";
+}
+
+bool Decision::impasse() const {
+  return outcome == OutcomeKind::Tie || outcome == OutcomeKind::Conflict ||
+         outcome == OutcomeKind::ConstraintFailure || outcome == OutcomeKind::None;
+}
+
+Agent::Impl::Impl(NetworkPtr n, AgentOptions o)
+    : net(std::move(n)), opts(o), rete(*net, this), decider(*net), rng(o.seed) {
+  rete.set_string_order(string_order, this);
+  const Network& nw = *net;
+  objects.resize(1);
+  objects[0].live = true;
+  objects[0].attrs.assign(nw.types[0].n_slots, kNil);
+  by_type.resize(nw.types.size());
+  op_count.assign(nw.operators.size(), 0);
+  proposed_pos.assign(nw.operators.size(), kNil);
+  proposed.reserve(nw.operators.size());
+  for (const Output& out : nw.outputs) outputs.push_back(out.value);
+  time_slot = nw.find_slot(0, "time");
+  cycle_slot = nw.find_slot(0, "cycle");
+  if (time_slot != kNil && nw.slots[time_slot].origin != Origin::Builtin) time_slot = kNil;
+  if (cycle_slot != kNil && nw.slots[cycle_slot].origin != Origin::Builtin) cycle_slot = kNil;
+  rete.start();
+  for (std::uint32_t s = 0; s < nw.types[0].n_slots; ++s)
+    if (nw.slots[s].origin == Origin::Memory && nw.slots[s].has_initial) put(0, s, nw.slots[s].initial);
+  elaborate();
+  d.outputs = outputs;
+  d.outcome = OutcomeKind::None;
+}
+
+void Agent::Impl::on_match(std::uint32_t production, TokenId token, bool added) {
+  const Network& nw = *net;
+  const Production& p = nw.productions[production];
+  if (p.kind == ProdKind::Operator) {
+    // The operator number: operators are listed in production order.
+    auto it = std::lower_bound(nw.operators.begin(), nw.operators.end(), production);
+    std::uint32_t num = static_cast<std::uint32_t>(it - nw.operators.begin());
+    if (added) {
+      if (op_count[num]++ == 0) {
+        proposed_pos[num] = static_cast<std::uint32_t>(proposed.size());
+        proposed.push_back(num);
+      }
+    } else if (--op_count[num] == 0) {
+      std::uint32_t at = proposed_pos[num], last = proposed.back();
+      proposed[at] = last;
+      proposed_pos[last] = at;
+      proposed.pop_back();
+      proposed_pos[num] = kNil;
+    }
+    return;
+  }
+  if (p.kind != ProdKind::Rule) return;
+  for (std::uint32_t a = p.first_action; a < p.first_action + p.n_actions; ++a) {
+    const Action& ac = nw.actions[a];
+    if (ac.kind != ActionKind::WriteDerived) continue;
+    Val v = ac.is_var ? rete.binding(token, nw.vars[p.first_var + ac.var]) : ac.value;
+    deltas.push_back({ac.target, v, added ? 1 : -1, production});
+  }
+}
+
+std::uint64_t Agent::Impl::random() {
+  std::uint64_t z = (rng += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+// ---- working memory ----
+
+void Agent::Impl::put(std::uint32_t obj, std::uint32_t slot, const Val& v) {
+  Obj& o = objects[obj];
+  std::uint32_t local = slot - net->types[o.type].first_slot;
+  WmeId& w = o.attrs[local];
+  if (w != kNil) {
+    if (rete.wme(w).value.same(v)) return;
+    WmeId old = w;
+    w = kNil;
+    rete.remove(old);
+  }
+  w = rete.add(obj, slot, v);
+}
+
+void Agent::Impl::take(std::uint32_t obj, std::uint32_t slot) {
+  Obj& o = objects[obj];
+  WmeId& w = o.attrs[slot - net->types[o.type].first_slot];
+  if (w == kNil) return;
+  WmeId old = w;
+  w = kNil;
+  rete.remove(old);
+}
+
+std::uint32_t Agent::Impl::new_object(std::uint32_t type) {
+  std::uint32_t id;
+  if (free_obj != kNil) {
+    id = free_obj;
+    free_obj = objects[id].next_free;
+  } else {
+    id = static_cast<std::uint32_t>(objects.size());
+    objects.emplace_back();
+  }
+  Obj& o = objects[id];
+  o.type = type;
+  o.live = true;
+  o.attrs.assign(net->types[type].n_slots, kNil);
+  by_type[type].push_back(id);
+  o.link = rete.add(0, net->types[type].link, Val::object(id));
+  return id;
+}
+
+void Agent::Impl::drop_object(std::uint32_t id) {
+  Obj& o = objects[id];
+  for (WmeId& w : o.attrs)
+    if (w != kNil) {
+      WmeId old = w;
+      w = kNil;
+      rete.remove(old);
+    }
+  rete.remove(o.link);
+  o.link = kNil;
+  o.live = false;
+  auto& list = by_type[o.type];
+  list.erase(std::find(list.begin(), list.end(), id));
+  o.next_free = free_obj;
+  free_obj = id;
+}
+
+Status Agent::Impl::check_value(std::uint32_t slot, Val& v) const {
+  const Network& nw = *net;
+  const Slot& s = nw.slots[slot];
+  auto name = [&] { return "^" + nw.sym(s.name); };
+  if (v.kind == VKind::Int && s.kind == VKind::Real) v = Val::real_(static_cast<double>(v.integer));
+  if (v.kind != s.kind) {
+    static const char* kinds[] = {"nothing", "a bool", "an int", "a number", "an enum value", "a string", "an object"};
+    return Status::fail(name() + " wants " + kinds[static_cast<int>(s.kind)] + ", not " +
+                        kinds[static_cast<int>(v.kind)]);
+  }
+  if (v.kind == VKind::Real && !std::isfinite(v.real))
+    return Status::fail(name() + " must be a finite number, not " + (std::isnan(v.real) ? "NaN" : "infinite"));
+  if (v.kind == VKind::Enum &&
+      (v.aux != s.ref || v.integer < 0 || static_cast<std::uint64_t>(v.integer) >= nw.enums[s.ref].n_values))
+    return Status::fail(name() + ": not a value of enum " + nw.sym(nw.enums[s.ref].name));
+  if (v.kind == VKind::Bool && v.integer != 0 && v.integer != 1) return Status::fail(name() + ": bad bool");
+  if (v.kind == VKind::String &&
+      (v.integer < 0 || static_cast<std::size_t>(v.integer) >= nw.symbols.size() + extra_symbols.size()))
+    return Status::fail(name() + ": unknown string symbol");
+  return {};
+}
+
+// Rules fire and retract in waves until nothing changes.
+bool Agent::Impl::elaborate() {
+  std::uint32_t waves = 0;
+  while (!deltas.empty()) {
+    if (++waves > opts.max_elaborations) {
+      elaboration_error = "runaway rules: still firing after " + std::to_string(opts.max_elaborations) +
+                          " elaboration waves (last: rule `" +
+                          net->sym(net->productions[deltas.back().production].name) + "`)";
+      deltas.clear();
+      return false;
+    }
+    work.swap(deltas);
+    for (const Delta& dl : work) {
+      std::size_t i = 0;
+      while (i < derived.size() && !(derived[i].slot == dl.slot && derived[i].value.same(dl.value))) ++i;
+      if (dl.sign > 0) {
+        if (std::find(d.fired.begin(), d.fired.end(), dl.production) == d.fired.end())
+          d.fired.push_back(dl.production);
+        if (i < derived.size()) {
+          ++derived[i].support;
+        } else {
+          derived.push_back({dl.slot, dl.value, kNil, 1});
+          derived.back().wme = rete.add(0, dl.slot, dl.value);
+        }
+      } else if (i < derived.size() && --derived[i].support == 0) {
+        WmeId w = derived[i].wme;
+        derived[i] = derived.back();
+        derived.pop_back();
+        rete.remove(w);
+      }
+    }
+    work.clear();
+  }
+  return true;
+}
+
+void Agent::Impl::apply(std::uint32_t op, TokenId instance) {
+  const Network& nw = *net;
+  const Production& p = nw.productions[nw.operators[op]];
+  for (std::size_t i = 0; i < outputs.size(); ++i) outputs[i] = nw.outputs[i].value;
+  for (std::uint32_t a = p.first_action; a < p.first_action + p.n_actions; ++a) {
+    const Action& ac = nw.actions[a];
+    Val v = ac.is_var ? rete.binding(instance, nw.vars[p.first_var + ac.var]) : ac.value;
+    if (ac.kind == ActionKind::SetOutput) outputs[ac.target] = v;
+    else if (ac.kind == ActionKind::WriteMemory) put(0, ac.target, v);
+  }
+}
+
+// ---- the public face ----
+
+Agent::Agent(NetworkPtr net, AgentOptions opts) : impl_(std::make_unique<Impl>(std::move(net), opts)) {}
+Agent::~Agent() = default;
+
+const Network& Agent::network() const { return *impl_->net; }
+
+std::uint32_t Agent::input(std::string_view name) const {
+  std::uint32_t t = impl_->net->find_type(name);
+  return t == 0 ? kNoId : t;
+}
+
+AttrRef Agent::attr(std::string_view input_name, std::string_view a) const {
+  std::uint32_t t = input(input_name);
+  if (t == kNoId) return {};
+  return {impl_->net->find_slot(t, a)};
+}
+
+std::uint32_t Agent::output(std::string_view name) const { return impl_->net->find_output(name); }
+std::uint32_t Agent::operator_number(std::string_view name) const { return impl_->net->find_operator(name); }
+std::string_view Agent::operator_name(std::uint32_t op) const {
+  const Network& nw = *impl_->net;
+  return op < nw.operators.size() ? std::string_view(nw.sym(nw.productions[nw.operators[op]].name)) : "";
+}
+std::string_view Agent::output_name(std::uint32_t out) const {
+  const Network& nw = *impl_->net;
+  return out < nw.outputs.size() ? std::string_view(nw.sym(nw.outputs[out].name)) : "";
+}
+
+Val Agent::enum_value(AttrRef a, std::string_view name) const {
+  const Network& nw = *impl_->net;
+  if (!a.valid() || a.slot >= nw.slots.size() || nw.slots[a.slot].kind != VKind::Enum) return Val::none();
+  const Enum& e = nw.enums[nw.slots[a.slot].ref];
+  for (std::uint32_t i = 0; i < e.n_values; ++i)
+    if (nw.sym(nw.enum_values[e.first_value + i]) == name) return Val::enum_(nw.slots[a.slot].ref, i);
+  return Val::none();
+}
+
+Val Agent::string_value(std::string_view text) {
+  Impl& m = *impl_;
+  std::uint32_t s = m.net->find_symbol(text);
+  if (s != kNil) return Val::string(s);
+  for (std::size_t i = 0; i < m.extra_symbols.size(); ++i)
+    if (m.extra_symbols[i] == text) return Val::string(static_cast<std::uint32_t>(m.net->symbols.size() + i));
+  m.extra_symbols.emplace_back(text);
+  return Val::string(static_cast<std::uint32_t>(m.net->symbols.size() + m.extra_symbols.size() - 1));
+}
+
+std::string Agent::format(const Val& v, AttrRef a) const {
+  const Network& nw = *impl_->net;
+  if (v.kind == VKind::String && static_cast<std::size_t>(v.integer) >= nw.symbols.size())
+    return "\"" + impl_->extra_symbols[static_cast<std::size_t>(v.integer) - nw.symbols.size()] + "\"";
+  DimCode dim = a.valid() && a.slot < nw.slots.size() ? nw.slots[a.slot].dim : 0;
+  return nw.format(v, dim);
+}
+
+std::string Agent::format_output(std::uint32_t out) const {
+  const Network& nw = *impl_->net;
+  return nw.format(impl_->outputs[out], nw.outputs[out].dim);
+}
+
+Status Agent::add_object(std::string_view input_name, ObjectId* out) {
+  Impl& m = *impl_;
+  std::uint32_t t = input(input_name);
+  if (t == kNoId) return Status::fail("unknown input `" + std::string(input_name) + "`");
+  const Slot& link = m.net->slots[m.net->types[t].link];
+  if (!link.multiple && !m.by_type[t].empty())
+    return Status::fail("input `" + std::string(input_name) + "` is not `multiple`: it has an object already");
+  std::uint32_t id = m.new_object(t);
+  if (out) *out = id;
+  return {};
+}
+
+Status Agent::remove_object(ObjectId id) {
+  Impl& m = *impl_;
+  if (id == 0 || id >= m.objects.size() || !m.objects[id].live) return Status::fail("no such object");
+  m.drop_object(id);
+  return {};
+}
+
+Status Agent::set(ObjectId id, AttrRef a, const Val& value) {
+  Impl& m = *impl_;
+  const Network& nw = *m.net;
+  if (id == 0 || id >= m.objects.size() || !m.objects[id].live) return Status::fail("no such object");
+  const ObjType& t = nw.types[m.objects[id].type];
+  if (!a.valid() || a.slot < t.first_slot || a.slot >= t.first_slot + t.n_slots)
+    return Status::fail("attribute is not one of input `" + nw.sym(t.name) + "`");
+  Val v = value;
+  Status s = m.check_value(a.slot, v);
+  if (!s.ok()) return s;
+  const Slot& sl = nw.slots[a.slot];
+  if (sl.unique && !(v.kind == VKind::Bool && v.integer == 0)) {
+    for (std::uint32_t other : m.by_type[m.objects[id].type]) {
+      if (other == id) continue;
+      WmeId w = m.objects[other].attrs[a.slot - t.first_slot];
+      if (w != kNil && m.rete.wme(w).value.same(v))
+        return Status::fail("^" + nw.sym(sl.name) + " is unique: another " + nw.sym(t.name) + " has it");
+    }
+  }
+  m.put(id, a.slot, v);
+  return {};
+}
+
+Status Agent::unset(ObjectId id, AttrRef a) {
+  Impl& m = *impl_;
+  const Network& nw = *m.net;
+  if (id == 0 || id >= m.objects.size() || !m.objects[id].live) return Status::fail("no such object");
+  const ObjType& t = nw.types[m.objects[id].type];
+  if (!a.valid() || a.slot < t.first_slot || a.slot >= t.first_slot + t.n_slots)
+    return Status::fail("attribute is not one of input `" + nw.sym(t.name) + "`");
+  m.take(id, a.slot);
+  return {};
+}
+
+void Agent::set_time(double seconds) {
+  impl_->time = seconds;
+  impl_->time_set = true;
+}
+
+const Decision& Agent::step() {
+  Impl& m = *impl_;
+  const Network& nw = *m.net;
+  auto t0 = std::chrono::steady_clock::now();
+  Decision& d = m.d;
+  d.candidates.clear();
+  d.involved.clear();
+  d.bindings.clear();
+  d.fired.clear();
+  d.error.clear();
+  d.selected = kNoId;
+  d.by_policy = false;
+  d.cycle = ++m.cycle;
+  if (m.cycle_slot != kNil) m.put(0, m.cycle_slot, Val::int_(static_cast<std::int64_t>(m.cycle)));
+  if (m.time_slot != kNil) m.put(0, m.time_slot, Val::real_(m.time_set ? m.time : 0.0));
+
+  if (!m.elaborate()) {
+    d.error = m.elaboration_error;
+    d.outcome = OutcomeKind::None;
+    d.outputs = m.outputs;
+    d.nanos = static_cast<std::uint64_t>(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
+    return d;
+  }
+  d.candidates.assign(m.proposed.begin(), m.proposed.end());
+  std::sort(d.candidates.begin(), d.candidates.end());
+  d.outcome = m.decider.decide(
+      d.candidates, [&](std::uint32_t prod) { return m.rete.token_count(nw.productions[prod].node) > 0; },
+      d.involved, m.weights);
+
+  std::uint32_t chosen = kNoId;
+  switch (d.outcome) {
+    case OutcomeKind::Selected: chosen = d.involved[0]; break;
+    case OutcomeKind::Indifferent: {
+      // Soar's softmax over the numeric indifferences (0 where there is
+      // none); uniform when there are none.
+      double mx = *std::max_element(m.weights.begin(), m.weights.end());
+      double total = 0;
+      for (double& w : m.weights) total += (w = std::exp(w - mx));
+      double u = static_cast<double>(m.random() >> 11) * 0x1.0p-53 * total;
+      std::size_t i = 0;
+      while (i + 1 < m.weights.size() && u >= m.weights[i]) u -= m.weights[i++];
+      chosen = d.involved[i];
+      break;
+    }
+    case OutcomeKind::Tie:
+      if (nw.policies.tie == Policies::Tie::First) {
+        chosen = d.involved[0];
+        d.by_policy = true;
+      } else if (nw.policies.tie == Policies::Tie::Error) {
+        d.error = "tie impasse (on tie error)";
+      }
+      break;
+    case OutcomeKind::Conflict:
+      if (nw.policies.conflict == Policies::Conflict::Error) d.error = "conflict impasse (on conflict error)";
+      break;
+    case OutcomeKind::None:
+      if (nw.policies.none_behavior) {
+        for (std::size_t i = 0; i < m.outputs.size(); ++i) m.outputs[i] = nw.outputs[i].value;
+        for (std::uint32_t a = nw.policies.none_first_action;
+             a < nw.policies.none_first_action + nw.policies.none_n_actions; ++a)
+          m.outputs[nw.actions[a].target] = nw.actions[a].value;
+        d.by_policy = true;
+      }
+      break;
+    case OutcomeKind::ConstraintFailure: break;
+  }
+  if (d.outcome == OutcomeKind::Selected || d.outcome == OutcomeKind::Indifferent) d.involved.clear();
+  if (chosen != kNoId) {
+    const Production& p = nw.productions[nw.operators[chosen]];
+    TokenId inst = m.rete.oldest_token(p.node);
+    for (std::uint32_t v = p.first_var + 1; v < p.first_var + p.n_vars; ++v) {
+      const Var& var = nw.vars[v];
+      if (var.depth == kNil || nw.sym(var.name).empty()) continue;
+      d.bindings.push_back({nw.sym(var.name), m.rete.binding(inst, var)});
+    }
+    d.selected = chosen;
+    m.apply(chosen, inst);
+    if (!m.elaborate()) d.error = m.elaboration_error;
+  }
+  d.outputs.assign(m.outputs.begin(), m.outputs.end());
+  d.nanos = static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
+  return d;
+}
+
+const Decision& Agent::last() const { return impl_->d; }
+const std::vector<Val>& Agent::outputs() const { return impl_->outputs; }
+std::uint32_t Agent::instance_count(std::uint32_t production) const {
+  const Network& nw = *impl_->net;
+  return production < nw.productions.size() ? impl_->rete.token_count(nw.productions[production].node) : 0;
+}
+std::uint32_t Agent::live_elements() const { return impl_->rete.live_wmes(); }
+std::uint32_t Agent::live_tokens() const { return impl_->rete.live_tokens(); }
+
+}  // namespace norm::rt

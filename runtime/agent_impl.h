@@ -1,0 +1,74 @@
+// The agent's insides, shared by agent.cc (input, cycle, apply) and
+// explain.cc (why / why-not / preference chain).
+#pragma once
+
+#include <chrono>
+#include <optional>
+
+#include "norm/agent.h"
+#include "runtime/decide.h"
+#include "runtime/network.h"
+#include "runtime/rete.h"
+
+namespace norm::rt {
+
+struct Agent::Impl final : MatchListener {
+  struct Obj {
+    std::uint32_t type = 0;
+    bool live = false;
+    WmeId link = kNil;                // (state ^input obj)
+    std::vector<WmeId> attrs;         // by slot within the type; kNil: absent
+    std::uint32_t next_free = kNil;
+  };
+  struct Derived {
+    std::uint32_t slot;
+    Val value;
+    WmeId wme;
+    std::uint32_t support;
+  };
+  struct Delta {
+    std::uint32_t slot;
+    Val value;
+    int sign;
+    std::uint32_t production;
+  };
+
+  Impl(NetworkPtr n, AgentOptions o);
+  void on_match(std::uint32_t production, TokenId token, bool added) override;
+
+  Status check_value(std::uint32_t slot, Val& v) const;
+  void put(std::uint32_t obj, std::uint32_t slot, const Val& v);  // no checks
+  void take(std::uint32_t obj, std::uint32_t slot);
+  std::uint32_t new_object(std::uint32_t type);
+  void drop_object(std::uint32_t id);
+  bool elaborate();
+  void apply(std::uint32_t op, TokenId instance);
+  std::uint64_t random();
+  std::string object_name(std::uint32_t id) const;
+  std::string wme_text(const Wme& w) const;
+
+  NetworkPtr net;
+  AgentOptions opts;
+  Rete rete;
+  Decider decider;
+  std::vector<Obj> objects;  // [0] is the state
+  std::uint32_t free_obj = kNil;
+  std::vector<std::vector<std::uint32_t>> by_type;  // live input objects in creation order
+  std::vector<Derived> derived;
+  std::vector<Delta> deltas, work;
+  std::vector<std::uint32_t> op_count;     // by operator number: instances
+  std::vector<std::uint32_t> proposed;     // operators with instances, unordered
+  std::vector<std::uint32_t> proposed_pos; // by operator: position in `proposed`
+  std::vector<std::uint32_t> strings;      // runtime-interned string symbols beyond the network's
+  std::vector<std::string> extra_symbols;
+  std::vector<Val> outputs;
+  Decision d;
+  std::vector<double> weights;
+  std::uint32_t time_slot = kNil, cycle_slot = kNil;
+  double time = 0;
+  bool time_set = false;
+  std::uint64_t cycle = 0, rng;
+  std::string elaboration_error;
+};
+
+}  // namespace norm::rt

@@ -1,0 +1,447 @@
+// Doorenbos-style RETE over index-linked pools. See rete.h.
+#include "runtime/rete.h"
+
+#include <algorithm>
+
+namespace norm::rt {
+
+Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(listener) {
+  node_state_.resize(net.nodes.size());
+  amem_state_.resize(net.alpha.size());
+  slot_amems_.resize(net.slots.size());
+  amem_nodes_.resize(net.alpha.size());
+  for (std::uint32_t a = 0; a < net.alpha.size(); ++a) slot_amems_[net.alpha[a].slot].push_back(a);
+  for (std::uint32_t n = 0; n < net.nodes.size(); ++n)
+    if (net.nodes[n].kind == NodeKind::Join || net.nodes[n].kind == NodeKind::Negative)
+      amem_nodes_[net.nodes[n].amem].push_back(n);
+  for (auto& v : amem_nodes_) std::sort(v.begin(), v.end(), std::greater<>());
+  root_token_ = new_token(0, kNil, kNil);
+}
+
+void Rete::start() { activate_children(0, root_token_); }
+
+// ---- pools ----
+
+TokenId Rete::new_token(std::uint32_t node, TokenId parent, WmeId w) {
+  TokenId t;
+  if (free_token_ != kNil) {
+    t = free_token_;
+    free_token_ = tokens_[t].next;
+  } else {
+    t = static_cast<TokenId>(tokens_.size());
+    tokens_.emplace_back();
+  }
+  Token& tk = tokens_[t];
+  tk = Token{};
+  tk.parent = parent;
+  tk.wme = w;
+  tk.node = node;
+  tk.live = true;
+  NodeState& ns = node_state_[node];
+  tk.next = ns.head;
+  if (ns.head != kNil) tokens_[ns.head].prev = t;
+  else ns.tail = t;
+  ns.head = t;
+  ++ns.count;
+  if (parent != kNil) {
+    Token& p = tokens_[parent];
+    tk.next_sib = p.first_child;
+    if (p.first_child != kNil) tokens_[p.first_child].prev_sib = t;
+    p.first_child = t;
+  }
+  if (w != kNil) {
+    Wme& wm = wmes_[w];
+    tk.wme_next = wm.tokens;
+    if (wm.tokens != kNil) tokens_[wm.tokens].wme_prev = t;
+    wm.tokens = t;
+  }
+  ++live_tokens_;
+  return t;
+}
+
+void Rete::free_token(TokenId t) {
+  Token& tk = tokens_[t];
+  NodeState& ns = node_state_[tk.node];
+  (tk.prev != kNil ? tokens_[tk.prev].next : ns.head) = tk.next;
+  (tk.next != kNil ? tokens_[tk.next].prev : ns.tail) = tk.prev;
+  --ns.count;
+  if (tk.parent != kNil) {
+    Token& p = tokens_[tk.parent];
+    (tk.prev_sib != kNil ? tokens_[tk.prev_sib].next_sib : p.first_child) = tk.next_sib;
+    if (tk.next_sib != kNil) tokens_[tk.next_sib].prev_sib = tk.prev_sib;
+  }
+  if (tk.wme != kNil) {
+    Wme& wm = wmes_[tk.wme];
+    (tk.wme_prev != kNil ? tokens_[tk.wme_prev].wme_next : wm.tokens) = tk.wme_next;
+    if (tk.wme_next != kNil) tokens_[tk.wme_next].wme_prev = tk.wme_prev;
+  }
+  tk.live = false;
+  tk.next = free_token_;
+  free_token_ = t;
+  --live_tokens_;
+}
+
+// ---- token removal ----
+
+void Rete::delete_children(TokenId t) {
+  // Owners (NCC tokens) first: once they are gone, the partner results
+  // below them die without unblocking anything.
+  for (TokenId c = tokens_[t].first_child; c != kNil;) {
+    TokenId next = tokens_[c].next_sib;
+    if (net_.nodes[tokens_[c].node].kind == NodeKind::Ncc) delete_token(c);
+    c = next;
+  }
+  while (tokens_[t].first_child != kNil) delete_token(tokens_[t].first_child);
+}
+
+void Rete::delete_token(TokenId t) {
+  delete_children(t);
+  const Node& nd = net_.nodes[tokens_[t].node];
+  switch (nd.kind) {
+    case NodeKind::Production:
+      listener_->on_match(nd.production, t, false);
+      break;
+    case NodeKind::Negative:
+      for (std::uint32_t r = tokens_[t].results; r != kNil;) {
+        NegResult& nr = negs_[r];
+        std::uint32_t next = nr.t_next;
+        Wme& w = wmes_[nr.wme];
+        (nr.w_prev != kNil ? negs_[nr.w_prev].w_next : w.negs) = nr.w_next;
+        if (nr.w_next != kNil) negs_[nr.w_next].w_prev = nr.w_prev;
+        nr.t_next = free_neg_;
+        free_neg_ = r;
+        r = next;
+      }
+      break;
+    case NodeKind::Ncc:
+      for (TokenId r = tokens_[t].results; r != kNil;) {
+        TokenId next = tokens_[r].res_next;
+        tokens_[r].owner = kNil;
+        tokens_[r].res_prev = tokens_[r].res_next = kNil;
+        r = next;
+      }
+      break;
+    case NodeKind::NccPartner: {
+      Token& r = tokens_[t];
+      if (r.owner != kNil) {
+        Token& o = tokens_[r.owner];
+        (r.res_prev != kNil ? tokens_[r.res_prev].res_next : o.results) = r.res_next;
+        if (r.res_next != kNil) tokens_[r.res_next].res_prev = r.res_prev;
+        TokenId owner = r.owner;
+        r.owner = kNil;
+        if (--o.n_results == 0) activate_children(o.node, owner);
+      } else {
+        auto& buf = node_state_[r.node].buffer;
+        buf.erase(std::remove(buf.begin(), buf.end(), t), buf.end());
+      }
+      break;
+    }
+    default: break;
+  }
+  free_token(t);
+}
+
+// ---- tests ----
+
+TokenId Rete::ancestor(TokenId t, std::uint32_t levels) const {
+  while (levels-- > 0 && t != kNil) t = tokens_[t].parent;
+  return t;
+}
+
+const Val* Rete::field(TokenId t, std::uint16_t levels_up, Field f, Val& scratch) const {
+  TokenId a = ancestor(t, levels_up);
+  if (a == kNil || tokens_[a].wme == kNil) return nullptr;
+  const Wme& w = wmes_[tokens_[a].wme];
+  if (f == Field::Value) return &w.value;
+  scratch = Val::object(w.id);
+  return &scratch;
+}
+
+bool Rete::join_passes(std::uint32_t node, TokenId parent, WmeId wid) const {
+  const Node& nd = net_.nodes[node];
+  const Wme& w = wmes_[wid];
+  for (std::uint32_t i = nd.first_test; i < nd.first_test + nd.n_tests; ++i) {
+    const JoinTest& jt = net_.join_tests[i];
+    Val own_id, other_id;
+    const Val* lhs = &w.value;
+    if (jt.field == Field::Id) {
+      own_id = Val::object(w.id);
+      lhs = &own_id;
+    }
+    const Val* rhs = jt.levels_up == kSelf ? &w.value : field(parent, jt.levels_up, jt.other, other_id);
+    if (!rhs || !compare(*lhs, jt.rel, *rhs, order_, order_ctx_)) return false;
+  }
+  return true;
+}
+
+bool Rete::alpha_passes(std::uint32_t amem, const Val& v) const {
+  const AlphaMem& am = net_.alpha[amem];
+  for (std::uint32_t i = am.first_test; i < am.first_test + am.n_tests; ++i) {
+    const ConstTest& ct = net_.const_tests[i];
+    if (ct.count == 1) {
+      if (!compare(v, ct.rel, net_.values[ct.first], order_, order_ctx_)) return false;
+      continue;
+    }
+    bool any = false;
+    for (std::uint32_t k = ct.first; k < ct.first + ct.count && !any; ++k)
+      any = compare(v, Rel::Eq, net_.values[k], order_, order_ctx_);
+    if (!any) return false;
+  }
+  return true;
+}
+
+std::uint32_t Rete::passing_count(std::uint32_t node) const {
+  NodeKind k = net_.nodes[node].kind;
+  if (k != NodeKind::Negative && k != NodeKind::Ncc) return node_state_[node].count;
+  std::uint32_t n = 0;
+  for (TokenId t = node_state_[node].head; t != kNil; t = tokens_[t].next) n += tokens_[t].n_results == 0;
+  return n;
+}
+
+// ---- activation ----
+
+// A token node receives (parent token, element) from a join, or (parent
+// token, none) from the token node above it.
+void Rete::left_activate(std::uint32_t node, TokenId parent, WmeId w) {
+  const Node& nd = net_.nodes[node];
+  switch (nd.kind) {
+    case NodeKind::Memory: {
+      TokenId t = new_token(node, parent, w);
+      activate_children(node, t);
+      break;
+    }
+    case NodeKind::Production: {
+      TokenId t = new_token(node, parent, w);
+      listener_->on_match(nd.production, t, true);
+      break;
+    }
+    case NodeKind::NccPartner: {
+      TokenId r = new_token(node, parent, w);
+      partner_result(node, r);
+      break;
+    }
+    case NodeKind::Negative: {
+      TokenId t = new_token(node, parent, kNil);
+      AmemState& as = amem_state_[nd.amem];
+      for (std::uint32_t i = as.head; i != kNil; i = items_[i].next)
+        if (join_passes(node, parent, items_[i].wme)) add_neg_result(t, items_[i].wme);
+      if (tokens_[t].n_results == 0) activate_children(node, t);
+      break;
+    }
+    case NodeKind::Ncc: {
+      TokenId t = new_token(node, parent, kNil);
+      // The subnetwork ran first: collect its results for this token.
+      auto& buf = node_state_[nd.partner].buffer;
+      for (std::size_t i = 0; i < buf.size();) {
+        TokenId r = buf[i];
+        std::uint32_t conj = net_.nodes[nd.partner].conjuncts;
+        if (ancestor(r, conj) == parent) {
+          Token& rt = tokens_[r];
+          rt.owner = t;
+          rt.res_next = tokens_[t].results;
+          if (tokens_[t].results != kNil) tokens_[tokens_[t].results].res_prev = r;
+          tokens_[t].results = r;
+          ++tokens_[t].n_results;
+          buf[i] = buf.back();
+          buf.pop_back();
+        } else {
+          ++i;
+        }
+      }
+      if (tokens_[t].n_results == 0) activate_children(node, t);
+      break;
+    }
+    case NodeKind::Root:
+    case NodeKind::Join: break;
+  }
+}
+
+void Rete::activate_children(std::uint32_t node, TokenId tok) {
+  const Node& nd = net_.nodes[node];
+  for (std::uint32_t c = nd.first_child; c < nd.first_child + nd.n_children; ++c)
+    child_activate(net_.children[c], tok);
+}
+
+// A token node's child gets a new token.
+void Rete::child_activate(std::uint32_t child, TokenId tok) {
+  const Node& nd = net_.nodes[child];
+  if (nd.kind != NodeKind::Join) {
+    left_activate(child, tok, kNil);
+    return;
+  }
+  AmemState& as = amem_state_[nd.amem];
+  for (std::uint32_t i = as.head; i != kNil; i = items_[i].next) {
+    WmeId w = items_[i].wme;
+    if (!join_passes(child, tok, w)) continue;
+    for (std::uint32_t c = nd.first_child; c < nd.first_child + nd.n_children; ++c)
+      left_activate(net_.children[c], tok, w);
+  }
+}
+
+void Rete::right_activate(std::uint32_t node, WmeId w) {
+  const Node& nd = net_.nodes[node];
+  if (nd.kind == NodeKind::Join) {
+    for (TokenId t = node_state_[nd.parent].head; t != kNil;) {
+      TokenId next = tokens_[t].next;
+      bool open = tokens_[t].n_results == 0;  // blocked negative/NCC tokens pass nothing on
+      if (open && join_passes(node, t, w))
+        for (std::uint32_t c = nd.first_child; c < nd.first_child + nd.n_children; ++c)
+          left_activate(net_.children[c], t, w);
+      t = next;
+    }
+    return;
+  }
+  // Negative: every token it holds that the element matches is now blocked.
+  for (TokenId t = node_state_[node].head; t != kNil;) {
+    TokenId next = tokens_[t].next;
+    if (join_passes(node, tokens_[t].parent, w)) {
+      if (tokens_[t].n_results == 0) delete_children(t);
+      add_neg_result(t, w);
+    }
+    t = next;
+  }
+}
+
+void Rete::add_neg_result(TokenId t, WmeId w) {
+  std::uint32_t r;
+  if (free_neg_ != kNil) {
+    r = free_neg_;
+    free_neg_ = negs_[r].t_next;
+  } else {
+    r = static_cast<std::uint32_t>(negs_.size());
+    negs_.emplace_back();
+  }
+  NegResult& nr = negs_[r];
+  nr = NegResult{};
+  nr.token = t;
+  nr.wme = w;
+  nr.t_next = tokens_[t].results;
+  if (tokens_[t].results != kNil) negs_[tokens_[t].results].t_prev = r;
+  tokens_[t].results = r;
+  nr.w_next = wmes_[w].negs;
+  if (wmes_[w].negs != kNil) negs_[wmes_[w].negs].w_prev = r;
+  wmes_[w].negs = r;
+  ++tokens_[t].n_results;
+}
+
+void Rete::partner_result(std::uint32_t partner, TokenId r) {
+  const Node& pn = net_.nodes[partner];
+  TokenId owner_parent = ancestor(r, pn.conjuncts);
+  // The owner is the NCC token whose parent is owner_parent.
+  TokenId owner = kNil;
+  if (owner_parent != kNil)
+    for (TokenId c = tokens_[owner_parent].first_child; c != kNil; c = tokens_[c].next_sib)
+      if (tokens_[c].node == pn.partner) {
+        owner = c;
+        break;
+      }
+  if (owner == kNil) {
+    node_state_[partner].buffer.push_back(r);
+    return;
+  }
+  Token& rt = tokens_[r];
+  Token& o = tokens_[owner];
+  rt.owner = owner;
+  rt.res_next = o.results;
+  if (o.results != kNil) tokens_[o.results].res_prev = r;
+  o.results = r;
+  if (++o.n_results == 1) delete_children(owner);
+}
+
+// ---- working memory ----
+
+WmeId Rete::add(std::uint32_t id, std::uint32_t slot, const Val& v) {
+  WmeId w;
+  if (free_wme_ != kNil) {
+    w = free_wme_;
+    free_wme_ = wmes_[w].next_free;
+  } else {
+    w = static_cast<WmeId>(wmes_.size());
+    wmes_.emplace_back();
+  }
+  Wme& wm = wmes_[w];
+  wm = Wme{};
+  wm.id = id;
+  wm.slot = slot;
+  wm.value = v;
+  wm.timetag = ++timetag_;
+  wm.live = true;
+  ++live_wmes_;
+  for (std::uint32_t a : slot_amems_[slot]) {
+    if (!alpha_passes(a, v)) continue;
+    std::uint32_t it;
+    if (free_item_ != kNil) {
+      it = free_item_;
+      free_item_ = items_[it].next;
+    } else {
+      it = static_cast<std::uint32_t>(items_.size());
+      items_.emplace_back();
+    }
+    AlphaItem& ai = items_[it];
+    ai = AlphaItem{};
+    ai.wme = w;
+    ai.amem = a;
+    AmemState& as = amem_state_[a];
+    ai.next = as.head;
+    if (as.head != kNil) items_[as.head].prev = it;
+    as.head = it;
+    ++as.count;
+    ai.wme_next = wmes_[w].items;
+    wmes_[w].items = it;
+    for (std::uint32_t n : amem_nodes_[a]) right_activate(n, w);
+  }
+  return w;
+}
+
+void Rete::remove(WmeId w) {
+  // Out of the alpha memories first, so nothing below joins with it again.
+  for (std::uint32_t it = wmes_[w].items; it != kNil;) {
+    AlphaItem& ai = items_[it];
+    std::uint32_t next = ai.wme_next;
+    AmemState& as = amem_state_[ai.amem];
+    (ai.prev != kNil ? items_[ai.prev].next : as.head) = ai.next;
+    if (ai.next != kNil) items_[ai.next].prev = ai.prev;
+    --as.count;
+    ai.next = free_item_;
+    free_item_ = it;
+    it = next;
+  }
+  wmes_[w].items = kNil;
+  while (wmes_[w].tokens != kNil) delete_token(wmes_[w].tokens);
+  // Tokens it blocked at negative nodes may now pass.
+  while (wmes_[w].negs != kNil) {
+    std::uint32_t r = wmes_[w].negs;
+    NegResult& nr = negs_[r];
+    TokenId t = nr.token;
+    wmes_[w].negs = nr.w_next;
+    if (nr.w_next != kNil) negs_[nr.w_next].w_prev = kNil;
+    Token& tk = tokens_[t];
+    (nr.t_prev != kNil ? negs_[nr.t_prev].t_next : tk.results) = nr.t_next;
+    if (nr.t_next != kNil) negs_[nr.t_next].t_prev = nr.t_prev;
+    nr.t_next = free_neg_;
+    free_neg_ = r;
+    if (--tk.n_results == 0) activate_children(tk.node, t);
+  }
+  wmes_[w].live = false;
+  wmes_[w].next_free = free_wme_;
+  free_wme_ = w;
+  --live_wmes_;
+}
+
+const Wme* Rete::at_depth(TokenId t, std::uint32_t depth) const {
+  if (t == kNil) return nullptr;
+  std::uint32_t d = net_.nodes[tokens_[t].node].depth;
+  if (depth > d) return nullptr;
+  TokenId a = ancestor(t, d - depth);
+  if (a == kNil || tokens_[a].wme == kNil) return nullptr;
+  return &wmes_[tokens_[a].wme];
+}
+
+Val Rete::binding(TokenId t, const Var& var) const {
+  if (var.depth == kNil) return Val::none();
+  const Wme* w = at_depth(t, var.depth);
+  if (!w) return Val::none();
+  return var.field == Field::Value ? w->value : Val::object(w->id);
+}
+
+}  // namespace norm::rt

@@ -1,0 +1,147 @@
+// The RETE matcher: working-memory elements go in and out one at a time,
+// and every change is propagated through the network incrementally
+// (Doorenbos 1995: tree-based removal, negative nodes, negated conjunctions
+// with partner nodes). Productions learn of their matches through a
+// listener. Everything lives in index-linked pools that are reused, so a
+// steady state allocates nothing.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "runtime/network.h"
+
+namespace norm::rt {
+
+using WmeId = std::uint32_t;
+using TokenId = std::uint32_t;
+
+struct Wme {
+  std::uint32_t id = 0;    // the object
+  std::uint32_t slot = 0;  // its attribute
+  Val value;
+  std::uint64_t timetag = 0;
+  std::uint32_t items = kNil;   // its alpha-memory entries
+  std::uint32_t tokens = kNil;  // tokens that hold it
+  std::uint32_t negs = kNil;    // negative-node results it causes
+  std::uint32_t next_free = kNil;
+  bool live = false;
+};
+
+struct Token {
+  std::uint32_t parent = kNil;  // the token one level up (kNil: the root token)
+  WmeId wme = kNil;             // kNil for negative, NCC and pass-through levels
+  std::uint32_t node = 0;
+  std::uint32_t prev = kNil, next = kNil;  // in its node's list
+  std::uint32_t first_child = kNil, prev_sib = kNil, next_sib = kNil;
+  std::uint32_t wme_prev = kNil, wme_next = kNil;
+  std::uint32_t results = kNil;  // Negative: blocking results; Ncc: partner results
+  std::uint32_t n_results = 0;
+  std::uint32_t owner = kNil;                  // NccPartner results: the Ncc token they block
+  std::uint32_t res_prev = kNil, res_next = kNil;
+  bool live = false;
+};
+
+class MatchListener {
+ public:
+  virtual ~MatchListener() = default;
+  // A production node gained (added) or is about to lose (!added) a token.
+  virtual void on_match(std::uint32_t production, TokenId token, bool added) = 0;
+};
+
+class Rete {
+ public:
+  // `net` must be validated and outlive the matcher.
+  explicit Rete(const Network& net, MatchListener* listener);
+
+  WmeId add(std::uint32_t id, std::uint32_t slot, const Val& v);
+  void remove(WmeId w);
+
+  const Wme& wme(WmeId w) const { return wmes_[w]; }
+  const Token& token(TokenId t) const { return tokens_[t]; }
+  // The element that binds `var`'s level: the ancestor of `t` at `depth`.
+  const Wme* at_depth(TokenId t, std::uint32_t depth) const;
+  Val binding(TokenId t, const Var& var) const;
+
+  // Tokens of a token node, newest first; `passing` counts only those not
+  // blocked (negative and NCC nodes hold blocked ones too).
+  TokenId first_token(std::uint32_t node) const { return node_state_[node].head; }
+  TokenId oldest_token(std::uint32_t node) const { return node_state_[node].tail; }
+  std::uint32_t token_count(std::uint32_t node) const { return node_state_[node].count; }
+  std::uint32_t passing_count(std::uint32_t node) const;
+  // Elements in an alpha memory.
+  std::uint32_t alpha_count(std::uint32_t amem) const { return amem_state_[amem].count; }
+  std::uint32_t live_wmes() const { return live_wmes_; }
+  std::uint32_t wme_capacity() const { return static_cast<std::uint32_t>(wmes_.size()); }
+  // Activates what hangs below the root token (productions with only
+  // negated conditions match an empty memory). Call once, after construction.
+  void start();
+  std::uint32_t live_tokens() const { return live_tokens_; }
+
+  // Whether the join/negative node's tests pass for a parent token and an
+  // element (for explanations).
+  bool join_passes(std::uint32_t node, TokenId parent, WmeId w) const;
+  bool alpha_passes(std::uint32_t amem, const Val& v) const;
+
+  // How strings order (for < on strings): set by the agent.
+  void set_string_order(StringOrder order, const void* ctx) { order_ = order, order_ctx_ = ctx; }
+
+ private:
+  struct NodeState {
+    std::uint32_t head = kNil, tail = kNil, count = 0;
+    std::vector<std::uint32_t> buffer;  // NccPartner: results whose owner is not there yet
+  };
+  struct AmemState {
+    std::uint32_t head = kNil, count = 0;
+  };
+  struct AlphaItem {
+    WmeId wme = kNil;
+    std::uint32_t amem = 0;
+    std::uint32_t prev = kNil, next = kNil;
+    std::uint32_t wme_next = kNil;
+  };
+  struct NegResult {
+    TokenId token = kNil;
+    WmeId wme = kNil;
+    std::uint32_t t_prev = kNil, t_next = kNil, w_prev = kNil, w_next = kNil;
+  };
+
+  TokenId new_token(std::uint32_t node, TokenId parent, WmeId w);
+  void free_token(TokenId t);
+  void delete_token(TokenId t);
+  void delete_children(TokenId t);
+  void left_activate(std::uint32_t node, TokenId parent, WmeId w);
+  void activate_children(std::uint32_t node, TokenId tok);
+  void child_activate(std::uint32_t child, TokenId tok);
+  void right_activate(std::uint32_t node, WmeId w);
+  void add_neg_result(TokenId t, WmeId w);
+  void partner_result(std::uint32_t partner, TokenId r);
+  TokenId ancestor(TokenId t, std::uint32_t levels) const;
+  const Val* field(TokenId t, std::uint16_t levels_up, Field f, Val& scratch) const;
+
+  const Network& net_;
+  MatchListener* listener_;
+  StringOrder order_ = nullptr;
+  const void* order_ctx_ = nullptr;
+
+  std::vector<Wme> wmes_;
+  WmeId free_wme_ = kNil;
+  std::vector<Token> tokens_;
+  TokenId free_token_ = kNil;
+  std::vector<AlphaItem> items_;
+  std::uint32_t free_item_ = kNil;
+  std::vector<NegResult> negs_;
+  std::uint32_t free_neg_ = kNil;
+  std::vector<NodeState> node_state_;
+  std::vector<AmemState> amem_state_;
+  // Per slot, the alpha memories to test; per alpha memory, its join and
+  // negative nodes, deepest first (Doorenbos: descendants before ancestors,
+  // so a new element is not joined twice with itself).
+  std::vector<std::vector<std::uint32_t>> slot_amems_;
+  std::vector<std::vector<std::uint32_t>> amem_nodes_;
+  std::uint64_t timetag_ = 0;
+  std::uint32_t live_wmes_ = 0, live_tokens_ = 0;
+  TokenId root_token_ = kNil;
+};
+
+}  // namespace norm::rt

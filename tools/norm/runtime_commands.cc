@@ -1,0 +1,285 @@
+#include "tools/norm/runtime_commands.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "compiler/diag/render.h"
+#include "compiler/rete/build_network.h"
+#include "compiler/rete/norm_tests.h"
+#include "runtime/dump.h"
+#include "runtime/network.h"
+#include "runtime/normc.h"
+#include "tools/norm/json.h"
+
+namespace norm::cli {
+namespace {
+
+// Compiles (or loads) and prints the diagnostics; nullptr on failure.
+BuiltNetwork load(const std::string& file, const std::string& stdlib_dir) {
+  SourceManager sm;
+  DiagnosticBag diags;
+  CompileOptions opts;
+  opts.stdlib_dir = stdlib_dir;
+  std::string error;
+  BuiltNetwork b = build_network(file, sm, diags, error, opts);
+  bool color = isatty(fileno(stderr)) && std::getenv("NO_COLOR") == nullptr;
+  for (const Diagnostic& d : diags.all())
+    if (d.severity == Severity::Error) fmt::print(stderr, "{}", render_text(d, sm, color));
+  if (!b.network) fmt::print(stderr, "norm: error: {}\n", error);
+  return b;
+}
+
+std::string outputs_text(const rt::Agent& a, const rt::Decision& d) {
+  std::string out;
+  for (std::uint32_t o = 0; o < d.outputs.size(); ++o) {
+    const rt::Network& n = a.network();
+    out += fmt::format("{}{}={}", out.empty() ? "" : " ", a.output_name(o), n.format(d.outputs[o], n.outputs[o].dim));
+  }
+  return out;
+}
+
+std::string json_val(const rt::Agent& a, const rt::Val& v) {
+  switch (v.kind) {
+    case rt::VKind::Bool: return v.integer ? "true" : "false";
+    case rt::VKind::Int: return std::to_string(v.integer);
+    case rt::VKind::Real: return fmt::format("{}", v.real);
+    case rt::VKind::Enum:
+    case rt::VKind::String: {
+      std::string s = a.format(v, {});
+      if (v.kind == rt::VKind::String && s.size() >= 2) s = s.substr(1, s.size() - 2);
+      return json_quote(s);
+    }
+    default: return "null";
+  }
+}
+
+// One JSON object of the facts file into a frame.
+bool to_frame(const Json& j, rt::Agent& agent, rt::Frame& f, std::string& error) {
+  if (j.kind != Json::Kind::Object) {
+    error = "a frame is a JSON object: {\"environment\": {...}, \"agent\": [{...}, ...]}";
+    return false;
+  }
+  auto add = [&](const std::string& input, const Json& o) {
+    if (o.kind != Json::Kind::Object) {
+      error = "`" + input + "` must be an object (or an array of objects)";
+      return false;
+    }
+    rt::Frame::Object fo;
+    fo.input = input;
+    for (const auto& [k, v] : o.members) {
+      switch (v.kind) {
+        case Json::Kind::Bool: fo.attrs.emplace_back(k, rt::Val::boolean(v.boolean)); break;
+        case Json::Kind::Number: {
+          rt::AttrRef r = agent.attr(input, k);
+          bool int_slot = r.valid() && agent.network().slots[r.slot].kind == rt::VKind::Int;
+          if (int_slot && v.integral) fo.attrs.emplace_back(k, rt::Val::int_(static_cast<std::int64_t>(v.number)));
+          else fo.attrs.emplace_back(k, rt::Val::real_(v.number));
+          break;
+        }
+        case Json::Kind::String: fo.symbols.emplace_back(k, v.text); break;
+        case Json::Kind::Null: break;  // absent
+        default: error = "^" + k + " of `" + input + "`: a value must be a number, a bool or a string"; return false;
+      }
+    }
+    f.objects.push_back(std::move(fo));
+    return true;
+  };
+  for (const auto& [k, v] : j.members) {
+    if (k == "time") {
+      if (v.kind != Json::Kind::Number || !std::isfinite(v.number)) {
+        error = "\"time\" must be a finite number of seconds";
+        return false;
+      }
+      f.time = v.number;
+      continue;
+    }
+    if (agent.input(k) == rt::kNoId) {
+      error = "unknown input `" + k + "`";
+      return false;
+    }
+    if (v.kind == Json::Kind::Array) {
+      for (const Json& o : v.items)
+        if (!add(k, o)) return false;
+    } else if (!add(k, v)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+int run_build(const BuildArgs& args) {
+  BuiltNetwork b = load(args.file, args.stdlib_dir);
+  if (!b.network) return 1;
+  std::vector<std::uint8_t> bytes = rt::write_normc(*b.network);
+  std::string out = args.out;
+  if (out.empty()) {
+    out = args.file;
+    if (out.size() > 5 && out.compare(out.size() - 5, 5, ".norm") == 0) out.resize(out.size() - 5);
+    out += ".normc";
+  }
+  std::ofstream f(out, std::ios::binary);
+  f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (!f) {
+    fmt::print(stderr, "norm: error: cannot write `{}`\n", out);
+    return 1;
+  }
+  rt::NetworkStats s = rt::stats(*b.network);
+  fmt::print("{}: {} bytes ({} productions, {} alpha memories, {} nodes of which {} shared)\n", out, bytes.size(),
+             s.productions, s.alpha, s.nodes, s.shared);
+  return 0;
+}
+
+int dump_rete(const std::string& file, const std::string& format, const std::string& stdlib_dir) {
+  BuiltNetwork b = load(file, stdlib_dir);
+  if (!b.network) return 1;
+  fmt::print("{}", format == "dot" ? rt::dump_dot(*b.network) : rt::dump_text(*b.network));
+  return 0;
+}
+
+int run_run(const RunArgs& args) {
+  BuiltNetwork b = load(args.file, args.stdlib_dir);
+  if (!b.network) return 1;
+  rt::AgentOptions ao;
+  ao.seed = args.seed;
+  rt::Agent agent(b.network, ao);
+  for (const std::string& e : args.explain)
+    if (agent.network().find_production(e) == rt::kNil) {
+      fmt::print(stderr, "norm: error: --explain: no operator or rule named `{}`\n", e);
+      return 2;
+    }
+  std::ifstream file;
+  std::istream* in = &std::cin;
+  if (args.facts != "-") {
+    file.open(args.facts);
+    if (!file) {
+      fmt::print(stderr, "norm: error: cannot open `{}`\n", args.facts);
+      return 1;
+    }
+    in = &file;
+  }
+  bool jsonl = args.format == "jsonl";
+  std::string line;
+  int lineno = 0, frame_errors = 0, runtime_errors = 0;
+  while (std::getline(*in, line)) {
+    ++lineno;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    Json j;
+    std::string error;
+    rt::Frame f;
+    bool ok = parse_json(line, j, error) && to_frame(j, agent, f, error);
+    if (ok) {
+      rt::Status st = agent.set_frame(f);
+      if (!st.ok()) ok = false, error = st.error;
+    }
+    if (!ok) {
+      ++frame_errors;
+      fmt::print(stderr, "{}:{}: error: {} (the frame is skipped; the cycle runs on the previous perception)\n",
+                 args.facts, lineno, error);
+    }
+    const rt::Decision& d = agent.step();
+    if (!d.error.empty()) {
+      ++runtime_errors;
+      fmt::print(stderr, "{}:{}: runtime error: {}\n", args.facts, lineno, d.error);
+    }
+    auto names = [&](const std::vector<std::uint32_t>& ops, bool json) {
+      std::string out;
+      for (std::uint32_t o : ops) {
+        std::string n(agent.operator_name(o));
+        out += (out.empty() ? "" : json ? "," : " ") + (json ? json_quote(n) : n);
+      }
+      return out;
+    };
+    if (jsonl) {
+      std::string outs;
+      for (std::uint32_t o = 0; o < d.outputs.size(); ++o)
+        outs += fmt::format("{}{}:{}", o ? "," : "", json_quote(std::string(agent.output_name(o))),
+                            json_val(agent, d.outputs[o]));
+      std::string binds;
+      for (const rt::Binding& bd : d.bindings)
+        binds += fmt::format("{}{}:{}", binds.empty() ? "" : ",", json_quote(std::string(bd.name)),
+                             bd.value.kind == rt::VKind::Object ? "\"#" + std::to_string(bd.value.integer) + "\""
+                                                                : json_val(agent, bd.value));
+      std::string fired;
+      for (std::uint32_t r : d.fired)
+        fired += (fired.empty() ? "" : ",") + json_quote(agent.network().sym(agent.network().productions[r].name));
+      fmt::print("{{\"cycle\":{},\"outcome\":\"{}\",\"selected\":{},\"by_policy\":{},\"candidates\":[{}],"
+                 "\"impasse\":[{}],\"bindings\":{{{}}},\"outputs\":{{{}}},\"fired\":[{}]{}{},\"nanos\":{}}}\n",
+                 d.cycle, rt::outcome_text(d.outcome),
+                 d.selected == rt::kNoId ? "null" : json_quote(std::string(agent.operator_name(d.selected))),
+                 d.by_policy, names(d.candidates, true), names(d.involved, true), binds, outs, fired,
+                 ok ? "" : ",\"frame_error\":" + json_quote(error),
+                 d.error.empty() ? "" : ",\"error\":" + json_quote(d.error), d.nanos);
+    } else {
+      std::string what;
+      if (d.outcome == rt::OutcomeKind::Selected || d.outcome == rt::OutcomeKind::Indifferent)
+        what = std::string(agent.operator_name(d.selected));
+      else
+        what = fmt::format("impasse {}{}", rt::outcome_text(d.outcome),
+                           d.involved.empty() ? "" : " { " + names(d.involved, false) + " }");
+      if (d.impasse())
+        what += d.selected != rt::kNoId ? fmt::format(" -> {} (policy)", agent.operator_name(d.selected))
+                : d.by_policy           ? " -> on-none behavior"
+                                        : " (outputs kept)";
+      fmt::print("cycle {}: {:<28} {}\n", d.cycle, what, outputs_text(agent, d));
+    }
+    if (args.trace) {
+      std::string wm = agent.working_memory();
+      std::string chain = agent.preference_chain();
+      if (jsonl) {
+        fmt::print(stderr, "--- cycle {} working memory\n{}--- decision\n{}", d.cycle, wm, chain);
+      } else {
+        fmt::print("  working memory:\n");
+        for (std::size_t at = 0; at < wm.size();) {
+          std::size_t nl = wm.find('\n', at);
+          fmt::print("    {}\n", wm.substr(at, nl - at));
+          at = nl + 1;
+        }
+        fmt::print("{}", chain);
+      }
+    }
+    for (const std::string& e : args.explain) fmt::print(jsonl ? stderr : stdout, "{}", agent.why(e));
+  }
+  if (frame_errors || runtime_errors)
+    fmt::print(stderr, "norm: {} frame error{}, {} runtime error{}\n", frame_errors, frame_errors == 1 ? "" : "s",
+               runtime_errors, runtime_errors == 1 ? "" : "s");
+  return frame_errors || runtime_errors ? 1 : 0;
+}
+
+int run_test(const TestArgs& args) {
+  int passed = 0, failed = 0, broken = 0;
+  for (const std::string& file : args.files) {
+    SourceManager sm;
+    DiagnosticBag diags;
+    CompileOptions opts;
+    opts.stdlib_dir = args.stdlib_dir;
+    std::string error;
+    BuiltNetwork b = build_network(file, sm, diags, error, opts);
+    if (!b.program) {
+      for (const Diagnostic& d : diags.all())
+        if (d.severity == Severity::Error) fmt::print(stderr, "{}", render_text(d, sm, false));
+      fmt::print(stderr, "norm: error: {}\n", error);
+      ++broken;
+      continue;
+    }
+    for (const NormTestResult& r : run_norm_tests(*b.program, b.network, sm)) {
+      if (r.passed) {
+        ++passed;
+        if (args.verbose) fmt::print("PASS {}: {}\n", file, r.name);
+      } else {
+        ++failed;
+        fmt::print("FAIL {}: {}\n  {}\n", file, r.name, r.failure);
+      }
+    }
+  }
+  fmt::print("{} passed, {} failed{}\n", passed, failed,
+             broken ? fmt::format(", {} file{} did not compile", broken, broken == 1 ? "" : "s") : "");
+  return failed || broken ? 1 : 0;
+}
+
+}  // namespace norm::cli

@@ -1,0 +1,37 @@
+// The runtime's commands: `norm build`, `norm run`, `norm test`, and the
+// network dump of `norm check --dump=rete`.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace norm::cli {
+
+struct BuildArgs {
+  std::string file, out, stdlib_dir;
+};
+int run_build(const BuildArgs& args);
+
+struct RunArgs {
+  std::string file;   // .norm or .normc
+  std::string facts;  // JSON Lines; "-" = stdin
+  std::string format = "text";  // text | jsonl
+  bool trace = false;           // working memory and the preference chain each cycle
+  std::vector<std::string> explain;  // operators to explain each cycle
+  std::uint64_t seed = 1;
+  std::string stdlib_dir;
+};
+int run_run(const RunArgs& args);
+
+struct TestArgs {
+  std::vector<std::string> files;
+  std::string stdlib_dir;
+  bool verbose = false;
+};
+int run_test(const TestArgs& args);
+
+// `norm check --dump=rete [--format=dot]` for one checked file.
+int dump_rete(const std::string& file, const std::string& format, const std::string& stdlib_dir);
+
+}  // namespace norm::cli
