@@ -17,3 +17,8 @@ add_executable(norm_analysis_bench analysis_bench.cc)
 target_link_libraries(norm_analysis_bench PRIVATE norm_analysis norm_bench_gen benchmark::benchmark)
 target_compile_definitions(norm_analysis_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 norm_warnings(norm_analysis_bench)
+
+add_executable(norm_runtime_bench runtime_bench.cc)
+target_link_libraries(norm_runtime_bench PRIVATE norm_analysis norm_rete norm_bench_gen benchmark::benchmark)
+target_compile_definitions(norm_runtime_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+norm_warnings(norm_runtime_bench)

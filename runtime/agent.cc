@@ -103,13 +103,13 @@ void Agent::Impl::put(std::uint32_t obj, std::uint32_t slot, const Val& v) {
   Obj& o = objects[obj];
   std::uint32_t local = slot - net->types[o.type].first_slot;
   WmeId& w = o.attrs[local];
-  if (w != kNil) {
-    if (rete.wme(w).value.same(v)) return;
+  if (w == kNil) {
+    w = rete.add(obj, slot, v);
+  } else if (!rete.wme(w).value.same(v)) {
     WmeId old = w;
-    w = kNil;
-    rete.remove(old);
+    w = kNil;  // `modify` may call back into on_match; keep the table consistent
+    w = rete.modify(old, v);
   }
-  w = rete.add(obj, slot, v);
 }
 
 void Agent::Impl::take(std::uint32_t obj, std::uint32_t slot) {
@@ -186,8 +186,7 @@ bool Agent::Impl::elaborate() {
       elaboration_error = "runaway rules: still firing after " + std::to_string(opts.max_elaborations) +
                           " elaboration waves (last: rule `" +
                           net->sym(net->productions[deltas.back().production].name) + "`)";
-      deltas.clear();
-      return false;
+      return false;  // what is pending stays pending: the next cycle goes on from here
     }
     work.swap(deltas);
     for (const Delta& dl : work) {
@@ -348,7 +347,7 @@ void Agent::set_time(double seconds) {
 const Decision& Agent::step() {
   Impl& m = *impl_;
   const Network& nw = *m.net;
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = m.opts.timing ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   Decision& d = m.d;
   d.candidates.clear();
   d.involved.clear();
@@ -426,8 +425,9 @@ const Decision& Agent::step() {
     if (!m.elaborate()) d.error = m.elaboration_error;
   }
   d.outputs.assign(m.outputs.begin(), m.outputs.end());
-  d.nanos = static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
+  if (m.opts.timing)
+    d.nanos = static_cast<std::uint64_t>(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
   return d;
 }
 

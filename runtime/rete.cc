@@ -16,6 +16,39 @@ Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(l
       amem_nodes_[net.nodes[n].amem].push_back(n);
   for (auto& v : amem_nodes_) std::sort(v.begin(), v.end(), std::greater<>());
   root_token_ = new_token(0, kNil, kNil);
+  find_value_reads();
+}
+
+// A join's element is "read" when a test compares its value (its own tests,
+// or a test below that reaches up to its level), or a production binds a
+// variable to it. Found by walking up from each reader to the level it
+// names.
+void Rete::find_value_reads() {
+  const Network& n = net_;
+  slot_value_read_.assign(n.slots.size(), 0);
+  auto mark_level = [&](std::uint32_t from, std::uint32_t depth) {
+    for (std::uint32_t x = from; x != kNil; x = n.nodes[x].parent) {
+      const Node& nd = n.nodes[x];
+      if (!holds_tokens(nd.kind) || nd.depth != depth) continue;
+      if (nd.parent != kNil && n.nodes[nd.parent].kind == NodeKind::Join)
+        slot_value_read_[n.alpha[n.nodes[nd.parent].amem].slot] = 1;
+      return;
+    }
+  };
+  for (std::uint32_t i = 0; i < n.nodes.size(); ++i) {
+    const Node& nd = n.nodes[i];
+    if (nd.kind != NodeKind::Join && nd.kind != NodeKind::Negative) continue;
+    std::uint32_t level = nd.kind == NodeKind::Join ? n.nodes[nd.parent].depth : nd.depth - 1;
+    for (std::uint32_t t = nd.first_test; t < nd.first_test + nd.n_tests; ++t) {
+      const JoinTest& jt = n.join_tests[t];
+      if (jt.field == Field::Value || jt.levels_up == kSelf) slot_value_read_[n.alpha[nd.amem].slot] = 1;
+      if (jt.levels_up != kSelf && jt.other == Field::Value && jt.levels_up <= level)
+        mark_level(nd.parent, level - jt.levels_up);
+    }
+  }
+  for (const Production& p : n.productions)
+    for (std::uint32_t v = p.first_var; v < p.first_var + p.n_vars; ++v)
+      if (n.vars[v].depth != kNil && n.vars[v].field == Field::Value) mark_level(p.node, n.vars[v].depth);
 }
 
 void Rete::start() { activate_children(0, root_token_); }
@@ -350,6 +383,29 @@ void Rete::partner_result(std::uint32_t partner, TokenId r) {
 
 // ---- working memory ----
 
+void Rete::alpha_insert(std::uint32_t a, WmeId w) {
+  std::uint32_t it;
+  if (free_item_ != kNil) {
+    it = free_item_;
+    free_item_ = items_[it].next;
+  } else {
+    it = static_cast<std::uint32_t>(items_.size());
+    items_.emplace_back();
+  }
+  AlphaItem& ai = items_[it];
+  ai = AlphaItem{};
+  ai.wme = w;
+  ai.amem = a;
+  AmemState& as = amem_state_[a];
+  ai.next = as.head;
+  if (as.head != kNil) items_[as.head].prev = it;
+  as.head = it;
+  ++as.count;
+  ai.wme_next = wmes_[w].items;
+  wmes_[w].items = it;
+  for (std::uint32_t n : amem_nodes_[a]) right_activate(n, w);
+}
+
 WmeId Rete::add(std::uint32_t id, std::uint32_t slot, const Val& v) {
   WmeId w;
   if (free_wme_ != kNil) {
@@ -367,28 +423,76 @@ WmeId Rete::add(std::uint32_t id, std::uint32_t slot, const Val& v) {
   wm.timetag = ++timetag_;
   wm.live = true;
   ++live_wmes_;
-  for (std::uint32_t a : slot_amems_[slot]) {
-    if (!alpha_passes(a, v)) continue;
-    std::uint32_t it;
-    if (free_item_ != kNil) {
-      it = free_item_;
-      free_item_ = items_[it].next;
-    } else {
-      it = static_cast<std::uint32_t>(items_.size());
-      items_.emplace_back();
+  for (std::uint32_t a : slot_amems_[slot])
+    if (alpha_passes(a, v)) alpha_insert(a, w);
+  return w;
+}
+
+// Takes w out of one alpha memory, with the tokens its joins made from it
+// and the blocks its negative nodes hold.
+bool Rete::alpha_drop(std::uint32_t a, WmeId w) {
+  std::uint32_t prev_link = kNil, it = wmes_[w].items;
+  while (it != kNil && items_[it].amem != a) prev_link = it, it = items_[it].wme_next;
+  if (it == kNil) return false;
+  AlphaItem& ai = items_[it];
+  (prev_link != kNil ? items_[prev_link].wme_next : wmes_[w].items) = ai.wme_next;
+  AmemState& as = amem_state_[a];
+  (ai.prev != kNil ? items_[ai.prev].next : as.head) = ai.next;
+  if (ai.next != kNil) items_[ai.next].prev = ai.prev;
+  --as.count;
+  ai.next = free_item_;
+  free_item_ = it;
+  // Tokens made by a join on this memory (searched afresh after each
+  // deletion: deleting one may delete or create others).
+  for (bool again = true; again;) {
+    again = false;
+    for (TokenId t = wmes_[w].tokens; t != kNil; t = tokens_[t].wme_next) {
+      std::uint32_t par = net_.nodes[tokens_[t].node].parent;
+      if (par != kNil && net_.nodes[par].kind == NodeKind::Join && net_.nodes[par].amem == a) {
+        delete_token(t);
+        again = true;
+        break;
+      }
     }
-    AlphaItem& ai = items_[it];
-    ai = AlphaItem{};
-    ai.wme = w;
-    ai.amem = a;
-    AmemState& as = amem_state_[a];
-    ai.next = as.head;
-    if (as.head != kNil) items_[as.head].prev = it;
-    as.head = it;
-    ++as.count;
-    ai.wme_next = wmes_[w].items;
-    wmes_[w].items = it;
-    for (std::uint32_t n : amem_nodes_[a]) right_activate(n, w);
+  }
+  for (bool again = true; again;) {
+    again = false;
+    for (std::uint32_t r = wmes_[w].negs; r != kNil; r = negs_[r].w_next) {
+      if (net_.nodes[tokens_[negs_[r].token].node].amem != a) continue;
+      NegResult& nr = negs_[r];
+      TokenId t = nr.token;
+      (nr.w_prev != kNil ? negs_[nr.w_prev].w_next : wmes_[w].negs) = nr.w_next;
+      if (nr.w_next != kNil) negs_[nr.w_next].w_prev = nr.w_prev;
+      Token& tk = tokens_[t];
+      (nr.t_prev != kNil ? negs_[nr.t_prev].t_next : tk.results) = nr.t_next;
+      if (nr.t_next != kNil) negs_[nr.t_next].t_prev = nr.t_prev;
+      nr.t_next = free_neg_;
+      free_neg_ = r;
+      if (--tk.n_results == 0) activate_children(tk.node, t);
+      again = true;
+      break;
+    }
+  }
+  return true;
+}
+
+WmeId Rete::modify(WmeId w, const Val& v) {
+  std::uint32_t slot = wmes_[w].slot;
+  if (slot_value_read_[slot]) {
+    std::uint32_t id = wmes_[w].id;
+    remove(w);
+    return add(id, slot, v);
+  }
+  wmes_[w].value = v;
+  for (std::uint32_t a : slot_amems_[slot]) {
+    bool now = alpha_passes(a, v);
+    if (!now) {
+      alpha_drop(a, w);
+      continue;
+    }
+    bool was = false;
+    for (std::uint32_t it = wmes_[w].items; it != kNil && !was; it = items_[it].wme_next) was = items_[it].amem == a;
+    if (!was) alpha_insert(a, w);
   }
   return w;
 }

@@ -56,6 +56,12 @@ class Rete {
 
   WmeId add(std::uint32_t id, std::uint32_t slot, const Val& v);
   void remove(WmeId w);
+  // A new value for an element. When nothing below the slot's alpha
+  // memories reads the value itself (only constant tests look at it), the
+  // element is changed in place and only the alpha memories whose test
+  // flips see a change: the cost follows the change, not the network.
+  // Otherwise it is a remove and an add. Returns the element's id.
+  WmeId modify(WmeId w, const Val& v);
 
   const Wme& wme(WmeId w) const { return wmes_[w]; }
   const Token& token(TokenId t) const { return tokens_[t]; }
@@ -139,6 +145,10 @@ class Rete {
   // so a new element is not joined twice with itself).
   std::vector<std::vector<std::uint32_t>> slot_amems_;
   std::vector<std::vector<std::uint32_t>> amem_nodes_;
+  std::vector<std::uint8_t> slot_value_read_;  // by slot: some node or binding reads element values
+  void find_value_reads();
+  void alpha_insert(std::uint32_t amem, WmeId w);
+  bool alpha_drop(std::uint32_t amem, WmeId w);  // false when w is not in it
   std::uint64_t timetag_ = 0;
   std::uint32_t live_wmes_ = 0, live_tokens_ = 0;
   TokenId root_token_ = kNil;

@@ -241,6 +241,14 @@ class Lowerer {
 
   int score(const Item& it, const Scope& sc) const {
     if (it.kind != Item::Kind::Pos) return 1000;  // negations filter: as early as possible
+    const Attribute& attr = p_.types[it.type].attrs[it.attr];
+    // An equality on a unique attribute (^target true) keeps at most one
+    // object: nothing is more selective.
+    if (attr.unique)
+      for (const ValueTest& t : *it.tests)
+        if (!t.is_var && t.rel == Rel::Eq && t.disjuncts.empty() &&
+            (t.value.kind != TypeKind::Bool || t.value.integer == 1))
+          return 2000;
     int s = 0;
     for (const ValueTest& t : *it.tests) {
       if (!t.is_var) s += t.rel == Rel::Eq ? 6 : 4;

@@ -44,6 +44,7 @@ NetworkPtr load_normc_bytes(const std::vector<std::uint8_t>& bytes, std::string&
 struct AgentOptions {
   std::uint64_t seed = 1;                // selection among indifferent operators
   std::uint32_t max_elaborations = 100;  // rule waves per phase before "runaway rules"
+  bool timing = true;                    // fill Decision::nanos (two clock reads a cycle)
 };
 
 using ObjectId = std::uint32_t;

@@ -55,11 +55,36 @@ struct Val {
 // The relations of the language (same order as the compiler's Rel).
 enum class Rel : std::uint8_t { Eq, Ne, Lt, Le, Gt, Ge, SameType };
 
-// Compares two values. Strings compare by symbol for = and <>; ordering
-// of strings needs their text, which the caller supplies through `cmp`
-// (may be null: then strings are only equal or not).
+// Compares two values. Strings compare by symbol for = and <>; their order
+// needs their text, which the caller supplies through `order` (may be
+// null: then strings are only equal or not). Inline: it is the inner loop
+// of matching.
 using StringOrder = int (*)(const void* ctx, std::int64_t a, std::int64_t b);
-bool compare(const Val& a, Rel rel, const Val& b, StringOrder order = nullptr,
-             const void* ctx = nullptr);
+inline bool compare(const Val& a, Rel rel, const Val& b, StringOrder order = nullptr,
+                    const void* ctx = nullptr) {
+  if (rel == Rel::SameType) return a.kind == b.kind && a.aux == b.aux;
+  if (a.kind != b.kind || a.aux != b.aux) return rel == Rel::Ne;
+  int c;
+  if (a.kind == VKind::Real) {
+    c = a.real < b.real ? -1 : a.real > b.real ? 1 : 0;
+  } else if (a.kind == VKind::String || a.kind == VKind::Object) {
+    if (a.integer == b.integer) c = 0;
+    else if (rel == Rel::Eq || rel == Rel::Ne) c = 1;
+    else if (a.kind == VKind::String && order) c = order(ctx, a.integer, b.integer);
+    else return false;  // identifiers have no order; strings need their text
+  } else {
+    c = a.integer < b.integer ? -1 : a.integer > b.integer ? 1 : 0;
+  }
+  switch (rel) {
+    case Rel::Eq: return c == 0;
+    case Rel::Ne: return c != 0;
+    case Rel::Lt: return c < 0;
+    case Rel::Le: return c <= 0;
+    case Rel::Gt: return c > 0;
+    case Rel::Ge: return c >= 0;
+    case Rel::SameType: return true;
+  }
+  return false;
+}
 
 }  // namespace norm::rt

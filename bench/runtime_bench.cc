@@ -1,0 +1,328 @@
+// The decision cycle's speed (issue: RETE compiler and runtime).
+//
+// cycle/thesis/rete       one cycle on norms/social-speed.norm: five input
+//                         values updated (the followed person's distance and
+//                         interaction, two other people's distances, the
+//                         environment), then step(); per-cycle median and
+//                         p99.9 as counters, and heap allocations per cycle.
+// cycle/thesis/reference  the same cycles with the from-scratch reference
+//                         matcher and decision procedure (the baseline).
+// compile/N, cycle/N      generated bases of N operators: compile + lower
+//                         time and .normc size; per-cycle time when 1% (or
+//                         10%) of the input values change.
+//
+// Reference figure (from the issue): Soar 9.6.3 runs the thesis's nine
+// operators at 3-10 us kernel time and 25-35 us per decision with its I/O.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <new>
+#include <sstream>
+
+#include "bench/generate.h"
+#include "bench/ratio_reporter.h"
+#include "compiler/analysis/decision.h"
+#include "compiler/analysis/match.h"
+#include "compiler/rete/lower.h"
+#include "compiler/sema/compile.h"
+#include "norm/agent.h"
+#include "runtime/network.h"
+#include "runtime/normc.h"
+
+// Counting allocations: every operator new of the process goes through here
+// (malloc and free underneath, which GCC flags as mismatched: they are not).
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+static std::atomic<std::uint64_t> g_allocs{0};
+void* operator new(std::size_t n) {
+  g_allocs.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+using namespace norm;
+
+struct Compiled {
+  std::optional<Program> program;
+  rt::NetworkPtr net;
+};
+
+Compiled compile_text(const std::string& name, const std::string& text) {
+  SourceManager sm;
+  DiagnosticBag diags;
+  Compiled c;
+  c.program = compile_source(name, text, sm, diags);
+  if (!c.program || diags.has_errors()) {
+    std::fprintf(stderr, "%s does not compile\n", name.c_str());
+    std::exit(1);
+  }
+  c.net = std::make_shared<const rt::Network>(lower(*c.program, &sm));
+  return c;
+}
+
+const Compiled& thesis() {
+  static Compiled c = [] {
+    std::ifstream in(std::string(NORM_SOURCE_DIR) + "/norms/social-speed.norm");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    SourceManager sm;
+    DiagnosticBag diags;
+    Compiled r;
+    r.program = compile_file(std::string(NORM_SOURCE_DIR) + "/norms/social-speed.norm", sm, diags);
+    r.net = std::make_shared<const rt::Network>(lower(*r.program, &sm));
+    return r;
+  }();
+  return c;
+}
+
+// A perception sequence: the person walks away and back, others move, the
+// environment changes now and then.
+struct Frame {
+  double target_distance, d2, d3;
+  int interaction, topology, density;
+};
+std::vector<Frame> frames(std::size_t n) {
+  std::vector<Frame> out;
+  std::uint64_t s = 12345;
+  auto rnd = [&] {
+    s ^= s << 13;
+    s ^= s >> 7;
+    s ^= s << 17;
+    return static_cast<double>(s % 10000) / 10000.0;
+  };
+  double d = 2;
+  int topo = 0, dens = 0, inter = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    d = std::clamp(d + (rnd() - 0.5) * 0.6, 0.3, 8.0);
+    if (i % 40 == 0) topo = static_cast<int>(rnd() * 4) % 4;
+    if (i % 25 == 0) dens = rnd() < 0.3;
+    if (i % 60 == 0) inter = rnd() < 0.8 ? 0 : rnd() < 0.5 ? 1 : 3;  // following / arrived / in-queue
+    out.push_back({d, 1 + 5 * rnd(), 1 + 5 * rnd(), inter, topo, dens});
+  }
+  return out;
+}
+
+void report_percentiles(benchmark::State& st, std::vector<double>& ns) {
+  if (ns.empty()) return;
+  std::sort(ns.begin(), ns.end());
+  st.counters["median_ns"] = ns[ns.size() / 2];
+  st.counters["p99.9_ns"] = ns[std::min(ns.size() - 1, ns.size() * 999 / 1000)];
+}
+
+void BM_ThesisRete(benchmark::State& st) {
+  const Compiled& c = thesis();
+  rt::AgentOptions ao;
+  ao.timing = false;  // the benchmark times the whole cycle itself
+  rt::Agent agent(c.net, ao);
+  rt::AttrRef topo = agent.attr("environment", "topology"), dens = agent.attr("environment", "density");
+  rt::AttrRef dist = agent.attr("agent", "distance"), target = agent.attr("agent", "target"),
+              inter = agent.attr("agent", "interaction"), id = agent.attr("agent", "id");
+  static const char* topologies[] = {"open", "corridor", "nearing-intersection", "on-intersection"};
+  static const char* interactions[] = {"following", "arrived", "crossing", "in-queue"};
+  rt::Val topo_v[4], inter_v[4], dens_v[2] = {agent.enum_value(dens, "sparse"), agent.enum_value(dens, "crowded")};
+  for (int i = 0; i < 4; ++i) topo_v[i] = agent.enum_value(topo, topologies[i]), inter_v[i] = agent.enum_value(inter, interactions[i]);
+  rt::ObjectId env, a1, a2, a3;
+  agent.add_object("environment", &env);
+  agent.add_object("agent", &a1);
+  agent.add_object("agent", &a2);
+  agent.add_object("agent", &a3);
+  agent.set(a1, id, rt::Val::int_(1));
+  agent.set(a2, id, rt::Val::int_(2));
+  agent.set(a3, id, rt::Val::int_(3));
+  agent.set(a1, target, rt::Val::boolean(true));
+  agent.set(a2, target, rt::Val::boolean(false));
+  agent.set(a3, target, rt::Val::boolean(false));
+  agent.set(a2, inter, inter_v[2]);
+  agent.set(a3, inter, inter_v[2]);
+  std::vector<Frame> fs = frames(4096);
+  auto cycle = [&](const Frame& f) {
+    agent.set(env, topo, topo_v[f.topology]);
+    agent.set(env, dens, dens_v[f.density]);
+    agent.set(a1, dist, rt::Val::real_(f.target_distance));
+    agent.set(a1, inter, inter_v[f.interaction]);
+    agent.set(a2, dist, rt::Val::real_(f.d2));
+    agent.set(a3, dist, rt::Val::real_(f.d3));
+    return agent.step().selected;
+  };
+  for (const Frame& f : fs) cycle(f);  // warm the pools
+  std::vector<double> ns;
+  ns.reserve(1 << 22);
+  std::size_t i = 0;
+  std::uint64_t a0 = g_allocs.load();
+  std::uint64_t cycles = 0;
+  for (auto _ : st) {
+    auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(cycle(fs[i]));
+    auto t1 = std::chrono::steady_clock::now();
+    if (ns.size() < ns.capacity()) ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+    i = (i + 1) % fs.size();
+    ++cycles;
+  }
+  st.counters["allocs/cycle"] = static_cast<double>(g_allocs.load() - a0) / static_cast<double>(cycles);
+  report_percentiles(st, ns);
+}
+BENCHMARK(BM_ThesisRete)->Name("cycle/thesis/rete");
+
+void BM_ThesisReference(benchmark::State& st) {
+  const Compiled& c = thesis();
+  const Program& p = *c.program;
+  PreferenceTable table(p);
+  WorkingMemory wm = WorkingMemory::empty(p);
+  Index env_t = p.types[0].attrs[p.types[0].find("environment")].type.id;
+  Index ag_t = p.types[0].attrs[p.types[0].find("agent")].type.id;
+  const ObjectType& et = p.types[env_t];
+  const ObjectType& at = p.types[ag_t];
+  auto ev = [&](const ObjectType& t, const char* attr, int i) {
+    Value v;
+    v.kind = TypeKind::Enum;
+    v.enum_id = t.attrs[t.find(attr)].type.id;
+    v.integer = i;
+    return v;
+  };
+  auto len = [](double d) {
+    Value v;
+    v.kind = TypeKind::Real;
+    v.dim = Dim::Length;
+    v.real = d;
+    return v;
+  };
+  wm.objects.push_back({env_t, std::vector<std::optional<Value>>(et.attrs.size())});
+  for (int k = 0; k < 3; ++k) {
+    wm.objects.push_back({ag_t, std::vector<std::optional<Value>>(at.attrs.size())});
+    Value b;
+    b.kind = TypeKind::Bool;
+    b.integer = k == 0;
+    wm.objects.back().attrs[at.find("target")] = b;
+    Value idv;
+    idv.kind = TypeKind::Int;
+    idv.integer = k + 1;
+    wm.objects.back().attrs[at.find("id")] = idv;
+    wm.objects.back().attrs[at.find("interaction")] = ev(at, "interaction", 2);
+  }
+  std::vector<Frame> fs = frames(4096);
+  std::size_t i = 0;
+  static const int inter_index[] = {0, 1, 2, 3};
+  for (auto _ : st) {
+    const Frame& f = fs[i];
+    wm.objects[0].attrs[et.find("topology")] = ev(et, "topology", f.topology);
+    wm.objects[0].attrs[et.find("density")] = ev(et, "density", f.density);
+    wm.objects[1].attrs[at.find("distance")] = len(f.target_distance);
+    wm.objects[1].attrs[at.find("interaction")] = ev(at, "interaction", inter_index[f.interaction]);
+    wm.objects[2].attrs[at.find("distance")] = len(f.d2);
+    wm.objects[3].attrs[at.find("distance")] = len(f.d3);
+    elaborate(p, wm);
+    Outcome o = decide(p, table, proposed(p, wm), active_preferences(p, wm));
+    benchmark::DoNotOptimize(o.kind);
+    i = (i + 1) % fs.size();
+  }
+}
+BENCHMARK(BM_ThesisReference)->Name("cycle/thesis/reference");
+
+// ---- scale ----
+
+const Compiled& base(int ops) {
+  static std::map<int, Compiled> cache;
+  auto it = cache.find(ops);
+  if (it != cache.end()) return it->second;
+  bench::BaseShape shape;
+  shape.operators = ops;
+  return cache[ops] = compile_text("base.norm", bench::generate_base(shape));
+}
+
+void BM_Compile(benchmark::State& st) {
+  bench::BaseShape shape;
+  shape.operators = static_cast<int>(st.range(0));
+  std::string text = bench::generate_base(shape);
+  std::size_t bytes = 0;
+  for (auto _ : st) {
+    Compiled c = compile_text("base.norm", text);
+    bytes = rt::write_normc(*c.net).size();
+    benchmark::DoNotOptimize(c.net.get());
+  }
+  st.counters["normc_bytes"] = static_cast<double>(bytes);
+}
+BENCHMARK(BM_Compile)->Name("compile")->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// 20 people with 6 numeric attributes and an environment with 8 enums: 168
+// input values. range(1) = how many change per cycle (2 = 1%, 17 = 10%):
+// a numeric value drifts by 0.1 m, an enum takes a random value.
+void BM_ScaleCycle(benchmark::State& st) {
+  const Compiled& c = base(static_cast<int>(st.range(0)));
+  rt::AgentOptions ao;
+  ao.timing = false;
+  rt::Agent agent(c.net, ao);
+  rt::ObjectId env;
+  agent.add_object("env", &env);
+  std::vector<rt::AttrRef> enums, nums;
+  for (std::size_t e = 0; e < 8; ++e) enums.push_back(agent.attr("env", "e" + std::to_string(e)));
+  for (std::size_t n = 0; n < 6; ++n) nums.push_back(agent.attr("agent", "n" + std::to_string(n)));
+  rt::AttrRef kind = agent.attr("agent", "kind"), target = agent.attr("agent", "target");
+  for (std::size_t e = 0; e < 8; ++e) agent.set(env, enums[e], agent.enum_value(enums[e], "v0"));
+  std::vector<rt::ObjectId> people(20);
+  std::vector<double> values(20 * 6);
+  for (std::size_t k = 0; k < 20; ++k) {
+    agent.add_object("agent", &people[k]);
+    agent.set(people[k], target, rt::Val::boolean(k == 0));
+    agent.set(people[k], kind, agent.enum_value(kind, "v" + std::to_string(k % 6)));
+    for (std::size_t n = 0; n < 6; ++n) {
+      values[k * 6 + n] = 1.0 + static_cast<double>(k % 5);
+      agent.set(people[k], nums[n], rt::Val::real_(values[k * 6 + n]));
+    }
+  }
+  agent.step();
+  std::uint64_t s = 99;
+  auto rnd = [&](std::uint64_t m) {
+    s ^= s << 13;
+    s ^= s >> 7;
+    s ^= s << 17;
+    return s % m;
+  };
+  std::int64_t changes = st.range(1);
+  std::vector<double> ns;
+  ns.reserve(1 << 20);
+  for (auto _ : st) {
+    auto t0 = std::chrono::steady_clock::now();
+    for (std::int64_t k = 0; k < changes; ++k) {
+      std::uint64_t which = rnd(168);
+      if (which < 8) {
+        agent.set(env, enums[which], agent.enum_value(enums[which], "v" + std::to_string(rnd(6))));
+      } else {
+        std::uint64_t person = (which - 8) / 8, attr = (which - 8) % 8;
+        // people move a little each cycle: a value drifts by 0.1 m
+        if (attr < 6) {
+          double& x = values[person * 6 + attr];
+          x = std::clamp(x + (rnd(2) ? 0.1 : -0.1), 0.0, 8.0);
+          agent.set(people[person], nums[attr], rt::Val::real_(x));
+        }
+        else agent.set(people[person], kind, agent.enum_value(kind, "v" + std::to_string(rnd(6))));
+      }
+    }
+    benchmark::DoNotOptimize(agent.step().selected);
+    auto t1 = std::chrono::steady_clock::now();
+    if (ns.size() < ns.capacity()) ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+  }
+  report_percentiles(st, ns);
+  st.counters["tokens"] = agent.live_tokens();
+}
+BENCHMARK(BM_ScaleCycle)->Name("cycle")->ArgsProduct({{100, 1000, 10000}, {2, 17}});
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using R = norm::bench::RatioReporter::Ratio;
+  return norm::bench::run_with_ratios(
+      argc, argv,
+      norm::bench::RatioReporter(
+          "Decision cycle, ratios in this run",
+          {R{"cycle/thesis/reference", "cycle/thesis/rete", "the RETE runtime is this many times faster"},
+           R{"cycle/10000/2", "cycle/100/2", "10,000 vs 100 operators, 1% of inputs change"},
+           R{"cycle/1000/17", "cycle/1000/2", "1,000 operators: 10% vs 1% of inputs change"}},
+          "reference figure: Soar 9.6.3, same nine operators: 3-10 us kernel, 25-35 us per decision with I/O"));
+}

@@ -1,0 +1,349 @@
+// The runtime through its public API: the thesis's outcomes as Soar 9.6
+// gives them, impasse policies, memory, explanations, bad input.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "compiler/rete/lower.h"
+#include "norm/agent.h"
+#include "norm/compile.h"
+#include "runtime/network.h"
+#include "runtime/normc.h"
+#include "tests/unit/test_util.h"
+
+using namespace norm;
+
+namespace {
+
+rt::NetworkPtr net_of(const std::string& text) {
+  test::Result r = test::compile(text);
+  REQUIRE_MESSAGE(r.program.has_value(), r.text);
+  return std::make_shared<const rt::Network>(lower(*r.program, nullptr));
+}
+
+rt::NetworkPtr thesis() {
+  std::string error;
+  rt::NetworkPtr n = rt::compile_norm(std::string(NORM_SOURCE_DIR) + "/norms/social-speed.norm", error);
+  REQUIRE_MESSAGE(n != nullptr, error);
+  return n;
+}
+
+// One perception: environment and the followed person.
+struct Perception {
+  const char* topology = "open";
+  const char* density = "sparse";
+  const char* interaction = "following";
+  double distance = 2;
+};
+
+rt::Frame frame(const Perception& p) {
+  rt::Frame f;
+  f.objects.push_back({"environment", {}, {{"topology", p.topology}, {"density", p.density}}});
+  f.objects.push_back({"agent",
+                       {{"id", rt::Val::int_(1)}, {"target", rt::Val::boolean(true)}, {"distance", rt::Val::real_(p.distance)}},
+                       {{"interaction", p.interaction}}});
+  return f;
+}
+
+std::vector<std::string> names(const rt::Agent& a, const std::vector<std::uint32_t>& ops) {
+  std::vector<std::string> out;
+  for (std::uint32_t o : ops) out.emplace_back(a.operator_name(o));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+const rt::Decision& run(rt::Agent& a, const Perception& p) {
+  rt::Status s = a.set_frame(frame(p));
+  REQUIRE_MESSAGE(s.ok(), s.error);
+  return a.step();
+}
+
+}  // namespace
+
+TEST_CASE("the thesis rules give the outcomes Soar 9.6 gives") {
+  rt::Agent a(thesis());
+  SUBCASE("queueing with corridor-follow: a tie impasse") {
+    const rt::Decision& d = run(a, {"corridor", "sparse", "in-queue", 2});
+    CHECK(d.outcome == rt::OutcomeKind::Tie);
+    CHECK(names(a, d.involved) == std::vector<std::string>{"corridor-follow", "queueing"});
+  }
+  SUBCASE("arrived with a topology operator: a tie impasse") {
+    const rt::Decision& d = run(a, {"open", "sparse", "arrived", 2});
+    CHECK(d.outcome == rt::OutcomeKind::Tie);
+    CHECK(names(a, d.involved) == std::vector<std::string>{"arrived", "follow"});
+  }
+  SUBCASE("corridor-pursuit with crowded-environment: crowded-environment") {
+    const rt::Decision& d = run(a, {"corridor", "crowded", "following", 6});
+    CHECK(d.outcome == rt::OutcomeKind::Selected);
+    CHECK(a.operator_name(d.selected) == "crowded-environment");
+    CHECK(a.format_output(a.output("max-speed")) == "0.4 m/s");
+  }
+  SUBCASE("three candidates, one binary = between two of them: a tie") {
+    // follow = crowded-environment, and arrived > crowded-environment: with
+    // all three proposed, arrived and follow are not ordered.
+    const rt::Decision& d = run(a, {"open", "crowded", "arrived", 2});
+    CHECK(d.outcome == rt::OutcomeKind::Tie);
+    CHECK(names(a, d.involved) == std::vector<std::string>{"arrived", "follow"});
+  }
+  SUBCASE("follow = crowded-environment alone: indifferent, one is selected") {
+    const rt::Decision& d = run(a, {"open", "crowded", "following", 2});
+    CHECK(d.outcome == rt::OutcomeKind::Indifferent);
+    std::string sel(a.operator_name(d.selected));
+    CHECK((sel == "follow" || sel == "crowded-environment"));
+  }
+  SUBCASE("exactly 4 m: nothing is proposed") {
+    const rt::Decision& d = run(a, {"open", "sparse", "following", 4});
+    CHECK(d.outcome == rt::OutcomeKind::None);
+    CHECK(d.candidates.empty());
+  }
+}
+
+TEST_CASE("an impasse keeps the previous outputs by default") {
+  rt::Agent a(thesis());
+  run(a, {"open", "sparse", "following", 6});  // pursuit: 1.0 m/s
+  CHECK(a.format_output(a.output("max-speed")) == "1 m/s");
+  run(a, {"open", "crowded", "following", 6});  // crowded-environment: 0.4 m/s
+  const rt::Decision& d = run(a, {"open", "sparse", "following", 4});
+  CHECK(d.outcome == rt::OutcomeKind::None);
+  CHECK(!d.by_policy);
+  CHECK(a.format_output(a.output("max-speed")) == "0.4 m/s");
+}
+
+TEST_CASE("impasse policies") {
+  std::string base = std::string(test::kSchema) +
+                     "operator a (state ^agent <x>) (<x> ^target true) --> (^max-speed 0.5 m/s)\n"
+                     "operator b (state ^agent <x>) (<x> ^target true) --> (^max-speed 0.6 m/s)\n";
+  auto one = [](rt::Agent& ag) {
+    rt::ObjectId o;
+    REQUIRE(ag.add_object("agent", &o).ok());
+    REQUIRE(ag.set(o, ag.attr("agent", "target"), rt::Val::boolean(true)).ok());
+    return &ag.step();
+  };
+  SUBCASE("on tie first") {
+    rt::Agent ag(net_of(base + "on tie first\n"));
+    const rt::Decision* d = one(ag);
+    CHECK(d->outcome == rt::OutcomeKind::Tie);
+    CHECK(d->by_policy);
+    CHECK(ag.operator_name(d->selected) == "a");
+    CHECK(ag.format_output(ag.output("max-speed")) == "0.5 m/s");
+  }
+  SUBCASE("on tie error") {
+    rt::Agent ag(net_of(base + "on tie error\n"));
+    const rt::Decision* d = one(ag);
+    CHECK(d->error == "tie impasse (on tie error)");
+    CHECK(d->selected == rt::kNoId);
+  }
+  SUBCASE("on none BEHAVIOR") {
+    rt::Agent ag(net_of(base + "on none slowed\n"));
+    const rt::Decision& d = ag.step();  // nobody there: nothing proposed
+    CHECK(d.outcome == rt::OutcomeKind::None);
+    CHECK(d.by_policy);
+    CHECK(ag.format_output(ag.output("max-speed")) == "0.4 m/s");
+  }
+  SUBCASE("conflict") {
+    rt::Agent ag(net_of(base + "prefer a > b\nprefer b > a\non conflict error\n"));
+    const rt::Decision* d = one(ag);
+    CHECK(d->outcome == rt::OutcomeKind::Conflict);
+    CHECK(d->error == "conflict impasse (on conflict error)");
+  }
+  SUBCASE("require twice: constraint failure") {
+    rt::Agent ag(net_of(base + "prefer a require\nprefer b require\n"));
+    CHECK(one(ag)->outcome == rt::OutcomeKind::ConstraintFailure);
+  }
+}
+
+TEST_CASE("numeric indifference selects by the seed, the same way every run") {
+  std::string text = std::string(test::kSchema) +
+                     "operator a (state ^agent <x>) (<x> ^target true) --> (^max-speed 0.5 m/s)\n"
+                     "operator b (state ^agent <x>) (<x> ^target true) --> (^max-speed 0.6 m/s)\n"
+                     "prefer a = 0.2\nprefer b = 0.9\n";
+  rt::NetworkPtr n = net_of(text);
+  auto picks = [&](std::uint64_t seed) {
+    rt::Agent ag(n, rt::AgentOptions{seed, 100, true});
+    rt::ObjectId o;
+    ag.add_object("agent", &o);
+    ag.set(o, ag.attr("agent", "target"), rt::Val::boolean(true));
+    std::string s;
+    for (int i = 0; i < 200; ++i) s += ag.operator_name(ag.step().selected);
+    return s;
+  };
+  CHECK(picks(7) == picks(7));
+  CHECK(picks(7) != picks(8));
+  std::string p = picks(7);
+  std::size_t bs = static_cast<std::size_t>(std::count(p.begin(), p.end(), 'b'));
+  CHECK(bs > 100);  // b has the larger weight: exp(0.9) vs exp(0.2), about 2 to 1
+  CHECK(bs < 185);
+}
+
+TEST_CASE("memory persists across cycles and rules retract") {
+  std::string text = std::string(test::kSchema) +
+                     "derived { ^close bool }\nmemory { ^seen-close bool = false }\n"
+                     "rule close (state <s> ^agent <a>) (<a> ^distance < 1 m) --> (<s> ^close true)\n"
+                     "operator note (state ^close true ^seen-close false) --> (state ^seen-close true)\n"
+                     "operator remember (state ^seen-close true) -(state ^close true) --> slowed\n"
+                     "operator idle -(state ^close true) (state ^seen-close false) --> (^max-speed 1 m/s)\n";
+  rt::Agent ag(net_of(text));
+  rt::ObjectId o;
+  ag.add_object("agent", &o);
+  rt::AttrRef d = ag.attr("agent", "distance");
+  ag.set(o, d, rt::Val::real_(3));
+  CHECK(ag.operator_name(ag.step().selected) == "idle");
+  ag.set(o, d, rt::Val::real_(0.5));
+  const rt::Decision& d2 = ag.step();
+  CHECK(ag.operator_name(d2.selected) == "note");
+  CHECK(d2.fired.size() == 1);
+  ag.set(o, d, rt::Val::real_(3));  // the rule retracts ^close; the memory stays
+  CHECK(ag.operator_name(ag.step().selected) == "remember");
+  CHECK(ag.format_output(ag.output("max-speed")) == "0.4 m/s");
+}
+
+TEST_CASE("runaway rules are stopped with an error") {
+  std::string text = std::string(test::kSchema) +
+                     "derived { ^a bool ^b bool }\n"
+                     "rule r1 (state <s>) -(state ^b true) --> (<s> ^a true)\n"
+                     "rule r2 (state <s> ^a true) --> (<s> ^b true)\n"
+                     "operator go (state ^agent <x>) --> (^max-speed 1 m/s)\n";
+  test::Result r = test::compile(text);
+  REQUIRE_MESSAGE(r.program.has_value(), r.text);
+  rt::Agent ag(std::make_shared<const rt::Network>(lower(*r.program, nullptr)), rt::AgentOptions{1, 20, true});
+  const rt::Decision& d = ag.step();
+  CHECK(d.error.find("runaway rules: still firing after 20 elaboration waves") == 0);
+  ag.step();  // and the agent keeps running
+}
+
+TEST_CASE("bad input is refused with a clear error, and the agent keeps running") {
+  rt::Agent a(thesis());
+  run(a, {"open", "sparse", "following", 6});
+  rt::Frame f = frame({"open", "sparse", "following", 2});
+  SUBCASE("NaN") {
+    f.objects[1].attrs[2].second = rt::Val::real_(std::numeric_limits<double>::quiet_NaN());
+    CHECK(a.set_frame(f).error == "object 2 (agent): ^distance must be a finite number, not NaN");
+  }
+  SUBCASE("infinity") {
+    f.objects[1].attrs[2].second = rt::Val::real_(HUGE_VAL);
+    CHECK(a.set_frame(f).error == "object 2 (agent): ^distance must be a finite number, not infinite");
+  }
+  SUBCASE("unknown object") {
+    f.objects.push_back({"robot", {}, {}});
+    CHECK(a.set_frame(f).error == "object 3 (robot): unknown input `robot`");
+  }
+  SUBCASE("unknown attribute") {
+    f.objects[1].attrs.emplace_back("speed", rt::Val::real_(1));
+    CHECK(a.set_frame(f).error == "object 2 (agent): `agent` has no attribute ^speed");
+  }
+  SUBCASE("wrong type") {
+    f.objects[1].attrs[1].second = rt::Val::real_(1);
+    CHECK(a.set_frame(f).error == "object 2 (agent): ^target wants a bool, not a number");
+  }
+  SUBCASE("bad enum value") {
+    f.objects[0].symbols[0].second = "hallway";
+    CHECK(a.set_frame(f).error ==
+          "object 1 (environment): ^topology `hallway` is not a value of topology (open, corridor, "
+          "nearing-intersection, on-intersection)");
+  }
+  SUBCASE("missing attribute") {
+    f.objects[1].attrs.pop_back();
+    CHECK(a.set_frame(f).error == "object 2 (agent): ^distance is missing (it is not optional)");
+  }
+  SUBCASE("a single input twice") {
+    f.objects.push_back(f.objects[0]);
+    CHECK(a.set_frame(f).error == "object 3 (environment): input `environment` is not `multiple` and appears twice");
+  }
+  SUBCASE("unique broken") {
+    f.objects.push_back(f.objects[1]);
+    f.objects[2].attrs[0].second = rt::Val::int_(2);
+    CHECK(a.set_frame(f).error == "objects 2 and 3: ^target is unique, both have true");
+  }
+  // Nothing changed: the previous perception still holds.
+  CHECK(a.operator_name(a.step().selected) == "pursuit");
+  // The typed API checks the same way.
+  rt::ObjectId o;
+  CHECK(a.add_object("environment", &o).error == "input `environment` is not `multiple`: it has an object already");
+  CHECK(a.set(999, a.attr("agent", "distance"), rt::Val::real_(1)).error == "no such object");
+  CHECK(!a.attr("agent", "nope").valid());
+}
+
+TEST_CASE("why and why-not name the first failing condition") {
+  rt::Agent a(thesis());
+  run(a, {"corridor", "sparse", "following", 2});
+  std::string why = a.why("corridor-follow");
+  CHECK(why.find("`corridor-follow` matches (1 instance)") == 0);
+  std::string not_ = a.why_not("pursuit");
+  CHECK(not_.find("`pursuit` does not match") == 0);
+  CHECK(not_.find("2. (<*2> ^topology open)   0 matches   <- the first condition that fails") != std::string::npos);
+  CHECK(not_.find("(E1 ^topology corridor)   fails the test") != std::string::npos);
+  std::string chain = a.preference_chain();
+  CHECK(chain.find("outcome: selected, applied corridor-follow") != std::string::npos);
+}
+
+TEST_CASE(".normc round trip, and every damaged file is refused") {
+  rt::NetworkPtr n = thesis();
+  std::vector<std::uint8_t> bytes = rt::write_normc(*n);
+  rt::Network back;
+  std::string error;
+  REQUIRE(rt::read_normc(bytes, back, error));
+  CHECK(rt::write_normc(back) == bytes);
+  // the loaded network decides as the compiled one does
+  rt::Agent a(std::make_shared<const rt::Network>(back));
+  CHECK(a.operator_name(run(a, {"corridor", "crowded", "following", 6}).selected) == "crowded-environment");
+
+  for (std::size_t len = 0; len < bytes.size(); ++len) {
+    std::vector<std::uint8_t> cut(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(len));
+    rt::Network out;
+    std::string e;
+    CHECK_FALSE(rt::read_normc(cut, out, e));
+    CHECK(!e.empty());
+  }
+  std::size_t refused = 0;
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::vector<std::uint8_t> bad = bytes;
+    bad[i] ^= 0x5a;
+    rt::Network out;
+    std::string e;
+    refused += !rt::read_normc(bad, out, e);
+  }
+  CHECK(refused == bytes.size());
+  std::vector<std::uint8_t> v2 = bytes;
+  v2[8] = 2;
+  CHECK((rt::read_normc(v2, back, error), error) ==
+        ".normc version 2, this runtime reads version 1: rebuild it with `norm build`");
+  std::vector<std::uint8_t> magic = bytes;
+  magic[0] = 'X';
+  CHECK((rt::read_normc(magic, back, error), error) == "not a .normc file (bad magic)");
+}
+
+TEST_CASE("a .normc damaged behind a valid checksum is refused by validation, or runs safely") {
+  // The checksum catches accidents; validation catches the rest: damage the
+  // payload, then recompute the checksum as a forger would.
+  rt::NetworkPtr n = thesis();
+  std::vector<std::uint8_t> bytes = rt::write_normc(*n);
+  auto reseal = [](std::vector<std::uint8_t>& b) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (std::size_t i = 32; i < b.size(); ++i) h = (h ^ b[i]) * 0x100000001b3ull;
+    for (int k = 0; k < 8; ++k) b[24 + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(h >> (8 * k));
+  };
+  std::size_t accepted = 0;
+  for (std::size_t i = 32; i < bytes.size(); ++i) {
+    for (std::uint8_t x : {std::uint8_t(0x01), std::uint8_t(0x80), std::uint8_t(0xff)}) {
+      std::vector<std::uint8_t> bad = bytes;
+      bad[i] ^= x;
+      reseal(bad);
+      auto out = std::make_shared<rt::Network>();
+      std::string e;
+      if (!rt::read_normc(bad, *out, e)) continue;
+      ++accepted;
+      // A network that passes validation must run without harm.
+      rt::Agent a(out);
+      rt::Frame f = frame({"open", "crowded", "arrived", 2});
+      (void)a.set_frame(f);
+      a.step();
+      a.why("pursuit");
+      a.preference_chain();
+    }
+  }
+  MESSAGE(accepted << " of " << 3 * (bytes.size() - 32) << " resealed damages passed validation and ran");
+}
