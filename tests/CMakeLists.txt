@@ -30,6 +30,8 @@ file(GLOB NORM_SHIPPED CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/norms/*.norm ${PR
 foreach(f ${NORM_SHIPPED})
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${f})
   add_test(NAME check/${rel} COMMAND norm check ${f})
+  # and their `test` blocks pass
+  add_test(NAME test/${rel} COMMAND norm test ${f})
 endforeach()
 
 # A short fuzz run of the front end, when clang's libFuzzer is available.

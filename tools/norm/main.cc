@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
   cmd_run->add_option("--format", run.format, "text (default) or jsonl")->check(CLI::IsMember({"text", "jsonl"}));
   cmd_run->add_flag("--trace", run.trace, "Print the working memory and the preference chain each cycle");
   cmd_run->add_option("--explain", run.explain, "Explain an operator each cycle: which conditions match, which fails");
+  cmd_run->add_flag("--timing", run.timing, "jsonl: add each step's time in nanoseconds");
   cmd_run->add_option("--seed", run.seed, "Seed of the selection among indifferent operators");
   cmd_run->add_option("--stdlib", run.stdlib_dir, "Read std.* modules from this folder");
 

@@ -209,12 +209,13 @@ int run_run(const RunArgs& args) {
       for (std::uint32_t r : d.fired)
         fired += (fired.empty() ? "" : ",") + json_quote(agent.network().sym(agent.network().productions[r].name));
       fmt::print("{{\"cycle\":{},\"outcome\":\"{}\",\"selected\":{},\"by_policy\":{},\"candidates\":[{}],"
-                 "\"impasse\":[{}],\"bindings\":{{{}}},\"outputs\":{{{}}},\"fired\":[{}]{}{},\"nanos\":{}}}\n",
+                 "\"impasse\":[{}],\"bindings\":{{{}}},\"outputs\":{{{}}},\"fired\":[{}]{}{}{}}}\n",
                  d.cycle, rt::outcome_text(d.outcome),
                  d.selected == rt::kNoId ? "null" : json_quote(std::string(agent.operator_name(d.selected))),
                  d.by_policy, names(d.candidates, true), names(d.involved, true), binds, outs, fired,
                  ok ? "" : ",\"frame_error\":" + json_quote(error),
-                 d.error.empty() ? "" : ",\"error\":" + json_quote(d.error), d.nanos);
+                 d.error.empty() ? "" : ",\"error\":" + json_quote(d.error),
+                 args.timing ? fmt::format(",\"nanos\":{}", d.nanos) : "");
     } else {
       std::string what;
       if (d.outcome == rt::OutcomeKind::Selected || d.outcome == rt::OutcomeKind::Indifferent)

@@ -20,6 +20,7 @@ struct RunArgs {
   bool trace = false;           // working memory and the preference chain each cycle
   std::vector<std::string> explain;  // operators to explain each cycle
   std::uint64_t seed = 1;
+  bool timing = false;  // jsonl: the time of each step (not reproducible, so off by default)
   std::string stdlib_dir;
 };
 int run_run(const RunArgs& args);
