@@ -35,6 +35,7 @@ endif()
 add_subdirectory(runtime)
 add_subdirectory(compiler)
 add_subdirectory(tools/norm)
+add_subdirectory(examples/embed)
 
 if(NORM_BUILD_TESTS)
   enable_testing()

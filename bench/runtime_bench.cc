@@ -285,12 +285,14 @@ void BM_ScaleCycle(benchmark::State& st) {
     return s % m;
   };
   std::int64_t changes = st.range(1);
+  bool others_only = st.range(2) != 0;  // only people other than the followed one change
+  std::uint64_t activity0 = agent.token_activity(), cycles = 0;
   std::vector<double> ns;
   ns.reserve(1 << 20);
   for (auto _ : st) {
     auto t0 = std::chrono::steady_clock::now();
     for (std::int64_t k = 0; k < changes; ++k) {
-      std::uint64_t which = rnd(168);
+      std::uint64_t which = others_only ? 16 + rnd(152) : rnd(168);
       if (which < 8) {
         agent.set(env, enums[which], agent.enum_value(enums[which], "v" + std::to_string(rnd(6))));
       } else {
@@ -307,11 +309,18 @@ void BM_ScaleCycle(benchmark::State& st) {
     benchmark::DoNotOptimize(agent.step().selected);
     auto t1 = std::chrono::steady_clock::now();
     if (ns.size() < ns.capacity()) ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+    ++cycles;
   }
   report_percentiles(st, ns);
   st.counters["tokens"] = agent.live_tokens();
+  double activity = static_cast<double>(agent.token_activity() - activity0) / static_cast<double>(cycles);
+  st.counters["tok_changes/cycle"] = activity;
 }
-BENCHMARK(BM_ScaleCycle)->Name("cycle")->ArgsProduct({{100, 1000, 10000}, {2, 17}});
+// (operators, changes per cycle, only others change)
+BENCHMARK(BM_ScaleCycle)
+    ->Name("cycle")
+    ->ArgNames({"ops", "changes", "others"})
+    ->ArgsProduct({{100, 1000, 10000}, {2, 17}, {0, 1}});
 
 }  // namespace
 
@@ -322,7 +331,11 @@ int main(int argc, char** argv) {
       norm::bench::RatioReporter(
           "Decision cycle, ratios in this run",
           {R{"cycle/thesis/reference", "cycle/thesis/rete", "the RETE runtime is this many times faster"},
-           R{"cycle/10000/2", "cycle/100/2", "10,000 vs 100 operators, 1% of inputs change"},
-           R{"cycle/1000/17", "cycle/1000/2", "1,000 operators: 10% vs 1% of inputs change"}},
+           R{"cycle/ops:10000/changes:2/others:0", "cycle/ops:100/changes:2/others:0",
+             "10,000 vs 100 operators, 1% of inputs change"},
+           R{"cycle/ops:10000/changes:2/others:1", "cycle/ops:100/changes:2/others:1",
+             "the same, changes that no operator's match depends on"},
+           R{"cycle/ops:1000/changes:17/others:0", "cycle/ops:1000/changes:2/others:0",
+             "1,000 operators: 10% vs 1% of inputs change"}},
           "reference figure: Soar 9.6.3, same nine operators: 3-10 us kernel, 25-35 us per decision with I/O"));
 }

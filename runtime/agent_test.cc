@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <thread>
 
 #include "compiler/rete/lower.h"
 #include "norm/agent.h"
@@ -346,4 +347,27 @@ TEST_CASE("a .normc damaged behind a valid checksum is refused by validation, or
     }
   }
   MESSAGE(accepted << " of " << 3 * (bytes.size() - 32) << " resealed damages passed validation and ran");
+}
+
+TEST_CASE("agents on different threads share one network and decide as alone") {
+  rt::NetworkPtr n = thesis();
+  static const char* topologies[] = {"open", "corridor", "nearing-intersection", "on-intersection"};
+  static const char* interactions[] = {"following", "arrived", "in-queue", "lost"};
+  auto run_all = [&](std::string& out) {
+    rt::Agent a(n, rt::AgentOptions{3, 100, false});
+    for (int i = 0; i < 2000; ++i) {
+      Perception p{topologies[i / 7 % 4], i % 5 == 0 ? "crowded" : "sparse", interactions[i / 11 % 4],
+                   0.5 + (i * 37 % 80) / 10.0};
+      (void)a.set_frame(frame(p));
+      const rt::Decision& d = a.step();
+      out += std::to_string(d.selected) + rt::outcome_text(d.outcome) + ";";
+    }
+  };
+  std::string alone, t1, t2;
+  run_all(alone);
+  std::thread a([&] { run_all(t1); }), b([&] { run_all(t2); });
+  a.join();
+  b.join();
+  CHECK(t1 == alone);
+  CHECK(t2 == alone);
 }

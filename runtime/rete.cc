@@ -89,6 +89,7 @@ TokenId Rete::new_token(std::uint32_t node, TokenId parent, WmeId w) {
     wm.tokens = t;
   }
   ++live_tokens_;
+  ++token_activity_;
   return t;
 }
 
@@ -112,6 +113,7 @@ void Rete::free_token(TokenId t) {
   tk.next = free_token_;
   free_token_ = t;
   --live_tokens_;
+  ++token_activity_;
 }
 
 // ---- token removal ----

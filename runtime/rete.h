@@ -83,6 +83,8 @@ class Rete {
   // negated conditions match an empty memory). Call once, after construction.
   void start();
   std::uint32_t live_tokens() const { return live_tokens_; }
+  // Tokens made and deleted since the start: the work the changes caused.
+  std::uint64_t token_activity() const { return token_activity_; }
 
   // Whether the join/negative node's tests pass for a parent token and an
   // element (for explanations).
@@ -151,6 +153,7 @@ class Rete {
   bool alpha_drop(std::uint32_t amem, WmeId w);  // false when w is not in it
   std::uint64_t timetag_ = 0;
   std::uint32_t live_wmes_ = 0, live_tokens_ = 0;
+  std::uint64_t token_activity_ = 0;
   TokenId root_token_ = kNil;
 };
 

@@ -41,3 +41,8 @@ if(NORM_CLANGXX AND EXISTS /usr/lib/llvm-14/lib/clang/14.0.6/lib/linux/libclang_
            COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh 300 ${CMAKE_BINARY_DIR}/fuzz-build 40000)
   set_tests_properties(fuzz/front-end-smoke PROPERTIES TIMEOUT 1200 LABELS fuzz)
 endif()
+
+# The embedding example runs and decides as the norms say.
+add_test(NAME example/embed COMMAND norm_embed_example ${PROJECT_SOURCE_DIR}/norms/social-speed-complete.norm)
+set_tests_properties(example/embed PROPERTIES PASS_REGULAR_EXPRESSION
+  "distance 1.0 m: follow .*max-speed 0.4 m/s.*distance 4.5 m: pursuit .*max-speed 1 m/s.*distance 6.5 m: corridor-pursuit")

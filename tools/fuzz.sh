@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Fuzzes the front end with libFuzzer for a bounded time.
-# Usage: tools/fuzz.sh [SECONDS=60] [BUILD_DIR=build-fuzz] [RUNS]
+# Fuzzes the front end (and, through it, lowering and the runtime) with
+# libFuzzer for a bounded time; TARGET=normc fuzzes the .normc reader instead.
+# Usage: [TARGET=front_end|normc] tools/fuzz.sh [SECONDS=60] [BUILD_DIR=build-fuzz] [RUNS]
 # With RUNS, the run is reproducible: a fixed seed and that many inputs (the
 # test suite does this, so CI does not depend on luck); the time is a bound.
 # Seeds: every golden test input, the shipped norms and the stdlib. New
@@ -16,15 +17,30 @@ extra=()
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
   -DNORM_FUZZ=ON -DNORM_BUILD_TESTS=OFF -DNORM_BUILD_BENCH=OFF >/dev/null
-cmake --build "$dir" --target norm_front_end_fuzz
-mkdir -p "$dir/corpus" "$dir/seeds" "$dir/artifacts"
+target=${TARGET:-front_end}
+cmake --build "$dir" --target "norm_${target}_fuzz"
+mkdir -p "$dir/corpus-$target" "$dir/seeds-$target" "$dir/artifacts"
 i=0
-for f in tests/golden/*/input.norm tests/golden/*/*/*.norm norms/*.norm stdlib/std/*.norm; do
-  [ -f "$f" ] && cp "$f" "$dir/seeds/seed-$i.norm" && i=$((i + 1))
-done
+if [ "$target" = normc ]; then
+  # seeds: the shipped norms and golden inputs, compiled by a normal build
+  # of norm (build/, as tools/build.sh makes it, or one made here)
+  tool=build/tools/norm/norm
+  if [ ! -x "$tool" ]; then
+    cmake -S . -B "$dir-tool" -G Ninja -DNORM_BUILD_TESTS=OFF -DNORM_BUILD_BENCH=OFF >/dev/null
+    cmake --build "$dir-tool" --target norm >/dev/null
+    tool="$dir-tool/tools/norm/norm"
+  fi
+  for f in norms/*.norm tests/golden/rete-*/input.norm; do
+    "$tool" build "$f" -o "$dir/seeds-$target/seed-$i.normc" >/dev/null 2>&1 && i=$((i + 1))
+  done
+else
+  for f in tests/golden/*/input.norm tests/golden/*/*/*.norm norms/*.norm stdlib/std/*.norm; do
+    [ -f "$f" ] && cp "$f" "$dir/seeds-$target/seed-$i.norm" && i=$((i + 1))
+  done
+fi
 cd "$dir"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ./fuzz/norm_front_end_fuzz corpus seeds -max_total_time="$seconds" -timeout=10 \
+  "./fuzz/norm_${target}_fuzz" "corpus-$target" "seeds-$target" -max_total_time="$seconds" -timeout=10 \
   -rss_limit_mb=2048 -max_len=65536 -artifact_prefix=artifacts/ -print_final_stats=1 "${extra[@]}" 2>&1 |
   grep -E "^#[0-9]+ *(INITED|DONE)|stat::|ERROR|SUMMARY|Test unit written|deadly" || true
 # libFuzzer writes crash-*, leak-*, timeout-* or oom-* files for each failure.

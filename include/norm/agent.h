@@ -139,6 +139,7 @@ class Agent {
   // Counters for tests and benchmarks.
   std::uint32_t live_elements() const;
   std::uint32_t live_tokens() const;
+  std::uint64_t token_activity() const;  // partial matches made + deleted so far
 
   struct Impl;
 

@@ -1,0 +1,3 @@
+add_executable(norm_embed_example embed.cc)
+target_link_libraries(norm_embed_example PRIVATE norm_rete)
+norm_warnings(norm_embed_example)
