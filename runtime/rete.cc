@@ -8,6 +8,7 @@ namespace norm::rt {
 Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(listener) {
   node_state_.resize(net.nodes.size());
   amem_state_.resize(net.alpha.size());
+  amem_stamp_.assign(net.alpha.size(), 0);
   slot_amems_.resize(net.slots.size());
   amem_nodes_.resize(net.alpha.size());
   for (std::uint32_t a = 0; a < net.alpha.size(); ++a) slot_amems_[net.alpha[a].slot].push_back(a);
@@ -15,6 +16,17 @@ Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(l
     if (net.nodes[n].kind == NodeKind::Join || net.nodes[n].kind == NodeKind::Negative)
       amem_nodes_[net.nodes[n].amem].push_back(n);
   for (auto& v : amem_nodes_) std::sort(v.begin(), v.end(), std::greater<>());
+  amem_live_.resize(net.alpha.size());
+  for (std::size_t a = 0; a < net.alpha.size(); ++a) amem_live_[a].reserve(amem_nodes_[a].size());
+  live_dirty_.assign(net.alpha.size(), 1);
+  dependents_.resize(net.nodes.size());
+  std::size_t widest = 0;
+  for (std::uint32_t n = 0; n < net.nodes.size(); ++n) {
+    if (net.nodes[n].kind == NodeKind::Join) dependents_[net.nodes[n].parent].push_back(n);
+    if (net.nodes[n].kind == NodeKind::Negative) dependents_[n].push_back(n);
+  }
+  for (const auto& v : amem_nodes_) widest = std::max(widest, v.size());
+  snapshot_.reserve(widest);
   root_token_ = new_token(0, kNil, kNil);
   find_value_reads();
 }
@@ -53,6 +65,13 @@ void Rete::find_value_reads() {
 
 void Rete::start() { activate_children(0, root_token_); }
 
+// The live lists are rebuilt lazily: a memory that empties or fills marks
+// the alpha memories of its nodes, and the next element for one of them
+// rebuilds its list (in the static deepest-first order).
+void Rete::link(std::uint32_t memory, bool /*on*/) {
+  for (std::uint32_t n : dependents_[memory]) live_dirty_[net_.nodes[n].amem] = 1;
+}
+
 // ---- pools ----
 
 TokenId Rete::new_token(std::uint32_t node, TokenId parent, WmeId w) {
@@ -75,7 +94,7 @@ TokenId Rete::new_token(std::uint32_t node, TokenId parent, WmeId w) {
   if (ns.head != kNil) tokens_[ns.head].prev = t;
   else ns.tail = t;
   ns.head = t;
-  ++ns.count;
+  if (ns.count++ == 0 && !dependents_[node].empty()) link(node, true);
   if (parent != kNil) {
     Token& p = tokens_[parent];
     tk.next_sib = p.first_child;
@@ -98,7 +117,7 @@ void Rete::free_token(TokenId t) {
   NodeState& ns = node_state_[tk.node];
   (tk.prev != kNil ? tokens_[tk.prev].next : ns.head) = tk.next;
   (tk.next != kNil ? tokens_[tk.next].prev : ns.tail) = tk.prev;
-  --ns.count;
+  if (--ns.count == 0 && !dependents_[tk.node].empty()) link(tk.node, false);
   if (tk.parent != kNil) {
     Token& p = tokens_[tk.parent];
     (tk.prev_sib != kNil ? tokens_[tk.prev_sib].next_sib : p.first_child) = tk.next_sib;
@@ -405,7 +424,20 @@ void Rete::alpha_insert(std::uint32_t a, WmeId w) {
   ++as.count;
   ai.wme_next = wmes_[w].items;
   wmes_[w].items = it;
-  for (std::uint32_t n : amem_nodes_[a]) right_activate(n, w);
+  // Only nodes whose memory holds tokens (most nodes of a large base sit
+  // below a condition that fails). A snapshot: activations may link nodes,
+  // which then have already seen w through their left activation.
+  if (live_dirty_[a]) {
+    std::vector<std::uint32_t>& live = amem_live_[a];
+    live.clear();
+    for (std::uint32_t n : amem_nodes_[a]) {
+      const Node& nd = net_.nodes[n];
+      if (node_state_[nd.kind == NodeKind::Join ? nd.parent : n].count != 0) live.push_back(n);
+    }
+    live_dirty_[a] = 0;
+  }
+  snapshot_.assign(amem_live_[a].begin(), amem_live_[a].end());
+  for (std::uint32_t n : snapshot_) right_activate(n, w);
 }
 
 WmeId Rete::add(std::uint32_t id, std::uint32_t slot, const Val& v) {
@@ -486,15 +518,13 @@ WmeId Rete::modify(WmeId w, const Val& v) {
     return add(id, slot, v);
   }
   wmes_[w].value = v;
+  // Which memories hold it now: one pass over its entries, marked by stamp.
+  if (++stamp_ == 0) std::fill(amem_stamp_.begin(), amem_stamp_.end(), 0), stamp_ = 1;
+  for (std::uint32_t it = wmes_[w].items; it != kNil; it = items_[it].wme_next) amem_stamp_[items_[it].amem] = stamp_;
   for (std::uint32_t a : slot_amems_[slot]) {
-    bool now = alpha_passes(a, v);
-    if (!now) {
-      alpha_drop(a, w);
-      continue;
-    }
-    bool was = false;
-    for (std::uint32_t it = wmes_[w].items; it != kNil && !was; it = items_[it].wme_next) was = items_[it].amem == a;
-    if (!was) alpha_insert(a, w);
+    bool was = amem_stamp_[a] == stamp_, now = alpha_passes(a, v);
+    if (was && !now) alpha_drop(a, w);
+    else if (!was && now) alpha_insert(a, w);
   }
   return w;
 }

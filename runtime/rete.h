@@ -147,7 +147,17 @@ class Rete {
   // so a new element is not joined twice with itself).
   std::vector<std::vector<std::uint32_t>> slot_amems_;
   std::vector<std::vector<std::uint32_t>> amem_nodes_;
-  std::vector<std::uint8_t> slot_value_read_;  // by slot: some node or binding reads element values
+  // Right unlinking (after Doorenbos 1995, 5.2): per alpha memory, only the
+  // nodes whose memory (a join's parent, a negative node itself) holds
+  // tokens, deepest first. Capacity reserved: no allocation.
+  std::vector<std::vector<std::uint32_t>> amem_live_;
+  std::vector<std::vector<std::uint32_t>> dependents_;  // by token node: the nodes whose memory it is
+  std::vector<std::uint32_t> snapshot_;
+  std::vector<std::uint8_t> live_dirty_;
+  void link(std::uint32_t memory, bool on);
+  std::vector<std::uint8_t> slot_value_read_;
+  std::vector<std::uint32_t> amem_stamp_;  // modify(): memories that hold the element
+  std::uint32_t stamp_ = 0;  // by slot: some node or binding reads element values
   void find_value_reads();
   void alpha_insert(std::uint32_t amem, WmeId w);
   bool alpha_drop(std::uint32_t amem, WmeId w);  // false when w is not in it
