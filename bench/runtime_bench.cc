@@ -116,6 +116,8 @@ void report_percentiles(benchmark::State& st, std::vector<double>& ns) {
   st.counters["p99.9_ns"] = ns[std::min(ns.size() - 1, ns.size() * 999 / 1000)];
 }
 
+// range(0): people perceived (the followed one and others); 3 by default,
+// 50 for a crowd (the joins look up a person's elements by object id).
 void BM_ThesisRete(benchmark::State& st) {
   const Compiled& c = thesis();
   rt::AgentOptions ao;
@@ -128,19 +130,17 @@ void BM_ThesisRete(benchmark::State& st) {
   static const char* interactions[] = {"following", "arrived", "crossing", "in-queue"};
   rt::Val topo_v[4], inter_v[4], dens_v[2] = {agent.enum_value(dens, "sparse"), agent.enum_value(dens, "crowded")};
   for (int i = 0; i < 4; ++i) topo_v[i] = agent.enum_value(topo, topologies[i]), inter_v[i] = agent.enum_value(inter, interactions[i]);
-  rt::ObjectId env, a1, a2, a3;
+  rt::ObjectId env;
   agent.add_object("environment", &env);
-  agent.add_object("agent", &a1);
-  agent.add_object("agent", &a2);
-  agent.add_object("agent", &a3);
-  agent.set(a1, id, rt::Val::int_(1));
-  agent.set(a2, id, rt::Val::int_(2));
-  agent.set(a3, id, rt::Val::int_(3));
-  agent.set(a1, target, rt::Val::boolean(true));
-  agent.set(a2, target, rt::Val::boolean(false));
-  agent.set(a3, target, rt::Val::boolean(false));
-  agent.set(a2, inter, inter_v[2]);
-  agent.set(a3, inter, inter_v[2]);
+  std::vector<rt::ObjectId> people(static_cast<std::size_t>(st.range(0)));
+  for (std::size_t k = 0; k < people.size(); ++k) {
+    agent.add_object("agent", &people[k]);
+    agent.set(people[k], id, rt::Val::int_(static_cast<std::int64_t>(k + 1)));
+    agent.set(people[k], target, rt::Val::boolean(k == 0));
+    agent.set(people[k], inter, inter_v[k == 0 ? 0 : 2]);
+    agent.set(people[k], dist, rt::Val::real_(1.0 + static_cast<double>(k % 7)));
+  }
+  rt::ObjectId a1 = people[0], a2 = people[1 % people.size()], a3 = people[2 % people.size()];
   std::vector<Frame> fs = frames(4096);
   auto cycle = [&](const Frame& f) {
     agent.set(env, topo, topo_v[f.topology]);
@@ -168,7 +168,7 @@ void BM_ThesisRete(benchmark::State& st) {
   st.counters["allocs/cycle"] = static_cast<double>(g_allocs.load() - a0) / static_cast<double>(cycles);
   report_percentiles(st, ns);
 }
-BENCHMARK(BM_ThesisRete)->Name("cycle/thesis/rete");
+BENCHMARK(BM_ThesisRete)->Name("cycle/thesis/rete")->Arg(3)->Arg(50);
 
 void BM_ThesisReference(benchmark::State& st) {
   const Compiled& c = thesis();
@@ -330,7 +330,8 @@ int main(int argc, char** argv) {
       argc, argv,
       norm::bench::RatioReporter(
           "Decision cycle, ratios in this run",
-          {R{"cycle/thesis/reference", "cycle/thesis/rete", "the RETE runtime is this many times faster"},
+          {R{"cycle/thesis/reference", "cycle/thesis/rete/3", "the RETE runtime is this many times faster"},
+           R{"cycle/thesis/rete/50", "cycle/thesis/rete/3", "50 people perceived instead of 3"},
            R{"cycle/ops:10000/changes:2/others:0", "cycle/ops:100/changes:2/others:0",
              "10,000 vs 100 operators, 1% of inputs change"},
            R{"cycle/ops:10000/changes:2/others:1", "cycle/ops:100/changes:2/others:1",

@@ -19,6 +19,20 @@ Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(l
   amem_live_.resize(net.alpha.size());
   for (std::size_t a = 0; a < net.alpha.size(); ++a) amem_live_[a].reserve(amem_nodes_[a].size());
   live_dirty_.assign(net.alpha.size(), 1);
+  by_id_.resize(net.alpha.size());
+  id_test_.assign(net.nodes.size(), kNil);
+  for (std::uint32_t n = 0; n < net.nodes.size(); ++n) {
+    const Node& nd = net.nodes[n];
+    if (nd.kind != NodeKind::Join && nd.kind != NodeKind::Negative) continue;
+    if (net.slots[net.alpha[nd.amem].slot].type == 0) continue;  // state elements all have id 0
+    for (std::uint32_t t = nd.first_test; t < nd.first_test + nd.n_tests; ++t) {
+      const JoinTest& jt = net.join_tests[t];
+      if (jt.rel == Rel::Eq && jt.field == Field::Id && jt.levels_up != kSelf && jt.other == Field::Value) {
+        id_test_[n] = t;
+        break;
+      }
+    }
+  }
   dependents_.resize(net.nodes.size());
   std::size_t widest = 0;
   for (std::uint32_t n = 0; n < net.nodes.size(); ++n) {
@@ -276,9 +290,7 @@ void Rete::left_activate(std::uint32_t node, TokenId parent, WmeId w) {
     }
     case NodeKind::Negative: {
       TokenId t = new_token(node, parent, kNil);
-      AmemState& as = amem_state_[nd.amem];
-      for (std::uint32_t i = as.head; i != kNil; i = items_[i].next)
-        if (join_passes(node, parent, items_[i].wme)) add_neg_result(t, items_[i].wme);
+      for_each_match(node, parent, [&](WmeId blocker) { add_neg_result(t, blocker); });
       if (tokens_[t].n_results == 0) activate_children(node, t);
       break;
     }
@@ -323,12 +335,37 @@ void Rete::child_activate(std::uint32_t child, TokenId tok) {
     left_activate(child, tok, kNil);
     return;
   }
-  AmemState& as = amem_state_[nd.amem];
-  for (std::uint32_t i = as.head; i != kNil; i = items_[i].next) {
-    WmeId w = items_[i].wme;
-    if (!join_passes(child, tok, w)) continue;
+  for_each_match(child, tok, [&](WmeId w) {
     for (std::uint32_t c = nd.first_child; c < nd.first_child + nd.n_children; ++c)
       left_activate(net_.children[c], tok, w);
+  });
+}
+
+// Calls f for every element of the node's alpha memory that joins with the
+// parent token: through the by-object list when the node tests the
+// element's id against a bound object, else over the whole memory.
+template <class F>
+void Rete::for_each_match(std::uint32_t node, TokenId parent, F&& f) {
+  const Node& nd = net_.nodes[node];
+  std::uint32_t first;
+  bool by_object = false;
+  if (id_test_[node] != kNil) {
+    const JoinTest& jt = net_.join_tests[id_test_[node]];
+    Val scratch;
+    const Val* bound = field(parent, jt.levels_up, jt.other, scratch);
+    if (!bound || bound->kind != VKind::Object) return;  // nothing can join
+    const std::vector<std::uint32_t>& heads = by_id_[nd.amem];
+    std::uint64_t obj = static_cast<std::uint64_t>(bound->integer);
+    first = obj < heads.size() ? heads[static_cast<std::size_t>(obj)] : kNil;
+    by_object = true;
+  } else {
+    first = amem_state_[nd.amem].head;
+  }
+  for (std::uint32_t i = first; i != kNil;) {
+    std::uint32_t next = by_object ? items_[i].id_next : items_[i].next;
+    WmeId w = items_[i].wme;
+    if (join_passes(node, parent, w)) f(w);
+    i = next;
   }
 }
 
@@ -424,6 +461,14 @@ void Rete::alpha_insert(std::uint32_t a, WmeId w) {
   ++as.count;
   ai.wme_next = wmes_[w].items;
   wmes_[w].items = it;
+  if (net_.slots[net_.alpha[a].slot].type != 0) {
+    std::vector<std::uint32_t>& heads = by_id_[a];
+    std::uint32_t obj = wmes_[w].id;
+    if (obj >= heads.size()) heads.resize(obj + 1, kNil);  // grows to the largest object id once
+    ai.id_next = heads[obj];
+    if (heads[obj] != kNil) items_[heads[obj]].id_prev = it;
+    heads[obj] = it;
+  }
   // Only nodes whose memory holds tokens (most nodes of a large base sit
   // below a condition that fails). A snapshot: activations may link nodes,
   // which then have already seen w through their left activation.
@@ -462,20 +507,30 @@ WmeId Rete::add(std::uint32_t id, std::uint32_t slot, const Val& v) {
   return w;
 }
 
+// Unlinks an entry from its memory's lists (not from its element's list).
+void Rete::alpha_unlink(std::uint32_t it) {
+  AlphaItem& ai = items_[it];
+  AmemState& as = amem_state_[ai.amem];
+  (ai.prev != kNil ? items_[ai.prev].next : as.head) = ai.next;
+  if (ai.next != kNil) items_[ai.next].prev = ai.prev;
+  --as.count;
+  if (net_.slots[net_.alpha[ai.amem].slot].type != 0) {
+    std::uint32_t obj = wmes_[ai.wme].id;
+    (ai.id_prev != kNil ? items_[ai.id_prev].id_next : by_id_[ai.amem][obj]) = ai.id_next;
+    if (ai.id_next != kNil) items_[ai.id_next].id_prev = ai.id_prev;
+  }
+  ai.next = free_item_;
+  free_item_ = it;
+}
+
 // Takes w out of one alpha memory, with the tokens its joins made from it
 // and the blocks its negative nodes hold.
 bool Rete::alpha_drop(std::uint32_t a, WmeId w) {
   std::uint32_t prev_link = kNil, it = wmes_[w].items;
   while (it != kNil && items_[it].amem != a) prev_link = it, it = items_[it].wme_next;
   if (it == kNil) return false;
-  AlphaItem& ai = items_[it];
-  (prev_link != kNil ? items_[prev_link].wme_next : wmes_[w].items) = ai.wme_next;
-  AmemState& as = amem_state_[a];
-  (ai.prev != kNil ? items_[ai.prev].next : as.head) = ai.next;
-  if (ai.next != kNil) items_[ai.next].prev = ai.prev;
-  --as.count;
-  ai.next = free_item_;
-  free_item_ = it;
+  (prev_link != kNil ? items_[prev_link].wme_next : wmes_[w].items) = items_[it].wme_next;
+  alpha_unlink(it);
   // Tokens made by a join on this memory (searched afresh after each
   // deletion: deleting one may delete or create others).
   for (bool again = true; again;) {
@@ -532,14 +587,8 @@ WmeId Rete::modify(WmeId w, const Val& v) {
 void Rete::remove(WmeId w) {
   // Out of the alpha memories first, so nothing below joins with it again.
   for (std::uint32_t it = wmes_[w].items; it != kNil;) {
-    AlphaItem& ai = items_[it];
-    std::uint32_t next = ai.wme_next;
-    AmemState& as = amem_state_[ai.amem];
-    (ai.prev != kNil ? items_[ai.prev].next : as.head) = ai.next;
-    if (ai.next != kNil) items_[ai.next].prev = ai.prev;
-    --as.count;
-    ai.next = free_item_;
-    free_item_ = it;
+    std::uint32_t next = items_[it].wme_next;
+    alpha_unlink(it);
     it = next;
   }
   wmes_[w].items = kNil;

@@ -107,6 +107,7 @@ class Rete {
     std::uint32_t amem = 0;
     std::uint32_t prev = kNil, next = kNil;
     std::uint32_t wme_next = kNil;
+    std::uint32_t id_prev = kNil, id_next = kNil;  // in the memory's list for the element's object
   };
   struct NegResult {
     TokenId token = kNil;
@@ -154,6 +155,14 @@ class Rete {
   std::vector<std::vector<std::uint32_t>> dependents_;  // by token node: the nodes whose memory it is
   std::vector<std::uint32_t> snapshot_;
   std::vector<std::uint8_t> live_dirty_;
+  // Hashed joins, alpha side: per alpha memory of an object attribute, its
+  // entries by object id (ids are small and dense), so a join on `(<a>
+  // ^attr ...)` looks only at <a>'s elements. by_id_[amem][object] = head.
+  std::vector<std::vector<std::uint32_t>> by_id_;
+  std::vector<std::uint32_t> id_test_;  // by node: its `id = <var>` join test, or kNil
+  void alpha_unlink(std::uint32_t item);
+  template <class F>
+  void for_each_match(std::uint32_t node, TokenId parent, F&& f);
   void link(std::uint32_t memory, bool on);
   std::vector<std::uint8_t> slot_value_read_;
   std::vector<std::uint32_t> amem_stamp_;  // modify(): memories that hold the element
