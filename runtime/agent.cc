@@ -305,13 +305,20 @@ Status Agent::remove_object(ObjectId id) {
   return {};
 }
 
+// The checks every update of an input object makes first.
+Status Agent::Impl::check_target(ObjectId id, AttrRef a) const {
+  if (id == 0 || id >= objects.size() || !objects[id].live) return Status::fail("no such object");
+  const ObjType& t = net->types[objects[id].type];
+  if (!a.valid() || a.slot < t.first_slot || a.slot >= t.first_slot + t.n_slots)
+    return Status::fail("attribute is not one of input `" + net->sym(t.name) + "`");
+  return {};
+}
+
 Status Agent::set(ObjectId id, AttrRef a, const Val& value) {
   Impl& m = *impl_;
   const Network& nw = *m.net;
-  if (id == 0 || id >= m.objects.size() || !m.objects[id].live) return Status::fail("no such object");
+  if (Status s = m.check_target(id, a); !s.ok()) return s;
   const ObjType& t = nw.types[m.objects[id].type];
-  if (!a.valid() || a.slot < t.first_slot || a.slot >= t.first_slot + t.n_slots)
-    return Status::fail("attribute is not one of input `" + nw.sym(t.name) + "`");
   Val v = value;
   Status s = m.check_value(a.slot, v);
   if (!s.ok()) return s;
@@ -330,11 +337,7 @@ Status Agent::set(ObjectId id, AttrRef a, const Val& value) {
 
 Status Agent::unset(ObjectId id, AttrRef a) {
   Impl& m = *impl_;
-  const Network& nw = *m.net;
-  if (id == 0 || id >= m.objects.size() || !m.objects[id].live) return Status::fail("no such object");
-  const ObjType& t = nw.types[m.objects[id].type];
-  if (!a.valid() || a.slot < t.first_slot || a.slot >= t.first_slot + t.n_slots)
-    return Status::fail("attribute is not one of input `" + nw.sym(t.name) + "`");
+  if (Status s = m.check_target(id, a); !s.ok()) return s;
   m.take(id, a.slot);
   return {};
 }

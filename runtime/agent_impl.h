@@ -37,6 +37,7 @@ struct Agent::Impl final : MatchListener {
   void on_match(std::uint32_t production, TokenId token, bool added) override;
 
   Status check_value(std::uint32_t slot, Val& v) const;
+  Status check_target(ObjectId id, AttrRef a) const;
   void put(std::uint32_t obj, std::uint32_t slot, const Val& v);  // no checks
   void take(std::uint32_t obj, std::uint32_t slot);
   std::uint32_t new_object(std::uint32_t type);

@@ -88,17 +88,27 @@ void Rete::link(std::uint32_t memory, bool /*on*/) {
 
 // ---- pools ----
 
-TokenId Rete::new_token(std::uint32_t node, TokenId parent, WmeId w) {
-  TokenId t;
-  if (free_token_ != kNil) {
-    t = free_token_;
-    free_token_ = tokens_[t].next;
+namespace {
+// A free record of a pool (a vector with a free list threaded through
+// `link`), reset; the pool grows only when none is free.
+template <class T>
+std::uint32_t pool_take(std::vector<T>& pool, std::uint32_t& free, std::uint32_t T::*link) {
+  std::uint32_t i;
+  if (free != kNil) {
+    i = free;
+    free = pool[i].*link;
   } else {
-    t = static_cast<TokenId>(tokens_.size());
-    tokens_.emplace_back();
+    i = static_cast<std::uint32_t>(pool.size());
+    pool.emplace_back();
   }
+  pool[i] = T{};
+  return i;
+}
+}  // namespace
+
+TokenId Rete::new_token(std::uint32_t node, TokenId parent, WmeId w) {
+  TokenId t = pool_take(tokens_, free_token_, &Token::next);
   Token& tk = tokens_[t];
-  tk = Token{};
   tk.parent = parent;
   tk.wme = w;
   tk.node = node;
@@ -394,16 +404,8 @@ void Rete::right_activate(std::uint32_t node, WmeId w) {
 }
 
 void Rete::add_neg_result(TokenId t, WmeId w) {
-  std::uint32_t r;
-  if (free_neg_ != kNil) {
-    r = free_neg_;
-    free_neg_ = negs_[r].t_next;
-  } else {
-    r = static_cast<std::uint32_t>(negs_.size());
-    negs_.emplace_back();
-  }
+  std::uint32_t r = pool_take(negs_, free_neg_, &NegResult::t_next);
   NegResult& nr = negs_[r];
-  nr = NegResult{};
   nr.token = t;
   nr.wme = w;
   nr.t_next = tokens_[t].results;
@@ -442,16 +444,8 @@ void Rete::partner_result(std::uint32_t partner, TokenId r) {
 // ---- working memory ----
 
 void Rete::alpha_insert(std::uint32_t a, WmeId w) {
-  std::uint32_t it;
-  if (free_item_ != kNil) {
-    it = free_item_;
-    free_item_ = items_[it].next;
-  } else {
-    it = static_cast<std::uint32_t>(items_.size());
-    items_.emplace_back();
-  }
+  std::uint32_t it = pool_take(items_, free_item_, &AlphaItem::next);
   AlphaItem& ai = items_[it];
-  ai = AlphaItem{};
   ai.wme = w;
   ai.amem = a;
   AmemState& as = amem_state_[a];
@@ -486,16 +480,8 @@ void Rete::alpha_insert(std::uint32_t a, WmeId w) {
 }
 
 WmeId Rete::add(std::uint32_t id, std::uint32_t slot, const Val& v) {
-  WmeId w;
-  if (free_wme_ != kNil) {
-    w = free_wme_;
-    free_wme_ = wmes_[w].next_free;
-  } else {
-    w = static_cast<WmeId>(wmes_.size());
-    wmes_.emplace_back();
-  }
+  WmeId w = pool_take(wmes_, free_wme_, &Wme::next_free);
   Wme& wm = wmes_[w];
-  wm = Wme{};
   wm.id = id;
   wm.slot = slot;
   wm.value = v;

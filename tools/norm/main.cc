@@ -120,6 +120,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (cmd_check->parsed()) {
+    if (check.format == "dot" && check.dump != "rete") {
+      fmt::print(stderr, "norm: --format=dot goes with --dump=rete (diagnostics are text, json or sarif)\n");
+      return 2;
+    }
     if (check.dump == "rete") {
       int status = 0;
       for (const std::string& f : check.files)
