@@ -73,6 +73,9 @@ rt::Frame frame_of(const Program& p, const UnitTest::Step& given, rt::Agent& age
 std::vector<NormTestResult> run_norm_tests(const Program& p, const rt::NetworkPtr& net, const SourceManager& sm) {
   std::vector<NormTestResult> out;
   for (const UnitTest& t : p.tests) {
+    // Only the tests of the file named: an imported file's tests run when
+    // that file is tested (tests beside the norms import them).
+    if (!p.files.empty() && t.loc.known() && t.loc.file < sm.size() && sm.path(t.loc.file) != p.files[0]) continue;
     NormTestResult r;
     r.name = t.name;
     r.loc = t.loc;

@@ -19,6 +19,7 @@ struct NormTestResult {
   Loc loc;
 };
 
+// The tests of the program's main file (not those of files it imports).
 std::vector<NormTestResult> run_norm_tests(const Program& p, const rt::NetworkPtr& net, const SourceManager& sm);
 
 // The perception of a `given` step as a runtime frame.
