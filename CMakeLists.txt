@@ -33,6 +33,7 @@ if(NORM_FUZZ)
 endif()
 
 add_subdirectory(runtime)
+add_subdirectory(sim)
 add_subdirectory(compiler)
 add_subdirectory(tools/norm)
 add_subdirectory(examples/embed)

@@ -1,0 +1,94 @@
+#include "sim/world.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace norm::sim {
+
+const char* topology_name(Topology t) {
+  switch (t) {
+    case Topology::Open: return "open";
+    case Topology::Corridor: return "corridor";
+    case Topology::NearingIntersection: return "nearing-intersection";
+    case Topology::OnIntersection: return "on-intersection";
+  }
+  return "?";
+}
+
+std::optional<Topology> topology_from_name(std::string_view name) {
+  for (Topology t : {Topology::Open, Topology::Corridor, Topology::NearingIntersection, Topology::OnIntersection})
+    if (name == topology_name(t)) return t;
+  return std::nullopt;
+}
+
+DistanceField::DistanceField(const std::vector<Segment>& walls, const DistanceFieldConfig& cfg)
+    : cfg_(cfg), walls_(walls) {
+  if (walls.empty()) return;
+  double x0 = std::numeric_limits<double>::max(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const Segment& s : walls)
+    for (Vec2 p : {s.a, s.b}) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  origin_ = {x0 - cfg.margin, y0 - cfg.margin};
+  nx_ = static_cast<long>(std::ceil((x1 - x0 + 2 * cfg.margin) / cfg.resolution)) + 1;
+  ny_ = static_cast<long>(std::ceil((y1 - y0 + 2 * cfg.margin) / cfg.resolution)) + 1;
+  d_.assign(static_cast<std::size_t>(nx_ * ny_), static_cast<float>(cfg.max_distance));
+  // Each segment updates only the cells within max_distance of it.
+  for (const Segment& s : walls) {
+    double sx0 = std::min(s.a.x, s.b.x) - cfg.max_distance, sx1 = std::max(s.a.x, s.b.x) + cfg.max_distance;
+    double sy0 = std::min(s.a.y, s.b.y) - cfg.max_distance, sy1 = std::max(s.a.y, s.b.y) + cfg.max_distance;
+    long ix0 = std::max(0L, static_cast<long>(std::floor((sx0 - origin_.x) / cfg.resolution)));
+    long ix1 = std::min(nx_ - 1, static_cast<long>(std::ceil((sx1 - origin_.x) / cfg.resolution)));
+    long iy0 = std::max(0L, static_cast<long>(std::floor((sy0 - origin_.y) / cfg.resolution)));
+    long iy1 = std::min(ny_ - 1, static_cast<long>(std::ceil((sy1 - origin_.y) / cfg.resolution)));
+    for (long iy = iy0; iy <= iy1; ++iy)
+      for (long ix = ix0; ix <= ix1; ++ix) {
+        Vec2 p{origin_.x + static_cast<double>(ix) * cfg.resolution, origin_.y + static_cast<double>(iy) * cfg.resolution};
+        float& cell = d_[static_cast<std::size_t>(iy * nx_ + ix)];
+        cell = std::min(cell, static_cast<float>(std::min(distance(s, p), cfg.max_distance)));
+      }
+  }
+}
+
+double DistanceField::at(long ix, long iy) const { return d_[static_cast<std::size_t>(iy * nx_ + ix)]; }
+
+double DistanceField::clearance(Vec2 p) const {
+  if (walls_.empty()) return cfg_.max_distance;
+  double fx = (p.x - origin_.x) / cfg_.resolution, fy = (p.y - origin_.y) / cfg_.resolution;
+  if (!(fx >= 0 && fy >= 0 && fx < static_cast<double>(nx_ - 1) && fy < static_cast<double>(ny_ - 1))) {
+    double best = cfg_.max_distance;  // off the grid (or NaN): exact
+    for (const Segment& s : walls_) best = std::min(best, distance(s, p));
+    return best;
+  }
+  long ix = static_cast<long>(fx), iy = static_cast<long>(fy);
+  double tx = fx - static_cast<double>(ix), ty = fy - static_cast<double>(iy);
+  double a = at(ix, iy), b = at(ix + 1, iy), c = at(ix, iy + 1), d = at(ix + 1, iy + 1);
+  return (a * (1 - tx) + b * tx) * (1 - ty) + (c * (1 - tx) + d * tx) * ty;
+}
+
+Vec2 DistanceField::gradient(Vec2 p) const {
+  double h = cfg_.resolution;
+  Vec2 g{(clearance({p.x + h, p.y}) - clearance({p.x - h, p.y})) / (2 * h),
+         (clearance({p.x, p.y + h}) - clearance({p.x, p.y - h})) / (2 * h)};
+  double len = length(g);
+  return len > 1e-9 ? g * (1 / len) : Vec2{};
+}
+
+void World::finish(const DistanceFieldConfig& cfg) { field = DistanceField(walls, cfg); }
+
+const Region* World::region_at(Vec2 p) const {
+  for (const Region& r : regions)
+    if (contains(r.polygon, p)) return &r;
+  return nullptr;
+}
+
+Topology World::topology_at(Vec2 p) const {
+  const Region* r = region_at(p);
+  return r ? r->topology : Topology::Open;
+}
+
+bool World::blocked(Vec2 a, Vec2 b) const {
+  for (const Segment& s : walls)
+    if (intersects(s, Segment{a, b})) return true;
+  return false;
+}
+
+}  // namespace norm::sim

@@ -1,0 +1,70 @@
+// The static world: walls as segments, a distance field for fast clearance
+// queries, and the named topology regions the thesis hard-codes (open,
+// corridor, nearing-intersection, on-intersection).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/geometry.h"
+
+namespace norm::sim {
+
+// The values of the perception schema's `topology` enum (std.perception).
+enum class Topology : std::uint8_t { Open, Corridor, NearingIntersection, OnIntersection };
+const char* topology_name(Topology t);
+std::optional<Topology> topology_from_name(std::string_view name);
+
+struct Region {
+  std::string name;
+  Topology topology = Topology::Open;
+  Polygon polygon;  // simple (checked when a scenario is read)
+};
+
+struct DistanceFieldConfig {
+  double resolution = 0.05;   // m per cell
+  double margin = 2.0;        // m added around the walls' bounding box
+  double max_distance = 3.0;  // m: clearances beyond are reported as this
+};
+
+// Distance to the nearest wall, sampled on a grid and interpolated
+// bilinearly. Exact at the cell corners (to float precision); off the grid
+// the exact distance is computed from the segments.
+class DistanceField {
+ public:
+  DistanceField() = default;
+  DistanceField(const std::vector<Segment>& walls, const DistanceFieldConfig& cfg = {});
+
+  double clearance(Vec2 p) const;  // m, at most cfg.max_distance
+  // The direction in which clearance grows fastest (unit length; zero far
+  // from every wall or exactly on the ridge between two).
+  Vec2 gradient(Vec2 p) const;
+  const DistanceFieldConfig& config() const { return cfg_; }
+  std::size_t cells() const { return d_.size(); }
+
+ private:
+  double at(long ix, long iy) const;
+  DistanceFieldConfig cfg_;
+  std::vector<Segment> walls_;
+  Vec2 origin_;
+  long nx_ = 0, ny_ = 0;
+  std::vector<float> d_;  // row-major, nx_ * ny_ corner samples
+};
+
+struct World {
+  std::vector<Segment> walls;
+  std::vector<Region> regions;  // the first that contains a point wins
+  DistanceField field;
+
+  // Builds the distance field (call after the walls are set).
+  void finish(const DistanceFieldConfig& cfg = {});
+  const Region* region_at(Vec2 p) const;
+  Topology topology_at(Vec2 p) const;  // Open outside every region
+  // Whether the straight line from a to b crosses a wall.
+  bool blocked(Vec2 a, Vec2 b) const;
+};
+
+}  // namespace norm::sim
