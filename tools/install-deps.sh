@@ -5,6 +5,7 @@ pkgs=(
   build-essential cmake ninja-build ccache pkg-config
   antlr4 libantlr4-runtime-dev     # the parser generator and its C++ runtime
   libfmt-dev libcli11-dev nlohmann-json3-dev libeigen3-dev
+  libyaml-dev                      # scenario files
   doctest-dev libbenchmark-dev     # tests and benchmarks
   clang-14 libclang-rt-14-dev      # the libFuzzer target
 )

@@ -1,0 +1,99 @@
+#include "sim/yaml.h"
+
+#include <yaml.h>
+
+#include <memory>
+
+namespace norm::sim {
+namespace {
+
+struct Parser {
+  yaml_parser_t p;
+  yaml_event_t ev;
+  bool have = false;
+  std::string error;
+
+  explicit Parser(const std::string& text) {
+    yaml_parser_initialize(&p);
+    yaml_parser_set_input_string(&p, reinterpret_cast<const unsigned char*>(text.data()), text.size());
+  }
+  ~Parser() {
+    if (have) yaml_event_delete(&ev);
+    yaml_parser_delete(&p);
+  }
+  static std::string where(int line, int col) {
+    return "line " + std::to_string(line) + ", column " + std::to_string(col);
+  }
+  bool next() {
+    if (have) yaml_event_delete(&ev);
+    have = false;
+    if (!yaml_parser_parse(&p, &ev)) {
+      error = where(static_cast<int>(p.problem_mark.line) + 1, static_cast<int>(p.problem_mark.column) + 1) + ": " +
+              (p.problem ? p.problem : "bad YAML");
+      if (p.context) error += std::string(" (") + p.context + ")";
+      return false;
+    }
+    have = true;
+    return true;
+  }
+  int line() const { return static_cast<int>(ev.start_mark.line) + 1; }
+  int col() const { return static_cast<int>(ev.start_mark.column) + 1; }
+
+  // Reads the node that starts at the current event.
+  bool node(YamlNode& out, int depth) {
+    if (depth > 64) return error = where(line(), col()) + ": nested too deeply", false;
+    out.line = line();
+    out.col = col();
+    switch (ev.type) {
+      case YAML_ALIAS_EVENT: return error = where(line(), col()) + ": aliases are not supported", false;
+      case YAML_SCALAR_EVENT:
+        if (ev.data.scalar.anchor) return error = where(line(), col()) + ": anchors are not supported", false;
+        out.kind = YamlNode::Kind::Scalar;
+        out.scalar.assign(reinterpret_cast<const char*>(ev.data.scalar.value), ev.data.scalar.length);
+        out.quoted = ev.data.scalar.style == YAML_SINGLE_QUOTED_SCALAR_STYLE ||
+                     ev.data.scalar.style == YAML_DOUBLE_QUOTED_SCALAR_STYLE;
+        return true;
+      case YAML_SEQUENCE_START_EVENT:
+        out.kind = YamlNode::Kind::Sequence;
+        while (true) {
+          if (!next()) return false;
+          if (ev.type == YAML_SEQUENCE_END_EVENT) return true;
+          out.items.emplace_back();
+          if (!node(out.items.back(), depth + 1)) return false;
+        }
+      case YAML_MAPPING_START_EVENT:
+        out.kind = YamlNode::Kind::Mapping;
+        while (true) {
+          if (!next()) return false;
+          if (ev.type == YAML_MAPPING_END_EVENT) return true;
+          if (ev.type != YAML_SCALAR_EVENT) return error = where(line(), col()) + ": a key must be a plain word", false;
+          std::string key(reinterpret_cast<const char*>(ev.data.scalar.value), ev.data.scalar.length);
+          for (const auto& [k, v] : out.members)
+            if (k == key) return error = where(line(), col()) + ": `" + key + "` is given twice", false;
+          out.key_marks.emplace_back(line(), col());
+          if (!next()) return false;
+          out.members.emplace_back(key, YamlNode{});
+          if (!node(out.members.back().second, depth + 1)) return false;
+        }
+      default: return error = where(line(), col()) + ": unexpected YAML event", false;
+    }
+  }
+};
+
+}  // namespace
+
+bool parse_yaml(const std::string& text, YamlNode& root, std::string& error) {
+  root = YamlNode{};
+  root.kind = YamlNode::Kind::Mapping;
+  root.line = root.col = 1;
+  Parser ps(text);
+  // stream start, then a document start (or the stream end: empty)
+  if (!ps.next() || !ps.next()) return error = ps.error, false;
+  if (ps.ev.type == YAML_STREAM_END_EVENT) return true;
+  if (!ps.next()) return error = ps.error, false;  // the root node's first event
+  if (ps.ev.type == YAML_DOCUMENT_END_EVENT) return true;
+  if (!ps.node(root, 0)) return error = ps.error, false;
+  return true;
+}
+
+}  // namespace norm::sim

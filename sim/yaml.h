@@ -1,0 +1,26 @@
+// A YAML document as a tree of scalars, sequences and mappings, each with
+// its line and column, read with libyaml. Enough for scenario files: no
+// anchors, aliases or tags (refused with their location).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace norm::sim {
+
+struct YamlNode {
+  enum class Kind { Scalar, Sequence, Mapping } kind = Kind::Scalar;
+  std::string scalar;
+  bool quoted = false;                                   // "..." or '...': never a number
+  std::vector<YamlNode> items;                           // Sequence
+  std::vector<std::pair<std::string, YamlNode>> members; // Mapping, in file order
+  std::vector<std::pair<int, int>> key_marks;            // Mapping: line/col of each key
+  int line = 0, col = 0;                                 // 1-based
+};
+
+// Parses the first document; false with `error` ("line 3, column 5: did
+// not find expected key") on failure. An empty text is an empty mapping.
+bool parse_yaml(const std::string& text, YamlNode& root, std::string& error);
+
+}  // namespace norm::sim
