@@ -1,0 +1,186 @@
+#include "sim/crowd.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace norm::sim {
+
+Crowd::Crowd(const Scenario& sc, SocialForceParams params) : sc_(sc), p_(params) {
+  queues_.resize(sc.queues.size());
+  for (const PedestrianSpec& s : sc.pedestrians) {
+    Pedestrian p;
+    p.body.pos = s.start;
+    p.body.radius = sc.body_radius;
+    p.speed = s.speed;
+    p.standing = s.standing;
+    for (std::size_t q = 0; q < sc.queues.size(); ++q)
+      if (sc.queues[q].name == s.queue) p.queue = static_cast<int>(q);
+    people_.push_back(p);
+  }
+  // People with a queue and no waypoints join at once, in index order.
+  for (std::size_t i = 0; i < people_.size(); ++i)
+    if (people_[i].queue >= 0 && sc.pedestrians[i].waypoints.empty())
+      queues_[static_cast<std::size_t>(people_[i].queue)].push_back(i);
+  force_.resize(people_.size());
+}
+
+Vec2 Crowd::queue_slot(std::size_t q, std::size_t k) const {
+  const QueueSpec& qs = sc_.queues[q];
+  Vec2 dir{std::cos(qs.direction), std::sin(qs.direction)};
+  return qs.head + dir * (qs.spacing * static_cast<double>(k));
+}
+
+namespace {
+Vec2 toward(Vec2 from, Vec2 to, double speed, double slow_within) {
+  Vec2 d = to - from;
+  double len = length(d);
+  if (len < 1e-9) return {};
+  double v = slow_within > 0 ? speed * std::min(1.0, len / slow_within) : speed;
+  return d * (v / len);
+}
+std::size_t position_in(const std::vector<std::size_t>& v, std::size_t x) {
+  return static_cast<std::size_t>(std::find(v.begin(), v.end(), x) - v.begin());
+}
+}  // namespace
+
+Vec2 Crowd::desired_velocity(std::size_t i) const {
+  const Pedestrian& p = people_[i];
+  const PedestrianSpec& s = sc_.pedestrians[i];
+  if (p.standing) return toward(p.body.pos, s.start, p.speed > 0 ? p.speed : 0.5, p_.arrival_slowdown);
+  if (p.queue >= 0 && !p.done_queue) {
+    const auto& members = queues_[static_cast<std::size_t>(p.queue)];
+    std::size_t k = position_in(members, i);
+    if (k < members.size()) return toward(p.body.pos, queue_slot(static_cast<std::size_t>(p.queue), k), p.speed, p_.arrival_slowdown);
+  }
+  if (!s.waypoints.empty()) return toward(p.body.pos, s.waypoints[p.next].at, p.speed, 0);
+  return toward(p.body.pos, s.start, p.speed, p_.arrival_slowdown);
+}
+
+// Moussaid et al. (2009), the force `other` exerts on `me`, plus a contact
+// force when the bodies overlap.
+Vec2 Crowd::interaction(const Body& me, const Body& other) const {
+  Vec2 diff = other.pos - me.pos;
+  double d = length(diff);
+  if (d > p_.neighbour_range) return {};
+  if (d < 1e-9) return {p_.interaction_strength, 0};  // on top of each other: any direction, always the same
+  Vec2 e = diff * (1 / d);
+  Vec2 t = (me.vel - other.vel) * p_.lambda + e;
+  double tl = length(t);
+  Vec2 th = t * (1 / tl);
+  double B = p_.gamma * tl;
+  double theta = std::atan2(cross(th, e), dot(th, e));  // signed angle from the interaction direction to `other`
+  double sign = theta > 0 ? 1 : theta < 0 ? -1 : 0;
+  double fv = -p_.interaction_strength * std::exp(-d / B - std::pow(p_.n_velocity * B * theta, 2));
+  double fa = -p_.interaction_strength * sign * std::exp(-d / B - std::pow(p_.n_angle * B * theta, 2));
+  Vec2 normal{-th.y, th.x};
+  Vec2 f = th * fv + normal * fa;
+  double overlap = me.radius + other.radius - d;
+  if (overlap > 0) f = f - e * (50.0 * overlap);  // bodies do not pass through each other
+  return f;
+}
+
+Vec2 Crowd::wall_force(const Body& me) const {
+  if (sc_.world.walls.empty()) return {};
+  double c = sc_.world.field.clearance(me.pos);
+  if (c > me.radius + 6 * p_.wall_range) return {};
+  Vec2 g = sc_.world.field.gradient(me.pos);
+  return g * (p_.wall_strength * std::exp((me.radius - c) / p_.wall_range));
+}
+
+void Crowd::build_grid(const std::vector<Body>& others) {
+  all_.clear();
+  for (const Pedestrian& p : people_) all_.push_back(p.body);
+  all_.insert(all_.end(), others.begin(), others.end());
+  double x0 = std::numeric_limits<double>::max(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const Body& b : all_) x0 = std::min(x0, b.pos.x), y0 = std::min(y0, b.pos.y), x1 = std::max(x1, b.pos.x), y1 = std::max(y1, b.pos.y);
+  if (all_.empty()) return;
+  double cs = p_.neighbour_range;
+  grid_origin_ = {x0, y0};
+  grid_nx_ = static_cast<long>((x1 - x0) / cs) + 1;
+  grid_ny_ = static_cast<long>((y1 - y0) / cs) + 1;
+  cell_start_.assign(static_cast<std::size_t>(grid_nx_ * grid_ny_ + 1), 0);
+  auto cell = [&](Vec2 p) {
+    long cx = static_cast<long>((p.x - x0) / cs), cy = static_cast<long>((p.y - y0) / cs);
+    return static_cast<std::size_t>(cy * grid_nx_ + cx);
+  };
+  for (const Body& b : all_) ++cell_start_[cell(b.pos) + 1];
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  cell_items_.assign(all_.size(), 0);
+  std::vector<std::uint32_t>& fill = cell_fill_;
+  fill.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::uint32_t i = 0; i < all_.size(); ++i) cell_items_[fill[cell(all_[i].pos)]++] = i;  // stable: index order
+}
+
+void Crowd::step(double dt, const std::vector<Body>& others) {
+  // Goals first (in index order: who joins a queue first stands first).
+  for (std::size_t i = 0; i < people_.size(); ++i) {
+    Pedestrian& p = people_[i];
+    const PedestrianSpec& s = sc_.pedestrians[i];
+    if (p.standing || s.waypoints.empty()) continue;
+    bool in_queue = p.queue >= 0 && position_in(queues_[static_cast<std::size_t>(p.queue)], i) <
+                                        queues_[static_cast<std::size_t>(p.queue)].size();
+    if (in_queue) continue;
+    if (length(p.body.pos - s.waypoints[p.next].at) < s.waypoints[p.next].radius) {
+      p.next = (p.next + 1) % s.waypoints.size();
+      if (p.next == 0 && p.queue >= 0 && !p.done_queue) queues_[static_cast<std::size_t>(p.queue)].push_back(i);
+    }
+  }
+  build_grid(others);
+  double cs = p_.neighbour_range;
+  for (std::size_t i = 0; i < people_.size(); ++i) {
+    const Body& me = people_[i].body;
+    Vec2 f = (desired_velocity(i) - me.vel) * (1 / p_.relaxation_time);
+    f = f + wall_force(me);
+    long cx = static_cast<long>((me.pos.x - grid_origin_.x) / cs), cy = static_cast<long>((me.pos.y - grid_origin_.y) / cs);
+    for (long y = std::max(0L, cy - 1); y <= std::min(grid_ny_ - 1, cy + 1); ++y)
+      for (long x = std::max(0L, cx - 1); x <= std::min(grid_nx_ - 1, cx + 1); ++x) {
+        std::size_t c = static_cast<std::size_t>(y * grid_nx_ + x);
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          std::uint32_t j = cell_items_[k];
+          if (j == i) continue;
+          f = f + interaction(me, all_[j]);
+        }
+      }
+    force_[i] = f;
+  }
+  // Everyone moves from the same frozen state.
+  for (std::size_t i = 0; i < people_.size(); ++i) {
+    Body& b = people_[i].body;
+    b.vel = b.vel + force_[i] * dt;
+    double cap = p_.max_speed_factor * std::max(people_[i].speed, 0.5);
+    double v = length(b.vel);
+    if (v > cap) b.vel = b.vel * (cap / v);
+    b.pos = b.pos + b.vel * dt;
+  }
+  advance_queues(dt);
+}
+
+void Crowd::advance_queues(double dt) {
+  for (std::size_t q = 0; q < queues_.size(); ++q) {
+    auto& members = queues_[q];
+    if (members.empty()) continue;
+    Pedestrian& first = people_[members.front()];
+    if (length(first.body.pos - queue_slot(q, 0)) > 0.3) continue;
+    first.served += dt;
+    if (first.served < sc_.queues[q].service_time) continue;
+    // Served: it leaves, the others move up.
+    first.done_queue = true;
+    first.served = 0;
+    members.erase(members.begin());
+  }
+}
+
+std::uint64_t Crowd::hash() const {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const Pedestrian& p : people_)
+    for (double v : {p.body.pos.x, p.body.pos.y, p.body.vel.x, p.body.vel.y}) {
+      unsigned char bytes[8];
+      std::memcpy(bytes, &v, 8);
+      for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ull;
+    }
+  return h;
+}
+
+}  // namespace norm::sim

@@ -1,0 +1,85 @@
+// The crowd: pedestrians moved by the social force model. Helbing and
+// Molnár (1995): a driving force toward the desired velocity with a
+// relaxation time, and repulsion from walls (through the distance field);
+// the agent interaction of Moussaïd et al. (2009), which pedsim uses: the
+// repulsion grows as another person comes closer along the direction of
+// relative motion, so people deviate sideways early instead of bouncing.
+//
+// Fixed time step. The update is double-buffered: every force is computed
+// from the same frozen state, then everyone moves, so the result does not
+// depend on the order of the agents. Neighbours come from a uniform grid.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/scenario.h"
+
+namespace norm::sim {
+
+struct SocialForceParams {
+  double relaxation_time = 0.5;  // s: tau, Helbing & Molnar 1995
+  double interaction_strength = 4.5;  // m/s^2: A, Moussaid et al. 2009
+  double lambda = 2.0;           // weight of the relative velocity in the interaction direction (Moussaid 2009)
+  double gamma = 0.35;           // B = gamma * |interaction vector| (Moussaid 2009)
+  double n_angle = 2.0;          // angular decay of the sideways force (n, Moussaid 2009)
+  double n_velocity = 3.0;       // angular decay of the braking force (n', Moussaid 2009)
+  double wall_strength = 6.0;    // m/s^2 at contact
+  double wall_range = 0.25;      // m: decay length of the wall force
+  double neighbour_range = 4.0;  // m: people farther away exert no force (and the grid's cell size)
+  double max_speed_factor = 1.3; // speed is capped at this times the desired speed
+  double arrival_slowdown = 0.8; // m: slow down within this distance of a place to stand
+};
+
+struct Body {
+  Vec2 pos, vel;    // m, m/s
+  double radius = 0.25;
+};
+
+// One pedestrian's state (the spec says where it goes).
+struct Pedestrian {
+  Body body;
+  double speed = 1.2;      // m/s desired
+  std::size_t next = 0;    // waypoint index
+  bool standing = false;
+  int queue = -1;          // queue index it is in (or heading for), -1: none
+  double served = 0;       // s waited at the head of its queue
+  bool done_queue = false; // served: it walks its waypoints again, without queueing
+};
+
+class Crowd {
+ public:
+  Crowd(const Scenario& sc, SocialForceParams params = {});
+
+  // One step of dt seconds. `others` are bodies people avoid but do not
+  // move (the robot, the followed person).
+  void step(double dt, const std::vector<Body>& others);
+
+  const std::vector<Pedestrian>& people() const { return people_; }
+  // Positions of the members of queue q, front first.
+  const std::vector<std::size_t>& queue_members(std::size_t q) const { return queues_[q]; }
+  // The place queue member number k stands on.
+  Vec2 queue_slot(std::size_t q, std::size_t k) const;
+  // An FNV-1a hash of every position and velocity (determinism tests).
+  std::uint64_t hash() const;
+
+ private:
+  Vec2 desired_velocity(std::size_t i) const;
+  Vec2 interaction(const Body& me, const Body& other) const;
+  Vec2 wall_force(const Body& me) const;
+  void advance_queues(double dt);
+  void build_grid(const std::vector<Body>& others);
+
+  const Scenario& sc_;
+  SocialForceParams p_;
+  std::vector<Pedestrian> people_;
+  std::vector<std::vector<std::size_t>> queues_;  // members, front first
+  std::vector<Vec2> force_;                       // the frozen step's forces
+  // uniform grid over all bodies (people first, then others)
+  std::vector<Body> all_;
+  std::vector<std::uint32_t> cell_start_, cell_items_, cell_fill_;
+  Vec2 grid_origin_;
+  long grid_nx_ = 0, grid_ny_ = 0;
+};
+
+}  // namespace norm::sim

@@ -1,0 +1,116 @@
+#include "sim/crowd.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+using namespace norm::sim;
+
+namespace {
+Scenario corridor() {
+  Scenario s;
+  s.world.walls = {{{0, 0}, {20, 0}}, {{0, 3}, {20, 3}}};
+  s.world.finish();
+  return s;
+}
+PedestrianSpec walker(Vec2 start, std::vector<Vec2> to, double speed = 1.2) {
+  PedestrianSpec p;
+  p.start = start;
+  for (Vec2 w : to) p.waypoints.push_back({w, 0.5});
+  p.speed = speed;
+  return p;
+}
+double run(Crowd& c, double seconds, const std::vector<Body>& others = {}) {
+  double min_gap = 1e9;
+  for (double t = 0; t < seconds; t += 0.05) {
+    c.step(0.05, others);
+    const auto& ps = c.people();
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      for (std::size_t j = i + 1; j < ps.size(); ++j) min_gap = std::min(min_gap, length(ps[i].body.pos - ps[j].body.pos));
+  }
+  return min_gap;
+}
+}  // namespace
+
+TEST_CASE("a pedestrian reaches its desired speed and its waypoint") {
+  Scenario s;
+  s.pedestrians.push_back(walker({0, 0}, {{10, 0}, {0, 0}}));
+  Crowd c(s);
+  run(c, 3);
+  CHECK(length(c.people()[0].body.vel) == doctest::Approx(1.2).epsilon(0.02));
+  run(c, 5.5);  // 10 m at 1.2 m/s, after the relaxation
+  CHECK(c.people()[0].next == 1);  // reached the first waypoint, heading back
+}
+
+TEST_CASE("two people meeting head-on in a corridor pass each other") {
+  Scenario s = corridor();
+  s.pedestrians.push_back(walker({1, 1.45}, {{19, 1.5}, {1, 1.5}}));
+  s.pedestrians.push_back(walker({19, 1.55}, {{1, 1.5}, {19, 1.5}}));
+  Crowd c(s);
+  double gap = run(c, 20);  // 18 m at 1.2 m/s, and the detour
+  CHECK(gap > 0.5);  // never closer than two bodies
+  CHECK(c.people()[0].next == 1);  // both got through
+  CHECK(c.people()[1].next == 1);
+}
+
+TEST_CASE("walls keep people clear") {
+  Scenario s = corridor();
+  s.pedestrians.push_back(walker({1, 0.4}, {{19, 0.3}, {1, 0.3}}));  // aims close to the wall
+  Crowd c(s);
+  double closest = 1e9;
+  for (int i = 0; i < 300; ++i) {
+    c.step(0.05, {});
+    closest = std::min(closest, s.world.field.clearance(c.people()[0].body.pos));
+  }
+  CHECK(closest > 0.15);
+}
+
+TEST_CASE("people go around the robot") {
+  Scenario s;
+  s.pedestrians.push_back(walker({0, 0.05}, {{10, 0}, {0, 0}}));
+  Crowd c(s);
+  Body robot{{5, 0}, {0, 0}, 0.3};
+  double closest = 1e9;
+  for (int i = 0; i < 200; ++i) {
+    c.step(0.05, {robot});
+    closest = std::min(closest, length(c.people()[0].body.pos - robot.pos));
+  }
+  CHECK(closest > 0.45);
+}
+
+TEST_CASE("a queue forms behind its head, serves, and moves up") {
+  Scenario s;
+  s.queues.push_back({"coffee", {0, 0}, 0, 0.8, 2.0});  // grows toward +x
+  for (int k = 0; k < 3; ++k) {
+    PedestrianSpec p;
+    p.start = {5.0 + k, 2};
+    p.queue = "coffee";
+    s.pedestrians.push_back(p);
+  }
+  Crowd c(s);
+  run(c, 1.5);
+  REQUIRE(c.queue_members(0).size() == 3);
+  run(c, 6);  // walk there, then the first is served after 2 s
+  CHECK(c.queue_members(0).size() <= 2);
+  std::size_t front = c.queue_members(0).front();
+  run(c, 2);
+  CHECK(length(c.people()[front].body.pos - c.queue_slot(0, 0)) < 0.5);  // the next one moved up
+}
+
+TEST_CASE("the same scenario gives the same run, bit for bit; agent order does not matter") {
+  Scenario s = corridor();
+  for (int k = 0; k < 12; ++k)
+    s.pedestrians.push_back(walker({1.0 + k, 0.6 + 0.15 * k}, {{19.0 - k, 2.4 - 0.1 * k}, {1, 1.5}}, 0.9 + 0.05 * k));
+  Crowd a(s), b(s);
+  run(a, 10);
+  run(b, 10);
+  CHECK(a.hash() == b.hash());
+  Scenario r = s;
+  std::reverse(r.pedestrians.begin(), r.pedestrians.end());
+  Crowd c(r);
+  run(c, 10);
+  double worst = 0;
+  for (std::size_t i = 0; i < s.pedestrians.size(); ++i)
+    worst = std::max(worst, length(a.people()[i].body.pos - c.people()[s.pedestrians.size() - 1 - i].body.pos));
+  CHECK(worst < 1e-9);  // only the order of floating-point sums differs
+}
