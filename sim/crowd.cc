@@ -7,9 +7,21 @@
 
 namespace norm::sim {
 
-Crowd::Crowd(const Scenario& sc, SocialForceParams params) : sc_(sc), p_(params) {
+Crowd::Crowd(const Scenario& sc, SocialForceParams params) : sc_(sc), p_(params), specs_(sc.pedestrians) {
   queues_.resize(sc.queues.size());
-  for (const PedestrianSpec& s : sc.pedestrians) {
+  followed_ = specs_.size();
+  if (sc.person.path.size() >= 2) {
+    PedestrianSpec f;
+    f.start = sc.person.path[0];
+    for (std::size_t k = 1; k < sc.person.path.size(); ++k) f.waypoints.push_back({sc.person.path[k], 0.3});
+    f.speed = sc.person.speed;
+    f.queue = sc.person.queue;
+    f.queue_after = sc.person.queue_after < 0 ? -1 : sc.person.queue_after - 1;  // path point k is waypoint k-1
+    f.loop = false;
+    specs_.push_back(f);
+  }
+  for (std::size_t i = 0; i < specs_.size(); ++i) {
+    const PedestrianSpec& s = specs_[i];
     Pedestrian p;
     p.body.pos = s.start;
     p.body.radius = sc.body_radius;
@@ -17,13 +29,21 @@ Crowd::Crowd(const Scenario& sc, SocialForceParams params) : sc_(sc), p_(params)
     p.standing = s.standing;
     for (std::size_t q = 0; q < sc.queues.size(); ++q)
       if (sc.queues[q].name == s.queue) p.queue = static_cast<int>(q);
+    p.followed = i == followed_;
     people_.push_back(p);
   }
   // People with a queue and no waypoints join at once, in index order.
   for (std::size_t i = 0; i < people_.size(); ++i)
-    if (people_[i].queue >= 0 && sc.pedestrians[i].waypoints.empty())
+    if (people_[i].queue >= 0 && specs_[i].waypoints.empty())
       queues_[static_cast<std::size_t>(people_[i].queue)].push_back(i);
   force_.resize(people_.size());
+}
+
+bool Crowd::in_queue(std::size_t i) const {
+  int q = people_[i].queue;
+  if (q < 0) return false;
+  const auto& m = queues_[static_cast<std::size_t>(q)];
+  return std::find(m.begin(), m.end(), i) != m.end();
 }
 
 Vec2 Crowd::queue_slot(std::size_t q, std::size_t k) const {
@@ -47,13 +67,14 @@ std::size_t position_in(const std::vector<std::size_t>& v, std::size_t x) {
 
 Vec2 Crowd::desired_velocity(std::size_t i) const {
   const Pedestrian& p = people_[i];
-  const PedestrianSpec& s = sc_.pedestrians[i];
+  const PedestrianSpec& s = specs_[i];
   if (p.standing) return toward(p.body.pos, s.start, p.speed > 0 ? p.speed : 0.5, p_.arrival_slowdown);
   if (p.queue >= 0 && !p.done_queue) {
     const auto& members = queues_[static_cast<std::size_t>(p.queue)];
     std::size_t k = position_in(members, i);
     if (k < members.size()) return toward(p.body.pos, queue_slot(static_cast<std::size_t>(p.queue), k), p.speed, p_.arrival_slowdown);
   }
+  if (p.arrived) return toward(p.body.pos, s.waypoints.back().at, p.speed, p_.arrival_slowdown);
   if (!s.waypoints.empty()) return toward(p.body.pos, s.waypoints[p.next].at, p.speed, 0);
   return toward(p.body.pos, s.start, p.speed, p_.arrival_slowdown);
 }
@@ -117,15 +138,15 @@ void Crowd::step(double dt, const std::vector<Body>& others) {
   // Goals first (in index order: who joins a queue first stands first).
   for (std::size_t i = 0; i < people_.size(); ++i) {
     Pedestrian& p = people_[i];
-    const PedestrianSpec& s = sc_.pedestrians[i];
-    if (p.standing || s.waypoints.empty()) continue;
-    bool in_queue = p.queue >= 0 && position_in(queues_[static_cast<std::size_t>(p.queue)], i) <
-                                        queues_[static_cast<std::size_t>(p.queue)].size();
-    if (in_queue) continue;
-    if (length(p.body.pos - s.waypoints[p.next].at) < s.waypoints[p.next].radius) {
-      p.next = (p.next + 1) % s.waypoints.size();
-      if (p.next == 0 && p.queue >= 0 && !p.done_queue) queues_[static_cast<std::size_t>(p.queue)].push_back(i);
-    }
+    const PedestrianSpec& s = specs_[i];
+    if (p.standing || p.arrived || s.waypoints.empty() || in_queue(i)) continue;
+    if (length(p.body.pos - s.waypoints[p.next].at) >= s.waypoints[p.next].radius) continue;
+    std::size_t reached = p.next, last = s.waypoints.size() - 1;
+    std::size_t join_at = s.queue_after < 0 ? last : static_cast<std::size_t>(s.queue_after);
+    if (p.queue >= 0 && !p.done_queue && reached == join_at) queues_[static_cast<std::size_t>(p.queue)].push_back(i);
+    if (reached < last) p.next = reached + 1;
+    else if (s.loop) p.next = 0, p.done_queue = false;  // a new round: it may queue again
+    else p.arrived = true;
   }
   build_grid(others);
   double cs = p_.neighbour_range;

@@ -44,7 +44,9 @@ struct Pedestrian {
   bool standing = false;
   int queue = -1;          // queue index it is in (or heading for), -1: none
   double served = 0;       // s waited at the head of its queue
-  bool done_queue = false; // served: it walks its waypoints again, without queueing
+  bool done_queue = false; // served: it walks on, without queueing again
+  bool arrived = false;    // at the last waypoint of a path that does not loop
+  bool followed = false;   // the person the robot follows
 };
 
 class Crowd {
@@ -55,7 +57,11 @@ class Crowd {
   // move (the robot, the followed person).
   void step(double dt, const std::vector<Body>& others);
 
+  // Everyone: the scenario's pedestrians in order, then the followed person
+  // (a pedestrian on its path who stops at the end), if the scenario has one.
   const std::vector<Pedestrian>& people() const { return people_; }
+  std::size_t followed() const { return followed_; }  // index in people(), or people().size()
+  bool in_queue(std::size_t i) const;
   // Positions of the members of queue q, front first.
   const std::vector<std::size_t>& queue_members(std::size_t q) const { return queues_[q]; }
   // The place queue member number k stands on.
@@ -72,6 +78,8 @@ class Crowd {
 
   const Scenario& sc_;
   SocialForceParams p_;
+  std::vector<PedestrianSpec> specs_;  // the pedestrians, then the followed person's path
+  std::size_t followed_ = 0;
   std::vector<Pedestrian> people_;
   std::vector<std::vector<std::size_t>> queues_;  // members, front first
   std::vector<Vec2> force_;                       // the frozen step's forces

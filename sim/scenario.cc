@@ -261,8 +261,12 @@ class ScenarioReader {
 
   void person(const YamlNode& root) {
     const YamlNode* n = Reader::find(root, "person");
-    if (!n || !r_.mapping(*n, "person", {"path", "speed"}, {"path"})) return;
+    if (!n || !r_.mapping(*n, "person", {"path", "speed", "queue", "queue_after"}, {"path"})) return;
     r_.number_into(*n, "person", "speed", s_.person.speed, 0.05, 3, " m/s");
+    queue_ref(*n, "person", s_.person.queue);
+    double qa = -1;
+    r_.number_into(*n, "person", "queue_after", qa, -1, 1e6);
+    s_.person.queue_after = static_cast<int>(qa);
     const YamlNode* path = r_.sequence(*n, "person", "path");
     if (!path) return;
     for (std::size_t k = 0; k < path->items.size(); ++k) {
@@ -275,6 +279,8 @@ class ScenarioReader {
       }
     }
     if (path->items.size() < 2) r_.error(*path, "person.path", "the path needs at least two points");
+    if (s_.person.queue_after >= static_cast<int>(path->items.size()))
+      r_.error(*Reader::find(*n, "queue_after"), "person.queue_after", "the path has no point " + std::to_string(s_.person.queue_after));
   }
 
   void pedestrians(const YamlNode& root) {
@@ -283,7 +289,9 @@ class ScenarioReader {
     for (std::size_t i = 0; i < ps->items.size(); ++i) {
       const YamlNode& n = ps->items[i];
       std::string path = Reader::index("pedestrians", i);
-      if (!r_.mapping(n, path, {"start", "waypoints", "speed", "group", "standing", "queue"}, {"start"})) continue;
+      if (!r_.mapping(n, path, {"start", "waypoints", "speed", "group", "standing", "queue", "queue_after", "loop"},
+                      {"start"}))
+        continue;
       PedestrianSpec p;
       if (const YamlNode* v = Reader::find(n, "start"))
         if (auto pt = r_.point(*v, path + ".start")) {
@@ -296,15 +304,12 @@ class ScenarioReader {
       p.group = static_cast<int>(group);
       if (const YamlNode* v = Reader::find(n, "standing"))
         if (auto b = r_.boolean(*v, path + ".standing")) p.standing = *b;
-      if (const YamlNode* v = Reader::find(n, "queue")) {
-        if (auto q = r_.text(*v, path + ".queue")) {
-          std::vector<std::string> names;
-          for (const QueueSpec& qs : s_.queues) names.push_back(qs.name);
-          if (std::find(names.begin(), names.end(), *q) == names.end())
-            r_.error(*v, path + ".queue", "no queue named `" + *q + "`" + did_you_mean(*q, names));
-          p.queue = *q;
-        }
-      }
+      queue_ref(n, path, p.queue);
+      double qa = -1;
+      r_.number_into(n, path, "queue_after", qa, -1, 1e6);
+      p.queue_after = static_cast<int>(qa);
+      if (const YamlNode* v = Reader::find(n, "loop"))
+        if (auto b = r_.boolean(*v, path + ".loop")) p.loop = *b;
       if (const YamlNode* ws = r_.sequence(n, path, "waypoints"))
         for (std::size_t k = 0; k < ws->items.size(); ++k) {
           std::string wp = Reader::index(path + ".waypoints", k);
@@ -315,6 +320,19 @@ class ScenarioReader {
         }
       s_.pedestrians.push_back(std::move(p));
     }
+  }
+
+  // `queue: NAME`, which must name a queue of the scenario.
+  void queue_ref(const YamlNode& map, const std::string& path, std::string& out) {
+    const YamlNode* v = Reader::find(map, "queue");
+    if (!v) return;
+    auto q = r_.text(*v, path + ".queue");
+    if (!q) return;
+    std::vector<std::string> names;
+    for (const QueueSpec& qs : s_.queues) names.push_back(qs.name);
+    if (std::find(names.begin(), names.end(), *q) == names.end())
+      r_.error(*v, path + ".queue", "no queue named `" + *q + "`" + did_you_mean(*q, names));
+    out = *q;
   }
 
   Reader& r_;

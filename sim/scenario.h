@@ -35,12 +35,16 @@ struct PedestrianSpec {
   double speed = 1.2;               // m/s, desired
   int group = -1;                   // people of one group keep together; -1: alone
   bool standing = false;            // stays at start
-  std::string queue;                // joins this queue after its waypoints ("": none)
+  std::string queue;                // joins this queue ("": none) ...
+  int queue_after = -1;             // ... on reaching this waypoint (-1: after the last)
+  bool loop = true;                 // after the last waypoint, start again (else stay there)
 };
 
 struct PersonSpec {  // the person the robot follows
-  std::vector<Vec2> path;  // m, at least two points
+  std::vector<Vec2> path;  // m, at least two points; the person stops at the last
   double speed = 0.3;      // m/s
+  std::string queue;       // joins this queue on the way ("": none) ...
+  int queue_after = -1;    // ... on reaching this point of the path (-1: the last)
 };
 
 struct RobotSpec {

@@ -1,0 +1,71 @@
+#include "sim/perception.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace norm::sim {
+
+const char* interaction_name(Interaction i) {
+  switch (i) {
+    case Interaction::Following: return "following";
+    case Interaction::Arrived: return "arrived";
+    case Interaction::Crossing: return "crossing";
+    case Interaction::InQueue: return "in-queue";
+    case Interaction::Lost: return "lost";
+  }
+  return "?";
+}
+
+double Perception::uniform() {
+  std::uint64_t z = (rng_ += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+double Perception::gaussian() {  // Box-Muller, one of the pair
+  double u1 = uniform(), u2 = uniform();
+  if (u1 < 1e-300) u1 = 1e-300;
+  return std::sqrt(-2 * std::log(u1)) * std::cos(2 * std::numbers::pi * u2);
+}
+
+Percept Perception::perceive(const World& world, const Body& robot, const Crowd& crowd) {
+  Percept out;
+  out.topology = world.topology_at(robot.pos);
+  const auto& people = crowd.people();
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    const Pedestrian& p = people[i];
+    double d = length(p.body.pos - robot.pos);
+    if (d <= cfg_.density_radius) ++out.people_near;
+    bool visible = d <= cfg_.range && !(cfg_.line_of_sight && world.blocked(robot.pos, p.body.pos));
+    if (visible && cfg_.miss_rate > 0 && uniform() < cfg_.miss_rate) visible = false;
+    if (!visible && !p.followed) continue;
+    PerceivedAgent a;
+    a.id = static_cast<int>(i) + 1;
+    a.target = p.followed;
+    a.distance = d;
+    if (cfg_.distance_noise > 0) a.distance = std::max(0.0, d + cfg_.distance_noise * gaussian());
+    if (p.followed) {
+      if (!visible) {
+        a.interaction = Interaction::Lost;
+        a.distance = last_target_distance_;
+      } else {
+        last_target_distance_ = a.distance;
+        a.interaction = crowd.in_queue(i) ? Interaction::InQueue
+                        : p.arrived && length(p.body.vel) < 0.1 ? Interaction::Arrived
+                                                                 : Interaction::Following;
+      }
+    } else {
+      // Other people: queueing, standing (arrived where they are), or on the move.
+      a.interaction = crowd.in_queue(i) ? Interaction::InQueue
+                      : length(p.body.vel) < 0.1 ? Interaction::Arrived
+                                                 : Interaction::Crossing;
+    }
+    out.agents.push_back(a);
+  }
+  out.crowded = out.people_near > cfg_.crowded_above;
+  return out;
+}
+
+}  // namespace norm::sim

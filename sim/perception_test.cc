@@ -1,0 +1,96 @@
+#include "sim/perception.h"
+
+#include <doctest/doctest.h>
+
+using namespace norm::sim;
+
+namespace {
+Scenario room() {
+  Scenario s;
+  s.world.walls = {{{0, 0}, {20, 0}}, {{0, 10}, {20, 10}}, {{10, 0}, {10, 4}}};  // a half wall at x = 10
+  s.world.regions.push_back({"corridor", Topology::Corridor, {{0, 0}, {5, 0}, {5, 10}, {0, 10}}});
+  s.world.finish();
+  s.person.path = {{3, 5}, {8, 5}};
+  s.person.speed = 0.3;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("topology, density and the followed person, as the thesis defines them") {
+  Scenario s = room();
+  for (double x : {2.0, 3.0, 4.0}) {  // three people within 5 m: crowded (more than 2)
+    PedestrianSpec p;
+    p.start = {x, 2};
+    p.standing = true;
+    s.pedestrians.push_back(p);
+  }
+  Crowd crowd(s);
+  Perception per;
+  Body robot{{1, 5}, {}, 0.3};
+  Percept p = per.perceive(s.world, robot, crowd);
+  CHECK(p.topology == Topology::Corridor);
+  CHECK(p.people_near == 4);  // the three and the followed person
+  CHECK(p.crowded);
+  REQUIRE(p.agents.size() == 4);
+  const PerceivedAgent& target = p.agents.back();
+  CHECK(target.target);
+  CHECK(target.id == 4);
+  CHECK(target.distance == doctest::Approx(2));
+  CHECK(target.interaction == Interaction::Following);
+  CHECK(p.agents[0].interaction == Interaction::Arrived);  // standing
+  robot.pos = {15, 5};
+  CHECK(per.perceive(s.world, robot, crowd).topology == Topology::Open);
+}
+
+TEST_CASE("a person behind a wall is not seen; the followed one is then lost") {
+  Scenario s = room();
+  s.person.path = {{12, 2}, {12, 3}};  // behind the half wall from the robot
+  PedestrianSpec other;
+  other.start = {14, 1};
+  other.standing = true;
+  s.pedestrians.push_back(other);
+  Crowd crowd(s);
+  Perception per;
+  Body robot{{8, 2}, {}, 0.3};
+  Percept p = per.perceive(s.world, robot, crowd);
+  REQUIRE(p.agents.size() == 1);
+  CHECK(p.agents[0].target);
+  CHECK(p.agents[0].interaction == Interaction::Lost);
+}
+
+TEST_CASE("noisy perception is seeded: the same seed, the same errors") {
+  Scenario s = room();
+  Crowd crowd(s);
+  PerceptionConfig cfg;
+  cfg.distance_noise = 0.2;
+  cfg.seed = 9;
+  Perception a(cfg), b(cfg);
+  Body robot{{1, 5}, {}, 0.3};
+  double sum = 0;
+  for (int i = 0; i < 2000; ++i) {
+    double da = a.perceive(s.world, robot, crowd).agents[0].distance;
+    CHECK(da == b.perceive(s.world, robot, crowd).agents[0].distance);
+    sum += da - 2;
+  }
+  CHECK(std::fabs(sum / 2000) < 0.02);  // unbiased
+}
+
+TEST_CASE("the followed person queues, then goes on, then arrives") {
+  Scenario s = room();
+  s.queues.push_back({"desk", {6, 5}, 3.14159265358979, 0.8, 3.0});
+  s.person.path = {{3, 5}, {5, 5}, {8, 5}};
+  s.person.speed = 0.6;
+  s.person.queue = "desk";
+  s.person.queue_after = 1;  // on reaching (5, 5)
+  Crowd crowd(s);
+  Perception per;
+  Body robot{{1, 5}, {}, 0.3};
+  std::vector<Interaction> seen;
+  for (int i = 0; i < 600; ++i) {
+    crowd.step(0.05, {robot});
+    Interaction it = per.perceive(s.world, robot, crowd).agents.back().interaction;
+    if (seen.empty() || seen.back() != it) seen.push_back(it);
+  }
+  CHECK(seen == std::vector<Interaction>{Interaction::Following, Interaction::InQueue, Interaction::Following,
+                                         Interaction::Arrived});
+}
