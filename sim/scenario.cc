@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -33,6 +34,7 @@ class Reader {
                       (path.empty() ? "" : path + ": ") + msg);
   }
   bool ok() const { return errors_.empty(); }
+  std::vector<std::string>& errors() { return errors_; }
 
   // A mapping with only the given keys; the required ones must be there.
   bool mapping(const YamlNode& n, const std::string& path, const std::vector<std::string>& keys,
@@ -135,11 +137,35 @@ class ScenarioReader {
  public:
   ScenarioReader(Reader& r, Scenario& s) : r_(r), s_(s) {}
 
-  void read(const YamlNode& root) {
+  // `dir`: the scenario file's folder, for `map: FILE`.
+  void read(const YamlNode& root, const std::string& dir) {
+    const YamlNode* map = Reader::find(root, "map");
     r_.mapping(root, "",
-               {"name", "duration", "time_step", "seed", "body_radius", "walls", "regions", "queues", "robot", "person",
-                "pedestrians"},
-               {"name", "walls", "robot", "person"});
+               {"name", "map", "duration", "time_step", "seed", "body_radius", "walls", "regions", "queues", "robot",
+                "person", "pedestrians"},
+               map ? std::vector<std::string>{"name", "robot", "person"}
+                   : std::vector<std::string>{"name", "walls", "robot", "person"});
+    // A shared map (walls, regions, queues) in a file of its own.
+    std::optional<Reader> map_reader;
+    YamlNode map_root;
+    if (map) {
+      if (auto f = r_.text(*map, "map")) {
+        std::string path = (std::filesystem::path(dir) / *f).string();
+        std::ifstream in(path);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        std::string error;
+        if (!in) r_.error(*map, "map", "cannot open `" + path + "`");
+        else if (!parse_yaml(ss.str(), map_root, error)) r_.error(*map, "map", "`" + path + "`: " + error);
+        else map_reader.emplace(path, r_.errors());
+      }
+    }
+    std::optional<ScenarioReader> mr;
+    if (map_reader) {
+      mr.emplace(*map_reader, s_);
+      map_reader->mapping(map_root, "", {"walls", "regions", "queues"}, {"walls"});
+      mr->walls(map_root);
+    }
     if (const YamlNode* n = Reader::find(root, "name"))
       if (auto t = r_.text(*n, "name")) s_.name = *t;
     r_.number_into(root, "", "duration", s_.duration, 1, 24 * 3600, " s");
@@ -149,6 +175,10 @@ class ScenarioReader {
       if (auto v = r_.number(*n, "seed", 0, 9.0e15)) s_.seed = static_cast<std::uint64_t>(*v);
     walls(root);
     s_.world.finish();
+    if (mr) {
+      mr->regions(map_root);
+      mr->queues(map_root);
+    }
     regions(root);
     queues(root);
     robot(root);
@@ -352,7 +382,7 @@ std::optional<Scenario> parse_scenario(const std::string& file, const std::strin
   }
   Reader r(file, errors);
   Scenario s;
-  ScenarioReader(r, s).read(root);
+  ScenarioReader(r, s).read(root, std::filesystem::path(file).parent_path().string());
   if (!r.ok()) return std::nullopt;
   return s;
 }

@@ -1,0 +1,15 @@
+# Scenario 4: the open area with five moving people.
+name: office-4
+map: office-map.yaml
+duration: 85
+seed: 1
+robot: {start: [57, 5], max_speed: 1.0, radius: 0.3}
+person: {path: [[58, 5], [77, 5]], speed: 0.3}
+pedestrians:
+  # 4. in the open area: one crosses, one comes head-on
+  - {start: [70, -3], waypoints: [[70, 13], [70, -3]], speed: 1.1}
+  - {start: [78, 4], waypoints: [[60, 4], [78, 4]], speed: 1.0}
+  # ... one walks along, one crosses diagonally, one walks along further out
+  - {start: [60, 7], waypoints: [[78, 7], [60, 7]], speed: 1.2}
+  - {start: [62, 12], waypoints: [[76, -2], [62, 12]], speed: 0.9}
+  - {start: [64, 2], waypoints: [[79, 2], [64, 2]], speed: 1.3}
