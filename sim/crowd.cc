@@ -1,5 +1,7 @@
 #include "sim/crowd.h"
 
+#include "sim/random.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -8,6 +10,7 @@
 namespace norm::sim {
 
 Crowd::Crowd(const Scenario& sc, SocialForceParams params) : sc_(sc), p_(params), specs_(sc.pedestrians) {
+  Random rng(sc.seed);  // people differ: each desired speed is drawn around the scenario's
   queues_.resize(sc.queues.size());
   followed_ = specs_.size();
   if (sc.person.path.size() >= 2) {
@@ -25,7 +28,7 @@ Crowd::Crowd(const Scenario& sc, SocialForceParams params) : sc_(sc), p_(params)
     Pedestrian p;
     p.body.pos = s.start;
     p.body.radius = sc.body_radius;
-    p.speed = s.speed;
+    p.speed = s.speed * (1 + p_.speed_spread * rng.gaussian());
     p.standing = s.standing;
     for (std::size_t q = 0; q < sc.queues.size(); ++q)
       if (sc.queues[q].name == s.queue) p.queue = static_cast<int>(q);
@@ -79,37 +82,6 @@ Vec2 Crowd::desired_velocity(std::size_t i) const {
   return toward(p.body.pos, s.start, p.speed, p_.arrival_slowdown);
 }
 
-// Moussaid et al. (2009), the force `other` exerts on `me`, plus a contact
-// force when the bodies overlap.
-Vec2 Crowd::interaction(const Body& me, const Body& other) const {
-  Vec2 diff = other.pos - me.pos;
-  double d = length(diff);
-  if (d > p_.neighbour_range) return {};
-  if (d < 1e-9) return {p_.interaction_strength, 0};  // on top of each other: any direction, always the same
-  Vec2 e = diff * (1 / d);
-  Vec2 t = (me.vel - other.vel) * p_.lambda + e;
-  double tl = length(t);
-  Vec2 th = t * (1 / tl);
-  double B = p_.gamma * tl;
-  double theta = std::atan2(cross(th, e), dot(th, e));  // signed angle from the interaction direction to `other`
-  double sign = theta > 0 ? 1 : theta < 0 ? -1 : 0;
-  double fv = -p_.interaction_strength * std::exp(-d / B - std::pow(p_.n_velocity * B * theta, 2));
-  double fa = -p_.interaction_strength * sign * std::exp(-d / B - std::pow(p_.n_angle * B * theta, 2));
-  Vec2 normal{-th.y, th.x};
-  Vec2 f = th * fv + normal * fa;
-  double overlap = me.radius + other.radius - d;
-  if (overlap > 0) f = f - e * (50.0 * overlap);  // bodies do not pass through each other
-  return f;
-}
-
-Vec2 Crowd::wall_force(const Body& me) const {
-  if (sc_.world.walls.empty()) return {};
-  double c = sc_.world.field.clearance(me.pos);
-  if (c > me.radius + 6 * p_.wall_range) return {};
-  Vec2 g = sc_.world.field.gradient(me.pos);
-  return g * (p_.wall_strength * std::exp((me.radius - c) / p_.wall_range));
-}
-
 void Crowd::build_grid(const std::vector<Body>& others) {
   all_.clear();
   for (const Pedestrian& p : people_) all_.push_back(p.body);
@@ -152,8 +124,11 @@ void Crowd::step(double dt, const std::vector<Body>& others) {
   double cs = p_.neighbour_range;
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const Body& me = people_[i].body;
-    Vec2 f = (desired_velocity(i) - me.vel) * (1 / p_.relaxation_time);
-    f = f + wall_force(me);
+    Vec2 f = driving_force(desired_velocity(i), me.vel, p_);
+    if (!sc_.world.walls.empty()) {
+      double c = sc_.world.field.clearance(me.pos);
+      if (c <= me.radius + 6 * p_.wall_range) f = f + wall_force(c, sc_.world.field.gradient(me.pos), me.radius, p_);
+    }
     long cx = static_cast<long>((me.pos.x - grid_origin_.x) / cs), cy = static_cast<long>((me.pos.y - grid_origin_.y) / cs);
     for (long y = std::max(0L, cy - 1); y <= std::min(grid_ny_ - 1, cy + 1); ++y)
       for (long x = std::max(0L, cx - 1); x <= std::min(grid_nx_ - 1, cx + 1); ++x) {
@@ -161,7 +136,7 @@ void Crowd::step(double dt, const std::vector<Body>& others) {
         for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
           std::uint32_t j = cell_items_[k];
           if (j == i) continue;
-          f = f + interaction(me, all_[j]);
+          f = f + agent_force(me, all_[j], p_);
         }
       }
     force_[i] = f;
@@ -173,7 +148,25 @@ void Crowd::step(double dt, const std::vector<Body>& others) {
     double cap = p_.max_speed_factor * std::max(people_[i].speed, 0.5);
     double v = length(b.vel);
     if (v > cap) b.vel = b.vel * (cap / v);
-    b.pos = b.pos + b.vel * dt;
+    Vec2 next = b.pos + b.vel * dt;
+    if (!sc_.world.walls.empty()) {
+      // Walls are hard: a crowd pushing harder than the wall force still
+      // does not get through. Near a wall, a step that would cross one is
+      // not taken, and a body is kept a little off the wall's line.
+      const DistanceField& f = sc_.world.field;
+      if (f.clearance(b.pos) < b.radius + length(b.vel) * dt + 0.1 && sc_.world.blocked(b.pos, next)) {
+        next = b.pos;
+        b.vel = {};
+      }
+      double c = f.clearance(next), keep = 0.5 * b.radius;
+      if (c < keep) {
+        Vec2 g = f.gradient(next);
+        next = next + g * (keep - c);
+        double into = -dot(b.vel, g);
+        if (into > 0) b.vel = b.vel + g * into;
+      }
+    }
+    b.pos = next;
   }
   advance_queues(dt);
 }

@@ -13,28 +13,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/forces.h"
 #include "sim/scenario.h"
 
 namespace norm::sim {
-
-struct SocialForceParams {
-  double relaxation_time = 0.5;  // s: tau, Helbing & Molnar 1995
-  double interaction_strength = 4.5;  // m/s^2: A, Moussaid et al. 2009
-  double lambda = 2.0;           // weight of the relative velocity in the interaction direction (Moussaid 2009)
-  double gamma = 0.35;           // B = gamma * |interaction vector| (Moussaid 2009)
-  double n_angle = 2.0;          // angular decay of the sideways force (n, Moussaid 2009)
-  double n_velocity = 3.0;       // angular decay of the braking force (n', Moussaid 2009)
-  double wall_strength = 6.0;    // m/s^2 at contact
-  double wall_range = 0.25;      // m: decay length of the wall force
-  double neighbour_range = 4.0;  // m: people farther away exert no force (and the grid's cell size)
-  double max_speed_factor = 1.3; // speed is capped at this times the desired speed
-  double arrival_slowdown = 0.8; // m: slow down within this distance of a place to stand
-};
-
-struct Body {
-  Vec2 pos, vel;    // m, m/s
-  double radius = 0.25;
-};
 
 // One pedestrian's state (the spec says where it goes).
 struct Pedestrian {
@@ -71,8 +53,6 @@ class Crowd {
 
  private:
   Vec2 desired_velocity(std::size_t i) const;
-  Vec2 interaction(const Body& me, const Body& other) const;
-  Vec2 wall_force(const Body& me) const;
   void advance_queues(double dt);
   void build_grid(const std::vector<Body>& others);
 

@@ -35,7 +35,9 @@ double run(Crowd& c, double seconds, const std::vector<Body>& others = {}) {
 TEST_CASE("a pedestrian reaches its desired speed and its waypoint") {
   Scenario s;
   s.pedestrians.push_back(walker({0, 0}, {{10, 0}, {0, 0}}));
-  Crowd c(s);
+  SocialForceParams exact;
+  exact.speed_spread = 0;  // exactly the desired speed the scenario gives
+  Crowd c(s, exact);
   run(c, 3);
   CHECK(length(c.people()[0].body.vel) == doctest::Approx(1.2).epsilon(0.02));
   run(c, 5.5);  // 10 m at 1.2 m/s, after the relaxation
@@ -105,12 +107,72 @@ TEST_CASE("the same scenario gives the same run, bit for bit; agent order does n
   run(a, 10);
   run(b, 10);
   CHECK(a.hash() == b.hash());
+  Scenario other_seed = s;
+  other_seed.seed = 2;  // the seed draws the desired speeds
+  Crowd d(other_seed);
+  run(d, 10);
+  CHECK(d.hash() != a.hash());
+  // Without the drawn speeds, the order of the agents does not matter.
+  SocialForceParams exact;
+  exact.speed_spread = 0;
+  Crowd e(s, exact);
+  run(e, 10);
   Scenario r = s;
   std::reverse(r.pedestrians.begin(), r.pedestrians.end());
-  Crowd c(r);
+  Crowd c(r, exact);
   run(c, 10);
   double worst = 0;
   for (std::size_t i = 0; i < s.pedestrians.size(); ++i)
-    worst = std::max(worst, length(a.people()[i].body.pos - c.people()[s.pedestrians.size() - 1 - i].body.pos));
+    worst = std::max(worst, length(e.people()[i].body.pos - c.people()[s.pedestrians.size() - 1 - i].body.pos));
   CHECK(worst < 1e-9);  // only the order of floating-point sums differs
+}
+
+TEST_CASE("five people queue at the documented spacing and are served in order") {
+  Scenario s;
+  s.queues.push_back({"desk", {0, 0}, 1.5707963267948966, 0.8, 3.0});  // grows toward +y, 0.8 m apart
+  for (int k = 0; k < 5; ++k) {
+    PedestrianSpec p;
+    p.start = {3.0 + 0.7 * k, -2.0 + 0.3 * k};
+    p.queue = "desk";
+    s.pedestrians.push_back(p);
+  }
+  Crowd c(s);
+  run(c, 12);  // they walk to their places; the first has been served by now or soon
+  std::vector<std::size_t> served_order;
+  std::vector<std::size_t> before(c.queue_members(0).begin(), c.queue_members(0).end());
+  // the ones still queued stand on their slots, 0.8 m apart
+  for (std::size_t k = 0; k < before.size(); ++k)
+    CHECK(length(c.people()[before[k]].body.pos - c.queue_slot(0, k)) < 0.35);
+  for (int t = 0; t < 800 && !c.queue_members(0).empty(); ++t) {
+    std::size_t front = c.queue_members(0).front();
+    c.step(0.05, {});
+    if (c.queue_members(0).empty() || c.queue_members(0).front() != front) served_order.push_back(front);
+  }
+  CHECK(c.queue_members(0).empty());
+  // served in the order they queued (index order: they joined together, in index order)
+  std::vector<std::size_t> sorted = served_order;
+  std::sort(sorted.begin(), sorted.end());
+  CHECK(served_order == sorted);
+}
+
+TEST_CASE("nobody walks through a wall at ten times the normal density") {
+  // 2.5 people per square metre in a 10 m x 4 m corridor, all pushing to the far end.
+  Scenario s;
+  s.world.walls = {{{0, 0}, {10, 0}}, {{0, 4}, {10, 4}}, {{0, 0}, {0, 4}}, {{10, 0}, {10, 4}}};
+  s.world.finish();
+  for (int k = 0; k < 100; ++k)
+    s.pedestrians.push_back(walker({0.4 + 0.37 * (k % 25), 0.4 + 1.05 * (k / 25)}, {{9.5, 2}, {0.5, 2}}));
+  Crowd c(s);
+  double worst = 1e9;
+  for (int t = 0; t < 600; ++t) {
+    c.step(0.05, {});
+    for (const Pedestrian& p : c.people()) {
+      worst = std::min(worst, s.world.field.clearance(p.body.pos));
+      REQUIRE(p.body.pos.x > 0);
+      REQUIRE(p.body.pos.x < 10);
+      REQUIRE(p.body.pos.y > 0);
+      REQUIRE(p.body.pos.y < 4);
+    }
+  }
+  CHECK(worst > 0.05);
 }

@@ -1,7 +1,6 @@
 #include "sim/perception.h"
 
 #include <cmath>
-#include <numbers>
 
 namespace norm::sim {
 
@@ -16,20 +15,6 @@ const char* interaction_name(Interaction i) {
   return "?";
 }
 
-double Perception::uniform() {
-  std::uint64_t z = (rng_ += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * 0x1.0p-53;
-}
-
-double Perception::gaussian() {  // Box-Muller, one of the pair
-  double u1 = uniform(), u2 = uniform();
-  if (u1 < 1e-300) u1 = 1e-300;
-  return std::sqrt(-2 * std::log(u1)) * std::cos(2 * std::numbers::pi * u2);
-}
-
 Percept Perception::perceive(const World& world, const Body& robot, const Crowd& crowd) {
   Percept out;
   out.topology = world.topology_at(robot.pos);
@@ -39,13 +24,13 @@ Percept Perception::perceive(const World& world, const Body& robot, const Crowd&
     double d = length(p.body.pos - robot.pos);
     if (d <= cfg_.density_radius) ++out.people_near;
     bool visible = d <= cfg_.range && !(cfg_.line_of_sight && world.blocked(robot.pos, p.body.pos));
-    if (visible && cfg_.miss_rate > 0 && uniform() < cfg_.miss_rate) visible = false;
+    if (visible && cfg_.miss_rate > 0 && rng_.uniform() < cfg_.miss_rate) visible = false;
     if (!visible && !p.followed) continue;
     PerceivedAgent a;
     a.id = static_cast<int>(i) + 1;
     a.target = p.followed;
     a.distance = d;
-    if (cfg_.distance_noise > 0) a.distance = std::max(0.0, d + cfg_.distance_noise * gaussian());
+    if (cfg_.distance_noise > 0) a.distance = std::max(0.0, d + cfg_.distance_noise * rng_.gaussian());
     if (p.followed) {
       if (!visible) {
         a.interaction = Interaction::Lost;

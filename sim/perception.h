@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/crowd.h"
+#include "sim/random.h"
 
 namespace norm::sim {
 
@@ -52,10 +53,8 @@ class Perception {
   Percept perceive(const World& world, const Body& robot, const Crowd& crowd);
 
  private:
-  double gaussian();
-  double uniform();
   PerceptionConfig cfg_;
-  std::uint64_t rng_;
+  Random rng_;
   double last_target_distance_ = 0;
 };
 
