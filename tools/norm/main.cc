@@ -7,6 +7,7 @@
 #include "compiler/diag/diagnostic.h"
 #include "tools/norm/check_command.h"
 #include "tools/norm/runtime_commands.h"
+#include "tools/norm/sim_command.h"
 
 namespace {
 
@@ -105,6 +106,17 @@ int main(int argc, char** argv) {
   cmd_test->add_flag("-v,--verbose", test.verbose, "List the tests that pass too");
   cmd_test->add_option("--stdlib", test.stdlib_dir, "Read std.* modules from this folder");
 
+  norm::cli::SimArgs sim;
+  CLI::App* cmd_sim = app.add_subcommand(
+      "sim", "Run a scenario's crowd (YAML, docs/scenarios.md); write trajectories and perception frames");
+  cmd_sim->add_option("scenario", sim.scenario, "the scenario file")->required();
+  cmd_sim->add_flag("--no-robot", sim.no_robot, "People only: the robot is not there");
+  cmd_sim->add_option("--record", sim.record, "Write positions and velocities, JSON Lines");
+  cmd_sim->add_option("--frames", sim.frames,
+                      "Write the perception frames seen from the robot (for `norm run --facts`), JSON Lines");
+  cmd_sim->add_option("--every", sim.every, "Seconds between records (default 0.1)");
+  cmd_sim->add_option("--duration", sim.duration, "Seconds to simulate (default: the scenario's)");
+
   std::vector<const char*> cargv = {argv[0]};
   for (const std::string& a : args) cargv.push_back(a.c_str());
   try {
@@ -135,6 +147,7 @@ int main(int argc, char** argv) {
   if (cmd_build->parsed()) return norm::cli::run_build(build);
   if (cmd_run->parsed()) return norm::cli::run_run(run);
   if (cmd_test->parsed()) return norm::cli::run_test(test);
+  if (cmd_sim->parsed()) return norm::cli::run_sim(sim);
   if (cmd_matrix->parsed()) return norm::cli::run_matrix(matrix);
   return 2;
 }
