@@ -154,9 +154,11 @@ class ScenarioReader {
         std::ifstream in(path);
         std::stringstream ss;
         ss << in.rdbuf();
-        std::string error;
+        YamlError error;
         if (!in) r_.error(*map, "map", "cannot open `" + path + "`");
-        else if (!parse_yaml(ss.str(), map_root, error)) r_.error(*map, "map", "`" + path + "`: " + error);
+        else if (!parse_yaml(ss.str(), map_root, error))
+          r_.errors().push_back(path + ":" + std::to_string(error.line) + ":" + std::to_string(error.col) +
+                                ": error: " + error.message);
         else map_reader.emplace(path, r_.errors());
       }
     }
@@ -374,10 +376,10 @@ class ScenarioReader {
 std::optional<Scenario> parse_scenario(const std::string& file, const std::string& text,
                                        std::vector<std::string>& errors) {
   YamlNode root;
-  std::string error;
+  YamlError error;
   if (!parse_yaml(text, root, error)) {
-    // libyaml says "line L, column C: ..."; keep the compiler's form
-    errors.push_back(file + ": error: " + error);
+    errors.push_back(file + ":" + std::to_string(error.line) + ":" + std::to_string(error.col) + ": error: " +
+                     error.message);
     return std::nullopt;
   }
   Reader r(file, errors);

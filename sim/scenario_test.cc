@@ -87,7 +87,6 @@ TEST_CASE("every error in a scenario has a file, a line, a column and a key path
   }
   SUBCASE("broken YAML") {
     CHECK(errors_of("name: [unclosed\n") ==
-          std::vector<std::string>{"s.yaml: error: line 2, column 1: did not find expected ',' or ']' (while parsing a "
-                                   "flow sequence)"});
+          std::vector<std::string>{"s.yaml:2:1: error: did not find expected ',' or ']' (while parsing a flow sequence)"});
   }
 }

@@ -11,7 +11,7 @@ struct Parser {
   yaml_parser_t p;
   yaml_event_t ev;
   bool have = false;
-  std::string error;
+  YamlError error;
 
   explicit Parser(const std::string& text) {
     yaml_parser_initialize(&p);
@@ -21,17 +21,17 @@ struct Parser {
     if (have) yaml_event_delete(&ev);
     yaml_parser_delete(&p);
   }
-  static std::string where(int line, int col) {
-    return "line " + std::to_string(line) + ", column " + std::to_string(col);
+  bool fail(int line, int col, std::string msg) {
+    error = {line, col, std::move(msg)};
+    return false;
   }
   bool next() {
     if (have) yaml_event_delete(&ev);
     have = false;
     if (!yaml_parser_parse(&p, &ev)) {
-      error = where(static_cast<int>(p.problem_mark.line) + 1, static_cast<int>(p.problem_mark.column) + 1) + ": " +
-              (p.problem ? p.problem : "bad YAML");
-      if (p.context) error += std::string(" (") + p.context + ")";
-      return false;
+      std::string msg = p.problem ? p.problem : "bad YAML";
+      if (p.context) msg += std::string(" (") + p.context + ")";
+      return fail(static_cast<int>(p.problem_mark.line) + 1, static_cast<int>(p.problem_mark.column) + 1, msg);
     }
     have = true;
     return true;
@@ -41,13 +41,13 @@ struct Parser {
 
   // Reads the node that starts at the current event.
   bool node(YamlNode& out, int depth) {
-    if (depth > 64) return error = where(line(), col()) + ": nested too deeply", false;
+    if (depth > 64) return fail(line(), col(), "nested too deeply");
     out.line = line();
     out.col = col();
     switch (ev.type) {
-      case YAML_ALIAS_EVENT: return error = where(line(), col()) + ": aliases are not supported", false;
+      case YAML_ALIAS_EVENT: return fail(line(), col(), "aliases are not supported");
       case YAML_SCALAR_EVENT:
-        if (ev.data.scalar.anchor) return error = where(line(), col()) + ": anchors are not supported", false;
+        if (ev.data.scalar.anchor) return fail(line(), col(), "anchors are not supported");
         out.kind = YamlNode::Kind::Scalar;
         out.scalar.assign(reinterpret_cast<const char*>(ev.data.scalar.value), ev.data.scalar.length);
         out.quoted = ev.data.scalar.style == YAML_SINGLE_QUOTED_SCALAR_STYLE ||
@@ -66,23 +66,23 @@ struct Parser {
         while (true) {
           if (!next()) return false;
           if (ev.type == YAML_MAPPING_END_EVENT) return true;
-          if (ev.type != YAML_SCALAR_EVENT) return error = where(line(), col()) + ": a key must be a plain word", false;
+          if (ev.type != YAML_SCALAR_EVENT) return fail(line(), col(), "a key must be a plain word");
           std::string key(reinterpret_cast<const char*>(ev.data.scalar.value), ev.data.scalar.length);
           for (const auto& [k, v] : out.members)
-            if (k == key) return error = where(line(), col()) + ": `" + key + "` is given twice", false;
+            if (k == key) return fail(line(), col(), "`" + key + "` is given twice");
           out.key_marks.emplace_back(line(), col());
           if (!next()) return false;
           out.members.emplace_back(key, YamlNode{});
           if (!node(out.members.back().second, depth + 1)) return false;
         }
-      default: return error = where(line(), col()) + ": unexpected YAML event", false;
+      default: return fail(line(), col(), "unexpected YAML event");
     }
   }
 };
 
 }  // namespace
 
-bool parse_yaml(const std::string& text, YamlNode& root, std::string& error) {
+bool parse_yaml(const std::string& text, YamlNode& root, YamlError& error) {
   root = YamlNode{};
   root.kind = YamlNode::Kind::Mapping;
   root.line = root.col = 1;

@@ -19,8 +19,12 @@ struct YamlNode {
   int line = 0, col = 0;                                 // 1-based
 };
 
-// Parses the first document; false with `error` ("line 3, column 5: did
-// not find expected key") on failure. An empty text is an empty mapping.
-bool parse_yaml(const std::string& text, YamlNode& root, std::string& error);
+struct YamlError {
+  int line = 0, col = 0;  // 1-based
+  std::string message;    // "did not find expected key (while parsing a block mapping)"
+};
+// Parses the first document; false with `error` on failure. An empty text
+// is an empty mapping.
+bool parse_yaml(const std::string& text, YamlNode& root, YamlError& error);
 
 }  // namespace norm::sim
