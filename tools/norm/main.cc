@@ -116,6 +116,8 @@ int main(int argc, char** argv) {
                       "Write the perception frames seen from the robot (for `norm run --facts`), JSON Lines");
   cmd_sim->add_option("--every", sim.every, "Seconds between records (default 0.1)");
   cmd_sim->add_option("--duration", sim.duration, "Seconds to simulate (default: the scenario's)");
+  cmd_sim->add_flag("--timing", sim.timing, "Print the computing time per step");
+  cmd_sim->add_flag("--hash", sim.hash, "Print a hash of the final state (the same seed gives the same hash)");
 
   std::vector<const char*> cargv = {argv[0]};
   for (const std::string& a : args) cargv.push_back(a.c_str());

@@ -7,14 +7,18 @@
 #include <fstream>
 
 #include "sim/crowd.h"
+#include "sim/pedsim.h"
 #include "sim/perception.h"
 #include "sim/scenario.h"
 
 namespace norm::cli {
 
 int run_sim(const SimArgs& args) {
-  std::vector<std::string> errors;
-  std::optional<sim::Scenario> sc = sim::load_scenario(args.scenario, errors);
+  std::vector<std::string> errors, warnings;
+  bool xml = args.scenario.size() > 4 && args.scenario.compare(args.scenario.size() - 4, 4, ".xml") == 0;
+  std::optional<sim::Scenario> sc =
+      xml ? sim::load_pedsim(args.scenario, errors, warnings) : sim::load_scenario(args.scenario, errors);
+  for (const std::string& w : warnings) fmt::print(stderr, "{}\n", w);
   for (const std::string& e : errors) fmt::print(stderr, "{}\n", e);
   if (!sc) {
     fmt::print(stderr, "norm: {} error{} in the scenario\n", errors.size(), errors.size() == 1 ? "" : "s");
@@ -68,8 +72,14 @@ int run_sim(const SimArgs& args) {
     }
   }
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  fmt::print(stderr, "{}: {} people, {} steps of {} s ({} s simulated) in {:.3f} s: {:.3f} ms per step\n", sc->name,
-             crowd.people().size(), steps, dt, duration, secs, 1000 * secs / static_cast<double>(steps));
+  fmt::print(stderr, "{}: {} people, {} steps of {} s ({} s simulated)\n", sc->name, crowd.people().size(), steps, dt,
+             duration);
+  // The hash is the same for the same seed on one build; libm's exp may
+  // round differently on another machine, so it is printed on request.
+  if (args.hash) fmt::print(stderr, "{}: final state hash {:016x}\n", sc->name, crowd.hash());
+  if (args.timing)
+    fmt::print(stderr, "{}: {:.3f} s of computing: {:.4f} ms per step\n", sc->name, secs,
+               1000 * secs / static_cast<double>(steps));
   if (crowd.followed() < crowd.people().size())
     fmt::print(stderr, "{}: the followed person {}\n", sc->name,
                arrived >= 0 ? fmt::format("arrived after {:.1f} s", arrived) : std::string("did not arrive"));

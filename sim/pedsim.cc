@@ -1,0 +1,284 @@
+#include "sim/pedsim.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "compiler/diag/suggest.h"
+#include "sim/random.h"
+
+namespace norm::sim {
+namespace {
+
+struct Element {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> attrs;
+  std::vector<Element> children;
+  int line = 0, col = 0;
+  const std::string* attr(const std::string& k) const {
+    for (const auto& [a, v] : attrs)
+      if (a == k) return &v;
+    return nullptr;
+  }
+};
+
+// A small XML reader: elements, attributes, comments, the declaration.
+// Text content is skipped (pedsim files have none that matters).
+class Xml {
+ public:
+  Xml(const std::string& t) : t_(t) {}
+  bool parse(Element& root, std::string& error, int& line, int& col) {
+    skip_misc();
+    if (!element(root, 0)) {
+      where(err_at_, line, col);
+      error = err_;
+      return false;
+    }
+    skip_misc();
+    if (at_ < t_.size()) {
+      where(at_, line, col);
+      error = "text after the root element";
+      return false;
+    }
+    return true;
+  }
+
+ private:
+  void where(std::size_t pos, int& line, int& col) const {
+    line = 1, col = 1;
+    for (std::size_t i = 0; i < pos && i < t_.size(); ++i) {
+      if (t_[i] == '\n') ++line, col = 1;
+      else ++col;
+    }
+  }
+  bool fail(std::string m) {
+    if (err_.empty()) err_ = std::move(m), err_at_ = at_;
+    return false;
+  }
+  void ws() {
+    while (at_ < t_.size() && std::isspace(static_cast<unsigned char>(t_[at_]))) ++at_;
+  }
+  void skip_misc() {
+    while (true) {
+      ws();
+      if (t_.compare(at_, 4, "<!--") == 0) {
+        std::size_t e = t_.find("-->", at_ + 4);
+        at_ = e == std::string::npos ? t_.size() : e + 3;
+      } else if (t_.compare(at_, 2, "<?") == 0) {
+        std::size_t e = t_.find("?>", at_ + 2);
+        at_ = e == std::string::npos ? t_.size() : e + 2;
+      } else {
+        return;
+      }
+    }
+  }
+  std::string name() {
+    std::size_t s = at_;
+    while (at_ < t_.size() && (std::isalnum(static_cast<unsigned char>(t_[at_])) || t_[at_] == '_' || t_[at_] == '-' ||
+                               t_[at_] == ':' || t_[at_] == '.'))
+      ++at_;
+    return t_.substr(s, at_ - s);
+  }
+  bool element(Element& e, int depth) {
+    if (depth > 32) return fail("nested too deeply");
+    if (at_ >= t_.size() || t_[at_] != '<') return fail("expected an element");
+    std::size_t start = at_;
+    ++at_;
+    e.name = name();
+    int l, c;
+    where(start, l, c);
+    e.line = l, e.col = c;
+    if (e.name.empty()) return fail("expected an element name after `<`");
+    while (true) {
+      ws();
+      if (at_ >= t_.size()) return fail("unterminated element <" + e.name + ">");
+      if (t_.compare(at_, 2, "/>") == 0) return at_ += 2, true;
+      if (t_[at_] == '>') break;
+      std::string a = name();
+      if (a.empty()) return fail("expected an attribute name in <" + e.name + ">");
+      ws();
+      if (at_ >= t_.size() || t_[at_] != '=') return fail("expected `=` after attribute " + a);
+      ++at_;
+      ws();
+      if (at_ >= t_.size() || (t_[at_] != '"' && t_[at_] != '\'')) return fail("expected a quoted value for " + a);
+      char q = t_[at_++];
+      std::size_t end = t_.find(q, at_);
+      if (end == std::string::npos) return fail("unterminated value of " + a);
+      e.attrs.emplace_back(a, t_.substr(at_, end - at_));
+      at_ = end + 1;
+    }
+    ++at_;  // >
+    while (true) {
+      skip_misc();
+      // skip text
+      while (at_ < t_.size() && t_[at_] != '<') ++at_;
+      if (at_ >= t_.size()) return fail("<" + e.name + "> is not closed");
+      if (t_.compare(at_, 4, "<!--") == 0 || t_.compare(at_, 2, "<?") == 0) continue;
+      if (t_.compare(at_, 2, "</") == 0) {
+        at_ += 2;
+        std::string n = name();
+        ws();
+        if (n != e.name) return fail("</" + n + "> closes <" + e.name + ">");
+        if (at_ >= t_.size() || t_[at_] != '>') return fail("expected `>`");
+        ++at_;
+        return true;
+      }
+      e.children.emplace_back();
+      if (!element(e.children.back(), depth + 1)) return false;
+    }
+  }
+
+  const std::string& t_;
+  std::size_t at_ = 0, err_at_ = 0;
+  std::string err_;
+};
+
+class Importer {
+ public:
+  Importer(const std::string& file, std::vector<std::string>& errors, std::vector<std::string>& warnings)
+      : file_(file), errors_(errors), warnings_(warnings) {}
+
+  void error(const Element& e, const std::string& m) {
+    errors_.push_back(file_ + ":" + std::to_string(e.line) + ":" + std::to_string(e.col) + ": error: <" + e.name + ">: " + m);
+  }
+  void warning(const Element& e, const std::string& m) {
+    warnings_.push_back(file_ + ":" + std::to_string(e.line) + ":" + std::to_string(e.col) + ": warning: <" + e.name + ">: " + m);
+  }
+  std::optional<double> num(const Element& e, const char* key, bool required = true, double def = 0) {
+    const std::string* v = e.attr(key);
+    if (!v) {
+      if (required) error(e, std::string("attribute `") + key + "` is missing");
+      return required ? std::nullopt : std::optional<double>(def);
+    }
+    char* end = nullptr;
+    double d = std::strtod(v->c_str(), &end);
+    if (v->empty() || *end || !std::isfinite(d)) {
+      error(e, std::string("attribute `") + key + "`: `" + *v + "` is not a number");
+      return std::nullopt;
+    }
+    return d;
+  }
+
+  std::optional<Scenario> run(const Element& root, const std::string& name) {
+    Scenario s;
+    s.name = name;
+    if (root.name != "scenario") error(root, "the root element must be <scenario>");
+    std::map<std::string, Waypoint> waypoints;
+    std::map<std::string, std::size_t> queues;
+    for (const Element& e : root.children) {
+      if (e.name == "obstacle") {
+        auto x1 = num(e, "x1"), y1 = num(e, "y1"), x2 = num(e, "x2"), y2 = num(e, "y2");
+        if (x1 && y1 && x2 && y2) {
+          if (*x1 == *x2 && *y1 == *y2) error(e, "the obstacle has no length");
+          else s.world.walls.push_back({{*x1, *y1}, {*x2, *y2}});
+        }
+      } else if (e.name == "waypoint") {
+        const std::string* id = e.attr("id");
+        auto x = num(e, "x"), y = num(e, "y"), r = num(e, "r", false, 1.0), b = num(e, "b", false, 0);
+        if (!id) error(e, "attribute `id` is missing");
+        if (b && *b != 0) warning(e, "waypoint behaviour b=" + *e.attr("b") + " is not supported: treated as a simple waypoint");
+        if (id && x && y && r) waypoints[*id] = {{*x, *y}, *r};
+      } else if (e.name == "queue") {
+        const std::string* id = e.attr("id");
+        auto x = num(e, "x"), y = num(e, "y"), dir = num(e, "direction", false, 0);
+        if (!id) error(e, "attribute `id` is missing");
+        if (id && x && y && dir) {
+          queues[*id] = s.queues.size();
+          s.queues.push_back({*id, {*x, *y}, *dir * 3.141592653589793 / 180, 0.8, 8.0});
+        }
+      } else if (e.name == "agent") {
+        agents_.push_back(&e);
+      } else if (e.name == "attraction" || e.name == "source") {
+        warning(e, "not supported: ignored");
+      } else {
+        warning(e, "unknown element: ignored");
+      }
+    }
+    s.world.finish();
+    Random rng(s.seed);
+    bool robot = false;
+    for (const Element* e : agents_) {
+      auto x = num(*e, "x"), y = num(*e, "y"), n = num(*e, "n", false, 1), dx = num(*e, "dx", false, 0),
+           dy = num(*e, "dy", false, 0), type = num(*e, "type", false, 0);
+      if (!x || !y || !n || !dx || !dy || !type) continue;
+      if (*type == 2) {  // pedsim_ros: the robot
+        s.robot.start = {*x, *y};
+        robot = true;
+        continue;
+      }
+      if (*n < 1 || *n > 100000 || std::floor(*n) != *n) {
+        error(*e, "attribute `n` must be a whole number of people (1 to 100000)");
+        continue;
+      }
+      PedestrianSpec tmpl;
+      std::vector<std::string> names;
+      for (const auto& [id, w] : waypoints) names.push_back(id);
+      std::vector<std::string> qnames;
+      for (const auto& [id, q] : queues) qnames.push_back(id);
+      for (const Element& c : e->children) {
+        const std::string* id = c.attr("id");
+        if (c.name == "addwaypoint") {
+          if (!id) error(c, "attribute `id` is missing");
+          else if (!waypoints.count(*id)) error(c, "no waypoint `" + *id + "`" + did_you_mean(*id, names));
+          else tmpl.waypoints.push_back(waypoints[*id]);
+        } else if (c.name == "addqueue") {
+          if (!id) error(c, "attribute `id` is missing");
+          else if (!queues.count(*id)) error(c, "no queue `" + *id + "`" + did_you_mean(*id, qnames));
+          else tmpl.queue = *id;
+        } else {
+          warning(c, "unknown element in <agent>: ignored");
+        }
+      }
+      for (int k = 0; k < static_cast<int>(*n); ++k) {
+        PedestrianSpec p = tmpl;
+        p.start = {*x + (rng.uniform() - 0.5) * *dx, *y + (rng.uniform() - 0.5) * *dy};
+        if (!s.world.walls.empty() && s.world.field.clearance(p.start) < s.body_radius)
+          warning(*e, "person " + std::to_string(k + 1) + " starts in a wall");
+        s.pedestrians.push_back(p);
+      }
+    }
+    if (!robot) s.robot.start = {0, 0};
+    if (!errors_.empty()) return std::nullopt;
+    return s;
+  }
+
+ private:
+  std::string file_;
+  std::vector<std::string>& errors_;
+  std::vector<std::string>& warnings_;
+  std::vector<const Element*> agents_;
+};
+
+}  // namespace
+
+std::optional<Scenario> parse_pedsim(const std::string& file, const std::string& text, std::vector<std::string>& errors,
+                                     std::vector<std::string>& warnings) {
+  Element root;
+  std::string error;
+  int line = 0, col = 0;
+  if (!Xml(text).parse(root, error, line, col)) {
+    errors.push_back(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: " + error);
+    return std::nullopt;
+  }
+  std::string name = file;
+  std::size_t slash = name.find_last_of('/');
+  if (slash != std::string::npos) name = name.substr(slash + 1);
+  return Importer(file, errors, warnings).run(root, name);
+}
+
+std::optional<Scenario> load_pedsim(const std::string& path, std::vector<std::string>& errors,
+                                    std::vector<std::string>& warnings) {
+  std::ifstream in(path);
+  if (!in) {
+    errors.push_back(path + ": error: cannot open the scenario");
+    return std::nullopt;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_pedsim(path, ss.str(), errors, warnings);
+}
+
+}  // namespace norm::sim
