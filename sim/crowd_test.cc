@@ -176,3 +176,22 @@ TEST_CASE("nobody walks through a wall at ten times the normal density") {
   }
   CHECK(worst > 0.05);
 }
+
+TEST_CASE("the whole trajectory of a short scenario hashes the same for the same seed") {
+  auto trajectory = [](std::uint64_t seed) {
+    std::vector<std::string> errors;
+    std::optional<Scenario> s = load_scenario(std::string(NORM_SOURCE_DIR) + "/examples/office/scenario-4.yaml", errors);
+    REQUIRE(s.has_value());
+    s->seed = seed;
+    Crowd c(*s);
+    Body robot{s->robot.start, {}, s->robot.radius};
+    std::uint64_t h = 0;
+    for (int i = 0; i < 400; ++i) {  // 20 s
+      c.step(s->time_step, {robot});
+      h = h * 0x100000001b3ull ^ c.hash();  // every step's state, in order
+    }
+    return h;
+  };
+  CHECK(trajectory(1) == trajectory(1));
+  CHECK(trajectory(1) != trajectory(2));
+}

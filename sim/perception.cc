@@ -17,7 +17,7 @@ const char* interaction_name(Interaction i) {
 
 Percept Perception::perceive(const World& world, const Body& robot, const Crowd& crowd) {
   Percept out;
-  out.topology = world.topology_at(robot.pos);
+  out.topology = world.topology_at(robot.pos, cfg_.nearing_distance);
   const auto& people = crowd.people();
   for (std::size_t i = 0; i < people.size(); ++i) {
     const Pedestrian& p = people[i];

@@ -20,7 +20,7 @@ struct PerceptionConfig {
   int crowded_above = 2;         // crowded when more people than this are within the radius (thesis: 2)
   double range = 10.0;           // m: people farther away are not seen
   bool line_of_sight = true;     // walls hide people
-  double arrived_within = 1.0;   // m: the followed person has stopped within this of their path's end
+  double nearing_distance = 0;   // m: nearing-intersection this close to an intersection (0: the regions decide)
   double distance_noise = 0.0;   // m, standard deviation of the error on each distance
   double miss_rate = 0.0;        // chance a person is missed in a frame
   std::uint64_t seed = 1;

@@ -85,6 +85,18 @@ Topology World::topology_at(Vec2 p) const {
   return r ? r->topology : Topology::Open;
 }
 
+Topology World::topology_at(Vec2 p, double nearing) const {
+  Topology t = topology_at(p);
+  if (nearing <= 0 || t == Topology::OnIntersection) return t;
+  for (const Region& r : regions) {
+    if (r.topology != Topology::OnIntersection) continue;
+    for (std::size_t i = 0; i < r.polygon.size(); ++i)
+      if (distance(Segment{r.polygon[i], r.polygon[(i + 1) % r.polygon.size()]}, p) <= nearing)
+        return Topology::NearingIntersection;
+  }
+  return t;
+}
+
 bool World::blocked(Vec2 a, Vec2 b) const {
   for (const Segment& s : walls)
     if (intersects(s, Segment{a, b})) return true;

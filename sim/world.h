@@ -63,6 +63,10 @@ struct World {
   void finish(const DistanceFieldConfig& cfg = {});
   const Region* region_at(Vec2 p) const;
   Topology topology_at(Vec2 p) const;  // Open outside every region
+  // The same, and nearing-intersection within `nearing` metres of an
+  // on-intersection region (when not in one): the thesis's "nearing" as a
+  // distance instead of hand-drawn regions. nearing <= 0: regions only.
+  Topology topology_at(Vec2 p, double nearing) const;
   // Whether the straight line from a to b crosses a wall.
   bool blocked(Vec2 a, Vec2 b) const;
 };

@@ -65,3 +65,13 @@ TEST_CASE("regions give the topology; walls block lines") {
   CHECK(topology_from_name("nearing-intersection") == Topology::NearingIntersection);
   CHECK_FALSE(topology_from_name("hall").has_value());
 }
+
+TEST_CASE("nearing an intersection by distance") {
+  World w;
+  w.regions.push_back({"crossing", Topology::OnIntersection, {{10, 0}, {12, 0}, {12, 3}, {10, 3}}});
+  w.regions.push_back({"corridor", Topology::Corridor, {{0, 0}, {20, 0}, {20, 3}, {0, 3}}});
+  CHECK(w.topology_at({7, 1.5}, 2.0) == Topology::Corridor);
+  CHECK(w.topology_at({8.5, 1.5}, 2.0) == Topology::NearingIntersection);
+  CHECK(w.topology_at({11, 1.5}, 2.0) == Topology::OnIntersection);
+  CHECK(w.topology_at({8.5, 1.5}, 0) == Topology::Corridor);  // off: the regions alone
+}
