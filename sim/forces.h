@@ -3,6 +3,9 @@
 // are accelerations (m/s^2): every body has unit mass.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "sim/geometry.h"
 
 namespace norm::sim {
@@ -39,7 +42,49 @@ inline Vec2 driving_force(Vec2 desired, Vec2 vel, const SocialForceParams& p) {
 //   braking  -A exp(-d/B - (n' B theta)^2) along t,
 //   sideways -A sign(theta) exp(-d/B - (n B theta)^2) along t's left normal,
 // plus a contact force when the bodies overlap.
-Vec2 agent_force(const Body& me, const Body& other, const SocialForceParams& p);
+// (Inline: it is the crowd's inner loop.)
+
+namespace detail {
+// atan2 to about 1e-5 rad (a minimax polynomial for atan on [0, 1] and the
+// octant symmetries): the angle only enters an exponent, and libm's exact
+// atan2 was a third of the crowd's time.
+inline double fast_atan2(double y, double x) {
+  double ax = std::fabs(x), ay = std::fabs(y);
+  double mx = std::max(ax, ay), mn = std::min(ax, ay);
+  if (mx == 0) return 0;
+  double a = mn / mx, s = a * a;
+  double r = a * (0.99997726 + s * (-0.33262347 + s * (0.19354346 + s * (-0.11643287 + s * (0.05265332 + s * -0.01172120)))));
+  if (ay > ax) r = 1.5707963267948966 - r;
+  if (x < 0) r = 3.141592653589793 - r;
+  return y < 0 ? -r : r;
+}
+}  // namespace detail
+
+inline Vec2 agent_force(const Body& me, const Body& other, const SocialForceParams& p) {
+  Vec2 diff = other.pos - me.pos;
+  double d2 = norm2(diff);
+  if (d2 > p.neighbour_range * p.neighbour_range) return {};
+  double d = std::sqrt(d2);
+  if (d < 1e-9) return {p.interaction_strength, 0};  // on top of each other: any direction, always the same
+  Vec2 e = diff * (1 / d);
+  Vec2 t = (me.vel - other.vel) * p.lambda + e;
+  double tl = length(t);
+  Vec2 th = t * (1 / tl);
+  double B = p.gamma * tl;
+  double overlap = me.radius + other.radius - d;
+  // A exp(-d/B) bounds both terms: beyond exp(-7) (under 5e-3 m/s^2,
+  // against driving forces of about 1 m/s^2) the force is left out.
+  if (d > 7 * B && overlap <= 0) return {};
+  double theta = detail::fast_atan2(cross(th, e), dot(th, e));
+  double sign = theta > 0 ? 1 : theta < 0 ? -1 : 0;
+  double braking = -p.interaction_strength * std::exp(-d / B - (p.n_velocity * B * theta) * (p.n_velocity * B * theta));
+  double sideways = -p.interaction_strength * sign * std::exp(-d / B - (p.n_angle * B * theta) * (p.n_angle * B * theta));
+  Vec2 normal{-th.y, th.x};
+  Vec2 f = th * braking + normal * sideways;
+  if (overlap > 0) f = f - e * (p.contact_stiffness * overlap);
+  return f;
+}
+
 
 // Repulsion from the nearest wall: A_w exp((r - c) / B_w) along the
 // direction away from it (c: clearance, g: the distance field's gradient).
