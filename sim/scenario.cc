@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "compiler/diag/suggest.h"
+#include "sim/occupancy.h"
 #include "sim/yaml.h"
 
 namespace norm::sim {
@@ -141,10 +142,20 @@ class ScenarioReader {
   void read(const YamlNode& root, const std::string& dir) {
     const YamlNode* map = Reader::find(root, "map");
     r_.mapping(root, "",
-               {"name", "map", "duration", "time_step", "seed", "body_radius", "walls", "regions", "queues", "robot",
-                "person", "pedestrians"},
-               map ? std::vector<std::string>{"name", "robot", "person"}
-                   : std::vector<std::string>{"name", "walls", "robot", "person"});
+               {"name", "map", "occupancy", "duration", "time_step", "seed", "body_radius", "walls", "regions", "queues",
+                "robot", "person", "pedestrians"},
+               map || Reader::find(root, "occupancy") ? std::vector<std::string>{"name", "robot", "person"}
+                                                      : std::vector<std::string>{"name", "walls", "robot", "person"});
+    // A ROS map_server map: its occupied cells become walls.
+    if (const YamlNode* occ = Reader::find(root, "occupancy"))
+      if (auto f = r_.text(*occ, "occupancy")) {
+        std::vector<Segment> ws;
+        std::string error;
+        if (load_ros_map((std::filesystem::path(dir) / *f).string(), ws, error))
+          s_.world.walls.insert(s_.world.walls.end(), ws.begin(), ws.end());
+        else
+          r_.error(*occ, "occupancy", error);
+      }
     // A shared map (walls, regions, queues) in a file of its own.
     std::optional<Reader> map_reader;
     YamlNode map_root;

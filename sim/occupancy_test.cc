@@ -1,0 +1,63 @@
+#include "sim/occupancy.h"
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sim/scenario.h"
+
+using namespace norm::sim;
+
+TEST_CASE("occupied cells become their boundary, merged into straight walls") {
+  // one occupied cell in the middle of a 3x3 grid of 0.5 m cells
+  std::vector<std::vector<bool>> g = {{false, false, false}, {false, true, false}, {false, false, false}};
+  std::vector<Segment> w = grid_walls(g, 0.5, {0, 0});
+  CHECK(w.size() == 4);  // a square around the cell
+  double total = 0;
+  for (const Segment& s : w) total += length(s.b - s.a);
+  CHECK(total == doctest::Approx(2.0));
+  // a row of five occupied cells: two long walls and two short ones
+  std::vector<std::vector<bool>> row = {{true, true, true, true, true}};
+  std::vector<Segment> r = grid_walls(row, 1.0, {10, 20});
+  CHECK(r.size() == 4);
+  CHECK(r[0].a == Vec2{10, 21});
+  CHECK(r[0].b == Vec2{15, 21});
+}
+
+TEST_CASE("a scenario on a ROS map_server map") {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / "norm-occupancy-test";
+  fs::create_directories(dir);
+  {
+    // 20 x 10 cells of 0.5 m: free, with a wall across x = 5 m that leaves a gap at the top
+    std::ofstream pgm(dir / "map.pgm", std::ios::binary);
+    pgm << "P5\n# made by the test\n20 10\n255\n";
+    for (int r = 0; r < 10; ++r)
+      for (int c = 0; c < 20; ++c) pgm.put(static_cast<char>(c == 10 && r >= 3 ? 0 : 254));
+    std::ofstream yaml(dir / "map.yaml");
+    yaml << "image: map.pgm\nresolution: 0.5\norigin: [0.0, 0.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    std::ofstream sc(dir / "scenario.yaml");
+    sc << "name: on-a-map\noccupancy: map.yaml\nrobot: {start: [1, 1]}\nperson: {path: [[2, 4.5], [8, 4.5]]}\n";
+  }
+  std::vector<std::string> errors;
+  std::optional<Scenario> s = load_scenario((dir / "scenario.yaml").string(), errors);
+  std::string first = errors.empty() ? std::string() : errors[0];
+  REQUIRE_MESSAGE(s.has_value(), first);
+  CHECK(s->world.walls.size() == 4);            // the one wall, as a thin block
+  CHECK(s->world.blocked({2, 1}, {8, 1}));      // through the wall
+  CHECK_FALSE(s->world.blocked({2, 4.5}, {8, 4.5}));  // through the gap at the top
+  // a broken map is reported on the scenario's key
+  {
+    std::ofstream yaml(dir / "bad.yaml");
+    yaml << "image: nothing.pgm\nresolution: 0.5\n";
+    std::ofstream sc(dir / "scenario2.yaml");
+    sc << "name: bad\noccupancy: bad.yaml\nrobot: {start: [1, 1]}\nperson: {path: [[2, 4.5], [8, 4.5]]}\n";
+  }
+  errors.clear();
+  CHECK_FALSE(load_scenario((dir / "scenario2.yaml").string(), errors).has_value());
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0].find("scenario2.yaml:2:12: error: occupancy: ") == errors[0].find("scenario2.yaml"));
+  CHECK(errors[0].find("image `nothing.pgm`: cannot open") != std::string::npos);
+  fs::remove_all(dir);
+}
