@@ -12,3 +12,8 @@ add_executable(norm_normc_fuzz normc_fuzz.cc)
 target_link_libraries(norm_normc_fuzz PRIVATE norm_runtime)
 target_compile_options(norm_normc_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(norm_normc_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+
+add_executable(norm_scenario_fuzz scenario_fuzz.cc)
+target_link_libraries(norm_scenario_fuzz PRIVATE norm_sim)
+target_compile_options(norm_scenario_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(norm_scenario_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -89,7 +89,13 @@ void Crowd::build_grid(const std::vector<Body>& others) {
   double x0 = std::numeric_limits<double>::max(), y0 = x0, x1 = -x0, y1 = -x0;
   for (const Body& b : all_) x0 = std::min(x0, b.pos.x), y0 = std::min(y0, b.pos.y), x1 = std::max(x1, b.pos.x), y1 = std::max(y1, b.pos.y);
   if (all_.empty()) return;
+  // Cells of the neighbour range; people spread over a huge area get
+  // coarser cells instead of a grid of billions (more candidates per cell,
+  // the same forces).
   double cs = p_.neighbour_range;
+  double cells = ((x1 - x0) / cs + 1) * ((y1 - y0) / cs + 1), budget = 4.0 * static_cast<double>(all_.size()) + 1024;
+  if (cells > budget) cs *= std::sqrt(cells / budget);
+  grid_cell_ = cs;
   grid_origin_ = {x0, y0};
   grid_nx_ = static_cast<long>((x1 - x0) / cs) + 1;
   grid_ny_ = static_cast<long>((y1 - y0) / cs) + 1;
@@ -121,7 +127,7 @@ void Crowd::step(double dt, const std::vector<Body>& others) {
     else p.arrived = true;
   }
   build_grid(others);
-  double cs = p_.neighbour_range;
+  double cs = grid_cell_;
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const Body& me = people_[i].body;
     Vec2 f = driving_force(desired_velocity(i), me.vel, p_);

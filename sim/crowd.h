@@ -67,6 +67,7 @@ class Crowd {
   std::vector<Body> all_;
   std::vector<std::uint32_t> cell_start_, cell_items_, cell_fill_;
   Vec2 grid_origin_;
+  double grid_cell_ = 4;
   long grid_nx_ = 0, grid_ny_ = 0;
 };
 

@@ -159,6 +159,10 @@ class Importer {
       error(e, std::string("attribute `") + key + "`: `" + *v + "` is not a number");
       return std::nullopt;
     }
+    if (std::fabs(d) > 1e6) {
+      error(e, std::string("attribute `") + key + "`: " + *v + " is out of range (at most 1e6 m)");
+      return std::nullopt;
+    }
     return d;
   }
 

@@ -28,20 +28,24 @@ DistanceField::DistanceField(const std::vector<Segment>& walls, const DistanceFi
   for (const Segment& s : walls)
     for (Vec2 p : {s.a, s.b}) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
   origin_ = {x0 - cfg.margin, y0 - cfg.margin};
-  nx_ = static_cast<long>(std::ceil((x1 - x0 + 2 * cfg.margin) / cfg.resolution)) + 1;
-  ny_ = static_cast<long>(std::ceil((y1 - y0 + 2 * cfg.margin) / cfg.resolution)) + 1;
+  // A huge map gets coarser cells rather than gigabytes: at most 16 M cells.
+  double w = x1 - x0 + 2 * cfg.margin, h = y1 - y0 + 2 * cfg.margin;
+  const double max_cells = 16e6;
+  if (!(w / cfg_.resolution * (h / cfg_.resolution) <= max_cells)) cfg_.resolution = std::sqrt(w * h / max_cells);
+  nx_ = static_cast<long>(std::ceil(w / cfg_.resolution)) + 1;
+  ny_ = static_cast<long>(std::ceil(h / cfg_.resolution)) + 1;
   d_.assign(static_cast<std::size_t>(nx_ * ny_), static_cast<float>(cfg.max_distance));
   // Each segment updates only the cells within max_distance of it.
   for (const Segment& s : walls) {
     double sx0 = std::min(s.a.x, s.b.x) - cfg.max_distance, sx1 = std::max(s.a.x, s.b.x) + cfg.max_distance;
     double sy0 = std::min(s.a.y, s.b.y) - cfg.max_distance, sy1 = std::max(s.a.y, s.b.y) + cfg.max_distance;
-    long ix0 = std::max(0L, static_cast<long>(std::floor((sx0 - origin_.x) / cfg.resolution)));
-    long ix1 = std::min(nx_ - 1, static_cast<long>(std::ceil((sx1 - origin_.x) / cfg.resolution)));
-    long iy0 = std::max(0L, static_cast<long>(std::floor((sy0 - origin_.y) / cfg.resolution)));
-    long iy1 = std::min(ny_ - 1, static_cast<long>(std::ceil((sy1 - origin_.y) / cfg.resolution)));
+    long ix0 = std::max(0L, static_cast<long>(std::floor((sx0 - origin_.x) / cfg_.resolution)));
+    long ix1 = std::min(nx_ - 1, static_cast<long>(std::ceil((sx1 - origin_.x) / cfg_.resolution)));
+    long iy0 = std::max(0L, static_cast<long>(std::floor((sy0 - origin_.y) / cfg_.resolution)));
+    long iy1 = std::min(ny_ - 1, static_cast<long>(std::ceil((sy1 - origin_.y) / cfg_.resolution)));
     for (long iy = iy0; iy <= iy1; ++iy)
       for (long ix = ix0; ix <= ix1; ++ix) {
-        Vec2 p{origin_.x + static_cast<double>(ix) * cfg.resolution, origin_.y + static_cast<double>(iy) * cfg.resolution};
+        Vec2 p{origin_.x + static_cast<double>(ix) * cfg_.resolution, origin_.y + static_cast<double>(iy) * cfg_.resolution};
         float& cell = d_[static_cast<std::size_t>(iy * nx_ + ix)];
         cell = std::min(cell, static_cast<float>(std::min(distance(s, p), cfg.max_distance)));
       }

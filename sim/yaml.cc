@@ -72,7 +72,7 @@ struct Parser {
             if (k == key) return fail(line(), col(), "`" + key + "` is given twice");
           out.key_marks.emplace_back(line(), col());
           if (!next()) return false;
-          out.members.emplace_back(key, YamlNode{});
+          out.members.push_back(YamlMember{key, YamlNode{}});
           if (!node(out.members.back().second, depth + 1)) return false;
         }
       default: return fail(line(), col(), "unexpected YAML event");

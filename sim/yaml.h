@@ -9,14 +9,23 @@
 
 namespace norm::sim {
 
+struct YamlMember;
+
 struct YamlNode {
   enum class Kind { Scalar, Sequence, Mapping } kind = Kind::Scalar;
   std::string scalar;
   bool quoted = false;                                   // "..." or '...': never a number
   std::vector<YamlNode> items;                           // Sequence
-  std::vector<std::pair<std::string, YamlNode>> members; // Mapping, in file order
+  std::vector<YamlMember> members;                       // Mapping, in file order
   std::vector<std::pair<int, int>> key_marks;            // Mapping: line/col of each key
   int line = 0, col = 0;                                 // 1-based
+};
+
+// A key and its value (named like a pair's members, which it replaces:
+// a pair cannot hold the node type before it is complete).
+struct YamlMember {
+  std::string first;
+  YamlNode second;
 };
 
 struct YamlError {

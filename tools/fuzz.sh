@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fuzzes the front end (and, through it, lowering and the runtime) with
-# libFuzzer for a bounded time; TARGET=normc fuzzes the .normc reader instead.
-# Usage: [TARGET=front_end|normc] tools/fuzz.sh [SECONDS=60] [BUILD_DIR=build-fuzz] [RUNS]
+# libFuzzer for a bounded time; TARGET=normc fuzzes the .normc reader,
+# TARGET=scenario the scenario readers (YAML and pedsim XML) and the crowd.
+# Usage: [TARGET=front_end|normc|scenario] tools/fuzz.sh [SECONDS=60] [BUILD_DIR=build-fuzz] [RUNS]
 # With RUNS, the run is reproducible: a fixed seed and that many inputs (the
 # test suite does this, so CI does not depend on luck); the time is a bound.
 # Seeds: every golden test input, the shipped norms and the stdlib. New
@@ -32,6 +33,10 @@ if [ "$target" = normc ]; then
   fi
   for f in norms/*.norm tests/golden/rete-*/input.norm; do
     "$tool" build "$f" -o "$dir/seeds-$target/seed-$i.normc" >/dev/null 2>&1 && i=$((i + 1))
+  done
+elif [ "$target" = scenario ]; then
+  for f in examples/office/*.yaml examples/pedsim/*.xml tests/golden/scenario-*/input.yaml tests/golden/pedsim-*/input.xml; do
+    [ -f "$f" ] && cp "$f" "$dir/seeds-$target/seed-$i" && i=$((i + 1))
   done
 else
   for f in tests/golden/*/input.norm tests/golden/*/*/*.norm norms/*.norm stdlib/std/*.norm; do
