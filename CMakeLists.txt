@@ -34,6 +34,7 @@ endif()
 
 add_subdirectory(runtime)
 add_subdirectory(sim)
+add_subdirectory(nav)
 add_subdirectory(compiler)
 add_subdirectory(tools/norm)
 add_subdirectory(examples/embed)
