@@ -68,9 +68,14 @@ std::size_t position_in(const std::vector<std::size_t>& v, std::size_t x) {
 }
 }  // namespace
 
-Vec2 Crowd::desired_velocity(std::size_t i) const {
+Vec2 Crowd::desired_velocity(std::size_t i, const std::vector<Body>& others) const {
   const Pedestrian& p = people_[i];
   const PedestrianSpec& s = specs_[i];
+  // The reactive person (an option; the thesis's person keeps its pace and
+  // names that as a limitation) waits while the robot is too far behind.
+  if (p.followed && sc_.person.wait_for_robot > 0 && !others.empty() && !in_queue(i) &&
+      length(others[0].pos - p.body.pos) > sc_.person.wait_for_robot)
+    return {};
   if (p.standing) return toward(p.body.pos, s.start, p.speed > 0 ? p.speed : 0.5, p_.arrival_slowdown);
   if (p.queue >= 0 && !p.done_queue) {
     const auto& members = queues_[static_cast<std::size_t>(p.queue)];
@@ -130,7 +135,7 @@ void Crowd::step(double dt, const std::vector<Body>& others) {
   double cs = grid_cell_;
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const Body& me = people_[i].body;
-    Vec2 f = driving_force(desired_velocity(i), me.vel, p_);
+    Vec2 f = driving_force(desired_velocity(i, others), me.vel, p_);
     if (!sc_.world.walls.empty()) {
       double c = sc_.world.field.clearance(me.pos);
       if (c <= me.radius + 6 * p_.wall_range) f = f + wall_force(c, sc_.world.field.gradient(me.pos), me.radius, p_);

@@ -36,7 +36,7 @@ class Crowd {
   Crowd(const Scenario& sc, SocialForceParams params = {});
 
   // One step of dt seconds. `others` are bodies people avoid but do not
-  // move (the robot, the followed person).
+  // move; the first is the robot (a reactive followed person waits for it).
   void step(double dt, const std::vector<Body>& others);
 
   // Everyone: the scenario's pedestrians in order, then the followed person
@@ -52,7 +52,7 @@ class Crowd {
   std::uint64_t hash() const;
 
  private:
-  Vec2 desired_velocity(std::size_t i) const;
+  Vec2 desired_velocity(std::size_t i, const std::vector<Body>& others) const;
   void advance_queues(double dt);
   void build_grid(const std::vector<Body>& others);
 

@@ -195,3 +195,20 @@ TEST_CASE("the whole trajectory of a short scenario hashes the same for the same
   CHECK(trajectory(1) == trajectory(1));
   CHECK(trajectory(1) != trajectory(2));
 }
+
+TEST_CASE("a reactive followed person waits while the robot is too far behind") {
+  Scenario s;
+  s.person.path = {{0, 0}, {20, 0}};
+  s.person.speed = 0.5;
+  s.person.wait_for_robot = 3;
+  Crowd c(s);
+  Body robot{{0, -1}, {}, 0.3};  // stays where it is
+  run(c, 20, {robot});
+  double x = c.people()[c.followed()].body.pos.x;
+  CHECK(x > 1.5);  // walked on until 3 m away ...
+  CHECK(x < 3.5);  // ... then waited
+  s.person.wait_for_robot = 0;  // the thesis's person keeps its pace
+  Crowd d(s);
+  run(d, 20, {robot});
+  CHECK(d.people()[d.followed()].body.pos.x > 8);
+}

@@ -304,8 +304,9 @@ class ScenarioReader {
 
   void person(const YamlNode& root) {
     const YamlNode* n = Reader::find(root, "person");
-    if (!n || !r_.mapping(*n, "person", {"path", "speed", "queue", "queue_after"}, {"path"})) return;
+    if (!n || !r_.mapping(*n, "person", {"path", "speed", "queue", "queue_after", "wait_for_robot"}, {"path"})) return;
     r_.number_into(*n, "person", "speed", s_.person.speed, 0.05, 3, " m/s");
+    r_.number_into(*n, "person", "wait_for_robot", s_.person.wait_for_robot, 0, 100, " m");
     queue_ref(*n, "person", s_.person.queue);
     double qa = -1;
     r_.number_into(*n, "person", "queue_after", qa, -1, 1e6);

@@ -45,6 +45,7 @@ struct PersonSpec {  // the person the robot follows
   double speed = 0.3;      // m/s
   std::string queue;       // joins this queue on the way ("": none) ...
   int queue_after = -1;    // ... on reaching this point of the path (-1: the last)
+  double wait_for_robot = 0;  // m: a reactive person waits while the robot is farther than this (0: never)
 };
 
 struct RobotSpec {
