@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/text_file.h"
 #include "sim/yaml.h"
 
 namespace norm::sim {
@@ -88,13 +89,11 @@ bool read_pgm(const std::string& path, std::vector<std::vector<int>>& px, int& m
 }  // namespace
 
 bool load_ros_map(const std::string& path, std::vector<Segment>& walls, std::string& error) {
-  std::ifstream in(path);
-  if (!in) return error = path + ": cannot open the map", false;
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text;
+  if (!read_text_file(path, text)) return error = path + ": cannot open the map", false;
   YamlNode root;
   YamlError ye;
-  if (!parse_yaml(ss.str(), root, ye))
+  if (!parse_yaml(text, root, ye))
     return error = path + ":" + std::to_string(ye.line) + ":" + std::to_string(ye.col) + ": " + ye.message, false;
   auto field = [&](const char* k) -> const YamlNode* {
     for (const auto& [key, v] : root.members)

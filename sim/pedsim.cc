@@ -9,6 +9,7 @@
 
 #include "compiler/diag/suggest.h"
 #include "sim/random.h"
+#include "sim/text_file.h"
 
 namespace norm::sim {
 namespace {
@@ -275,14 +276,12 @@ std::optional<Scenario> parse_pedsim(const std::string& file, const std::string&
 
 std::optional<Scenario> load_pedsim(const std::string& path, std::vector<std::string>& errors,
                                     std::vector<std::string>& warnings) {
-  std::ifstream in(path);
-  if (!in) {
+  std::string text;
+  if (!read_text_file(path, text)) {
     errors.push_back(path + ": error: cannot open the scenario");
     return std::nullopt;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_pedsim(path, ss.str(), errors, warnings);
+  return parse_pedsim(path, text, errors, warnings);
 }
 
 }  // namespace norm::sim

@@ -10,6 +10,7 @@
 
 #include "compiler/diag/suggest.h"
 #include "sim/occupancy.h"
+#include "sim/text_file.h"
 #include "sim/yaml.h"
 
 namespace norm::sim {
@@ -161,13 +162,10 @@ class ScenarioReader {
     YamlNode map_root;
     if (map) {
       if (auto f = r_.text(*map, "map")) {
-        std::string path = (std::filesystem::path(dir) / *f).string();
-        std::ifstream in(path);
-        std::stringstream ss;
-        ss << in.rdbuf();
+        std::string path = (std::filesystem::path(dir) / *f).string(), text;
         YamlError error;
-        if (!in) r_.error(*map, "map", "cannot open `" + path + "`");
-        else if (!parse_yaml(ss.str(), map_root, error))
+        if (!read_text_file(path, text)) r_.error(*map, "map", "cannot open `" + path + "`");
+        else if (!parse_yaml(text, map_root, error))
           r_.errors().push_back(path + ":" + std::to_string(error.line) + ":" + std::to_string(error.col) +
                                 ": error: " + error.message);
         else map_reader.emplace(path, r_.errors());
@@ -402,14 +400,12 @@ std::optional<Scenario> parse_scenario(const std::string& file, const std::strin
 }
 
 std::optional<Scenario> load_scenario(const std::string& path, std::vector<std::string>& errors) {
-  std::ifstream in(path);
-  if (!in) {
+  std::string text;
+  if (!read_text_file(path, text)) {
     errors.push_back(path + ": error: cannot open the scenario");
     return std::nullopt;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario(path, ss.str(), errors);
+  return parse_scenario(path, text, errors);
 }
 
 }  // namespace norm::sim
