@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/ratio_reporter.h"
+#include "nav/mppi.h"
 #include "nav/planner.h"
 #include "sim/scenario.h"
 
@@ -38,6 +39,23 @@ void BM_Build(benchmark::State& st) {
 }
 BENCHMARK(BM_Build)->Name("plan/office/build-grid")->Unit(benchmark::kMillisecond);
 
+// One MPPI iteration at 2,000 x 56 (Nav2's benchmark size) with every
+// critic and 10 people near the robot, in the office corridor.
+void BM_Mppi(benchmark::State& st) {
+  const norm::sim::Scenario& sc = office();
+  norm::nav::MppiConfig cfg;
+  cfg.samples = static_cast<int>(st.range(0));
+  norm::nav::Mppi mppi(sc.world, cfg);
+  norm::nav::GlobalPlanner planner(sc.world);
+  std::vector<norm::sim::Body> people;
+  for (int k = 0; k < 10; ++k) people.push_back({{22.0 + 1.5 * k, k % 2 ? 4.2 : 5.8}, {k % 3 ? 0.8 : -0.8, 0}, 0.25});
+  norm::sim::RobotState s{{20, 5}, 0, 0.8, 0};
+  norm::nav::Plan plan = planner.plan(s.pos, {38, 5}, people);
+  for (auto _ : st) benchmark::DoNotOptimize(mppi.compute(s, plan.path, {38, 5}, people).v);
+  st.counters["rollouts/s"] = benchmark::Counter(static_cast<double>(st.iterations() * st.range(0)), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Mppi)->Name("mppi")->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,6 +63,7 @@ int main(int argc, char** argv) {
   return norm::bench::run_with_ratios(
       argc, argv,
       norm::bench::RatioReporter("Global planner, ratios in this run",
-                                 {R{"plan/office/across", "plan/office/10m", "across the map vs a 10 m replan"}},
-                                 "a control cycle at 20 Hz has 50 ms"));
+                                 {R{"plan/office/across", "plan/office/10m", "across the map vs a 10 m replan"},
+                                  R{"mppi/2000", "mppi/1000", "2,000 vs 1,000 samples"}},
+                                 "a control cycle at 20 Hz has 50 ms; Nav2's MPPI at 2,000 x 56: 7.5-12 ms per iteration"));
 }

@@ -1,4 +1,6 @@
-# The navigator: the global planner (and, to come, the MPPI controller).
-add_library(norm_nav planner.cc waypoint.cc)
-target_link_libraries(norm_nav PUBLIC norm_sim)
+# The navigator: the global planner, the waypoint, and the MPPI controller
+# (Eigen inside mppi.cc only: no header of it includes Eigen).
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_library(norm_nav planner.cc waypoint.cc mppi.cc)
+target_link_libraries(norm_nav PUBLIC norm_sim PRIVATE Eigen3::Eigen)
 norm_warnings(norm_nav)

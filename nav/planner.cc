@@ -71,7 +71,7 @@ long GlobalPlanner::snap_to_free(Vec2 p) const {
   return best;
 }
 
-Plan GlobalPlanner::plan(Vec2 from, Vec2 to) {
+Plan GlobalPlanner::plan(Vec2 from, Vec2 to, const std::vector<sim::Body>& people) {
   Plan out;
   auto text = [](Vec2 p) {
     char buf[64];
@@ -114,6 +114,20 @@ Plan GlobalPlanner::plan(Vec2 from, Vec2 to) {
       long n = y * nx_ + x;
       float cn = cost_[static_cast<std::size_t>(n)];
       if (cn < 0) continue;
+      if (!people.empty()) {
+        Vec2 q = center(n);
+        bool blocked = false;
+        for (const sim::Body& b : people) {
+          double d = sim::length(q - b.pos) - b.radius;
+          if (d < cfg_.person_clearance && sim::length(center(g) - b.pos) > b.radius + cfg_.person_clearance) {
+            blocked = true;  // (unless the goal itself is by the person: then it must be reachable)
+            break;
+          }
+          if (d < cfg_.person_comfort)
+            cn += static_cast<float>(cfg_.person_weight * (cfg_.person_comfort - d) / (cfg_.person_comfort - cfg_.person_clearance));
+        }
+        if (blocked) continue;
+      }
       if (k >= 4 && (cost_[static_cast<std::size_t>(cy * nx_ + x)] < 0 || cost_[static_cast<std::size_t>(y * nx_ + cx)] < 0))
         continue;  // no corner cutting past a blocked cell
       float step = (k >= 4 ? 1.41421356f : 1.0f) * cn;

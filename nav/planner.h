@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/forces.h"
 #include "sim/world.h"
 
 namespace norm::nav {
@@ -21,6 +22,9 @@ struct PlannerConfig {
   double comfort = 1.0;           // m: closer than this to a wall costs extra
   double clearance_weight = 3.0;  // extra cost per cell at the inflation edge (falls to 0 at `comfort`)
   double snap = 1.0;              // m: a start or goal inside the inflation moves to free space this close
+  double person_clearance = 0.45; // m from a person's edge: not entered (robot radius + a margin)
+  double person_comfort = 1.2;    // m: closer than this to a person costs extra (personal space)
+  double person_weight = 4.0;     // extra cost per cell at the clearance edge
 };
 
 struct Plan {
@@ -33,7 +37,10 @@ struct Plan {
 class GlobalPlanner {
  public:
   GlobalPlanner(const sim::World& world, PlannerConfig cfg = {});
-  Plan plan(Vec2 from, Vec2 to);
+  // People (position, radius) are obstacles for this plan: not entered
+  // within `person_clearance` of their edge, and costly within
+  // `person_comfort`, as the social costmap layers make them for Nav2.
+  Plan plan(Vec2 from, Vec2 to, const std::vector<sim::Body>& people = {});
   bool free(Vec2 p) const;  // outside the inflated walls
   const PlannerConfig& config() const { return cfg_; }
 

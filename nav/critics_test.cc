@@ -1,0 +1,33 @@
+// Each critic alone, against costs computed by hand.
+#include "nav/critics.h"
+
+#include <doctest/doctest.h>
+
+using namespace norm;
+using namespace norm::nav;
+
+TEST_CASE("critics: goal, path, obstacle, forward, speed limit") {
+  CriticParams p;
+  CHECK(goal_cost({3, 4}, {0, 0}, p) == doctest::Approx(100.0));  // 20 per m, 5 m away
+  CHECK(distance_to_path({1, 1}, {{0, 0}, {2, 0}}) == doctest::Approx(1.0));
+  CHECK(distance_to_path({3, 0}, {{0, 0}, {2, 0}}) == doctest::Approx(1.0));  // beyond the end
+  CHECK(obstacle_cost(2.0, 0.27, p) == 0);                                  // beyond the 0.4 m margin
+  CHECK(obstacle_cost(0.47, 0.27, p) == doctest::Approx(80.0 * 0.2));       // 0.2 m inside the margin
+  CHECK(obstacle_cost(0.2, 0.27, p) == p.collision);                        // touching
+  CHECK(forward_cost(-0.5, 0.05, p) == doctest::Approx(20.0 * 0.5 * 0.05));
+  CHECK(forward_cost(0.5, 0.05, p) == 0);
+  CHECK(speed_limit_cost(0.6, 0.4, 0.05, p) == doctest::Approx(200.0 * 0.04 * 0.05));
+  CHECK(speed_limit_cost(0.3, 0.4, 0.05, p) == 0);
+}
+
+TEST_CASE("critics: the social cost is an asymmetric Gaussian, longer ahead of a walking person") {
+  CriticParams p;
+  sim::Body standing{{0, 0}, {0, 0}, 0.25};
+  CHECK(social_cost({0, 0}, standing, p) == doctest::Approx(40.0));
+  CHECK(social_cost({0, 0.5}, standing, p) == doctest::Approx(40.0 * std::exp(-0.5)));  // one sigma to the side
+  sim::Body walking{{0, 0}, {1, 0}, 0.25};  // 1 m/s east: 2 m ahead
+  CHECK(social_cost({2, 0}, walking, p) == doctest::Approx(40.0 * std::exp(-0.5)));
+  CHECK(social_cost({-0.5, 0}, walking, p) == doctest::Approx(40.0 * std::exp(-0.5)));  // 0.5 m behind
+  CHECK(social_cost({2, 0}, walking, p) > social_cost({-2, 0}, walking, p));
+  CHECK(social_cost({10, 10}, walking, p) == 0);
+}

@@ -1,0 +1,300 @@
+// MPPI, as named steps over batches held as Eigen arrays (samples x time).
+#include "nav/mppi.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sim/random.h"
+
+namespace norm::nav {
+
+double distance_to_path(Vec2 q, const std::vector<Vec2>& path) {
+  if (path.empty()) return 0;
+  if (path.size() == 1) return sim::length(q - path[0]);
+  double best = std::numeric_limits<double>::max();
+  for (std::size_t i = 1; i < path.size(); ++i) best = std::min(best, sim::distance(sim::Segment{path[i - 1], path[i]}, q));
+  return best;
+}
+
+using Batch = Eigen::Array<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;  // samples x time
+
+struct Mppi::Impl {
+  const sim::World& world;
+  MppiConfig cfg;
+  SpeedLimitConfig lim;
+  double limit = 1.0, admissible = 1.0, admissible_rate = 0;  // m/s, m/s, m/s^2
+  Eigen::ArrayXf u_v, u_w;       // the optimal sequence (time)
+  Batch v, w, x, y, th;          // sampled controls and rolled-out states
+  Batch eps_v, eps_w;            // their noise
+  Eigen::ArrayXf cost, weight;   // per sample
+  std::vector<float> noise;      // a table of N(0, 1) draws, indexed at random each cycle
+  sim::Random rng;
+
+  Impl(const sim::World& wld, MppiConfig c, SpeedLimitConfig l) : world(wld), cfg(c), lim(l), rng(c.seed) {
+    int K = cfg.samples, T = cfg.steps;
+    u_v = Eigen::ArrayXf::Zero(T);
+    u_w = Eigen::ArrayXf::Zero(T);
+    for (Batch* b : {&v, &w, &x, &y, &th, &eps_v, &eps_w}) b->resize(K, T);
+    cost.resize(K);
+    weight.resize(K);
+    noise.resize(1 << 16);
+    for (float& n : noise) n = static_cast<float>(rng.gaussian());
+  }
+
+  // 1. The admissible speed moves toward the limit: at once (Immediate), or
+  // on an S-curve (Smooth): its rate of change is bounded by `accel` going
+  // up and `brake` going down, and that rate itself changes at most by
+  // `jerk`; it eases off before reaching the limit and never passes it.
+  void update_admissible() {
+    if (lim.mode == LimitMode::Immediate) {
+      admissible = limit;
+      admissible_rate = 0;
+      return;
+    }
+    double diff = limit - admissible, J = lim.jerk * cfg.dt, r = admissible_rate;
+    if (std::fabs(diff) < 1e-9) {
+      admissible_rate = 0;
+      return;
+    }
+    double dir = diff > 0 ? 1 : -1, rmax = diff > 0 ? lim.accel : lim.brake;
+    double ease = r * r / (2 * lim.jerk);  // what the rate still covers while it goes back to 0
+    double target = dir * r > 0 && std::fabs(diff) <= ease ? 0 : dir * rmax;
+    r += std::clamp(target - r, -J, J);
+    admissible += r * cfg.dt;
+    if ((dir > 0 && admissible > limit) || (dir < 0 && admissible < limit) || dir * r <= 0) {
+      if (dir * r <= 0 && std::fabs(limit - admissible) > 1e-3) {
+        admissible_rate = r;  // still turning the rate around
+        return;
+      }
+      admissible = limit;
+      r = 0;
+    }
+    admissible_rate = r;
+  }
+
+  // The command's speed in Smooth mode: it tracks the wanted speed on an
+  // S-curve too (acceleration bounded by the base's limits, its change by
+  // `jerk`, easing off so as not to overshoot what it tracks).
+  double smooth_command(double v_want, double v_now) {
+    double dt = cfg.dt, J = lim.jerk * dt, a = command_accel;
+    double diff = v_want - v_now;
+    double dir = diff > 0 ? 1 : -1, amax = diff > 0 ? cfg.accel : std::min(cfg.decel, lim.brake);
+    double ease = a * a / (2 * lim.jerk);
+    double target = std::fabs(diff) < 1e-6 ? 0 : (dir * a > 0 && std::fabs(diff) <= ease ? 0 : dir * amax);
+    a += std::clamp(target - a, -J, J);
+    double next = v_now + a * dt;
+    if (a > 0 && next > v_want && v_now <= v_want) next = v_want;  // rising: never past what is wanted
+    command_accel = (next - v_now) / dt;
+    return next;
+  }
+  double command_accel = 0;
+
+  // 2. Shift the optimal sequence by one step.
+  void shift() {
+    int T = cfg.steps;
+    for (int t = 0; t + 1 < T; ++t) u_v[t] = u_v[t + 1], u_w[t] = u_w[t + 1];
+  }
+
+  // 3. Sample noisy controls around it, within the limits.
+  void sample() {
+    int K = cfg.samples, T = cfg.steps;
+    std::uint32_t mask = static_cast<std::uint32_t>(noise.size() - 1);
+    std::uint32_t a = static_cast<std::uint32_t>(rng.next()), b = static_cast<std::uint32_t>(rng.next()) | 1u;
+    // a limit of 0 means stop: no reversing either
+    float vmax = static_cast<float>(admissible), vmin = limit > 0 ? static_cast<float>(std::min(cfg.v_min, 0.0)) : 0.0f;
+    float wmax = static_cast<float>(cfg.w_max);
+    for (int k = 0; k < K; ++k)
+      for (int t = 0; t < T; ++t) {
+        a += b;  // a Weyl sequence over the table: cheap, and different each cycle
+        float nv = noise[a & mask] * static_cast<float>(cfg.v_std);
+        float nw = noise[(a >> 16) & mask] * static_cast<float>(cfg.w_std);
+        if (k == 0) nv = nw = 0;  // one sample is the current optimum itself
+        eps_v(k, t) = nv;
+        eps_w(k, t) = nw;
+        v(k, t) = std::clamp(u_v[t] + nv, vmin, vmax);
+        w(k, t) = std::clamp(u_w[t] + nw, -wmax, wmax);
+      }
+  }
+
+  // 4. Roll out through the differential drive with acceleration limits.
+  void rollout(const sim::RobotState& s) {
+    int K = cfg.samples, T = cfg.steps;
+    float dt = static_cast<float>(cfg.dt), up = static_cast<float>(cfg.accel * cfg.dt),
+          down = static_cast<float>(cfg.decel * cfg.dt), turn = static_cast<float>(cfg.alpha * cfg.dt);
+    for (int k = 0; k < K; ++k) {
+      float px = static_cast<float>(s.pos.x), py = static_cast<float>(s.pos.y), h = static_cast<float>(s.heading);
+      float pv = static_cast<float>(s.v), pw = static_cast<float>(s.omega);
+      float c = std::cos(h), sn = std::sin(h);
+      for (int t = 0; t < T; ++t) {
+        float dv = v(k, t) - pv;
+        bool speeding = std::fabs(v(k, t)) > std::fabs(pv);
+        pv += std::clamp(dv, -(speeding ? up : down), speeding ? up : down);
+        pw += std::clamp(w(k, t) - pw, -turn, turn);
+        v(k, t) = pv;  // the speeds the base would really reach
+        w(k, t) = pw;
+        // rotate the heading by pw dt (small angle: a short series)
+        float a = pw * dt, a2 = a * a;
+        float ca = 1 - a2 * 0.5f, sa = a * (1 - a2 * (1.0f / 6));
+        float nc = c * ca - sn * sa, ns = sn * ca + c * sa;
+        c = nc, sn = ns;
+        px += pv * c * dt;
+        py += pv * sn * dt;
+        h += a;
+        x(k, t) = px;
+        y(k, t) = py;
+        th(k, t) = h;
+      }
+    }
+  }
+
+  // 5. Score: every critic adds to each sample's cost.
+  void score(const std::vector<Vec2>& path, Vec2 goal, const std::vector<sim::Body>& people, double radius) {
+    int K = cfg.samples, T = cfg.steps;
+    const CriticParams& p = cfg.critics;
+    double dt = cfg.dt, inv_t = 1.0 / T;
+    // Only people within reach of a trajectory matter.
+    double reach = std::max(1.0, std::fabs(admissible) * dt * T) + 3.0;
+    std::vector<const sim::Body*> near;
+    Vec2 start{x(0, 0), y(0, 0)};
+    for (const sim::Body& b : people)
+      if (sim::length(b.pos - start) < reach) near.push_back(&b);
+    // The path's segments that come within reach of the start (a plan is
+    // a few corner points: its segments, not its points, are what to follow).
+    std::vector<Vec2> local;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      bool near_seg = i + 1 < path.size() && sim::distance(sim::Segment{path[i], path[i + 1]}, start) < reach + 1;
+      bool near_prev = i > 0 && sim::distance(sim::Segment{path[i - 1], path[i]}, start) < reach + 1;
+      if (near_seg || near_prev || path.size() == 1) local.push_back(path[i]);
+    }
+    for (int k = 0; k < K; ++k) {
+      double c = goal_cost({x(k, T - 1), y(k, T - 1)}, goal, p);
+      bool collided = false;
+      double path_sum = 0, obstacle = 0, social = 0, other = 0;
+      for (int t = 0; t < T; ++t) {
+        Vec2 q{x(k, t), y(k, t)};
+        if (!world.walls.empty()) {
+          double oc = obstacle_cost(world.field.clearance(q), radius, p);
+          if (oc >= p.collision) collided = true;
+          else obstacle += oc;
+        }
+        if (!local.empty() && (t % 4 == 3 || t == T - 1)) path_sum += distance_to_path(q, local) * 4;
+        for (const sim::Body* b : near) {
+          social += social_cost(q, *b, p);
+          if (sim::norm2(q - b->pos) < (radius + b->radius) * (radius + b->radius)) collided = true;  // people are not to be hit either
+        }
+        other += forward_cost(v(k, t), dt, p) + speed_limit_cost(v(k, t), admissible, dt, p);
+      }
+      c += p.path * path_sum * inv_t + obstacle * inv_t + social * inv_t + other;
+      if (collided) c += p.collision;
+      // Nav2's control cost: gamma / sigma^2 * u . eps
+      double cc = 0;
+      for (int t = 0; t < T; ++t)
+        cc += static_cast<double>(u_v[t] * eps_v(k, t)) / (cfg.v_std * cfg.v_std) +
+              static_cast<double>(u_w[t] * eps_w(k, t)) / (cfg.w_std * cfg.w_std);
+      c += cfg.gamma * cc;
+      cost[k] = static_cast<float>(c);
+    }
+  }
+
+  // 6. Softmax weights, the weighted average, Savitzky-Golay smoothing.
+  void update() {
+    int T = cfg.steps;
+    float best = cost.minCoeff();
+    weight = (-(cost - best) / static_cast<float>(cfg.temperature)).exp();
+    weight /= weight.sum();
+    // The average of the sampled controls as the base would follow them.
+    for (int t = 0; t < T; ++t) {
+      u_v[t] = (weight * v.col(t)).sum();
+      u_w[t] = (weight * w.col(t)).sum();
+    }
+    static const float sg[9] = {-21, 14, 39, 54, 59, 54, 39, 14, -21};  // quadratic, window 9, / 231
+    Eigen::ArrayXf sv = u_v, sw = u_w;
+    for (int t = 0; t < T; ++t) {
+      float av = 0, aw = 0;
+      for (int j = -4; j <= 4; ++j) {
+        int i = std::clamp(t + j, 0, T - 1);
+        av += sg[j + 4] * sv[i];
+        aw += sg[j + 4] * sw[i];
+      }
+      u_v[t] = av / 231;
+      u_w[t] = aw / 231;
+    }
+  }
+};
+
+// The point the trajectories should reach: `ahead` metres along the path
+// from where the robot is closest to it (Nav2's path-follow critic aims at
+// a point ahead on the path the same way), or the goal when nearer.
+Vec2 carrot(const std::vector<Vec2>& path, Vec2 robot, Vec2 goal, double ahead) {
+  if (path.size() < 2) return goal;
+  std::size_t seg = 0;
+  double best = std::numeric_limits<double>::max();
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    double d = sim::distance(sim::Segment{path[i - 1], path[i]}, robot);
+    if (d < best) best = d, seg = i;
+  }
+  Vec2 at = sim::closest_point(sim::Segment{path[seg - 1], path[seg]}, robot);
+  double left = ahead;
+  for (std::size_t i = seg; i < path.size(); ++i) {
+    double len = sim::length(path[i] - at);
+    if (len >= left) return at + (path[i] - at) * (left / len);
+    left -= len;
+    at = path[i];
+  }
+  return path.back();
+}
+
+Mppi::Mppi(const sim::World& world, MppiConfig cfg, SpeedLimitConfig limit)
+    : impl_(std::make_unique<Impl>(world, cfg, limit)) {}
+Mppi::~Mppi() = default;
+const MppiConfig& Mppi::config() const { return impl_->cfg; }
+double Mppi::speed_limit() const { return impl_->limit; }
+double Mppi::admissible_speed() const { return impl_->admissible; }
+
+std::string Mppi::set_speed_limit(double v) {
+  if (!std::isfinite(v) || v <= 0) {
+    impl_->limit = 0;
+    return std::isnan(v) ? "the speed limit is not a number: stopping" : "the speed limit is not positive: stopping";
+  }
+  impl_->limit = v;
+  return "";
+}
+
+Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, Vec2 goal,
+                      const std::vector<sim::Body>& people) {
+  Impl& m = *impl_;
+  Command cmd;
+  auto finite = [](double a) { return std::isfinite(a); };
+  if (!finite(s.pos.x) || !finite(s.pos.y) || !finite(s.heading) || !finite(s.v) || !finite(s.omega)) {
+    cmd.ok = false;
+    cmd.error = "the robot's state is not a number: stopping";
+    m.u_v.setZero();
+    m.u_w.setZero();
+    return cmd;
+  }
+  if (!finite(goal.x) || !finite(goal.y)) {
+    cmd.ok = false;
+    cmd.error = "the goal is not a number: stopping";
+    return cmd;
+  }
+  m.update_admissible();
+  m.shift();
+  m.sample();
+  m.rollout(s);
+  m.score(path, carrot(path, s.pos, goal, std::max(1.0, m.cfg.steps * m.cfg.dt * m.cfg.critics.lookahead_speed)), people,
+          0.27);
+  m.update();
+  cmd.v = std::clamp(static_cast<double>(m.u_v[0]), m.limit > 0 ? std::min(m.cfg.v_min, 0.0) : 0.0, m.admissible);
+  if (m.lim.mode == LimitMode::Smooth) cmd.v = m.smooth_command(cmd.v, s.v);
+  cmd.w = std::clamp(static_cast<double>(m.u_w[0]), -m.cfg.w_max, m.cfg.w_max);
+  if (!std::isfinite(cmd.v) || !std::isfinite(cmd.w)) {  // never a NaN command
+    cmd = Command{0, 0, false, "the controller produced no finite command: stopping"};
+    m.u_v.setZero();
+    m.u_w.setZero();
+  }
+  return cmd;
+}
+
+}  // namespace norm::nav

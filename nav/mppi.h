@@ -1,0 +1,88 @@
+// The local controller: Model Predictive Path Integral control, as Nav2's
+// MPPI does it. Each cycle: shift the last optimal control sequence,
+// sample K noisy copies (Gaussian on v and omega), roll them out through
+// the differential-drive model with acceleration limits, score them with
+// the critics (nav/critics.h), weight them by softmax of their cost
+// (temperature and Nav2's control-cost term gamma), average, smooth
+// (Savitzky-Golay), and command the first step.
+//
+// The speed limit is reconfigured at run time (set_speed_limit, as Nav2's
+// speed-limit topic). Two modes: Immediate (the thesis's: the limit jumps,
+// and so does the robot's acceleration) and Smooth (the admissible speed
+// moves toward the new limit on an S-curve, under acceleration and jerk
+// bounds, and the commanded speed follows it on an S-curve too). A slowdown
+// is met within (v_old - v_new) / brake + 2 brake / jerk seconds, plus one
+// cycle (1.2 s from 1.0 to 0.4 m/s with the defaults).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nav/critics.h"
+#include "sim/robot.h"
+#include "sim/world.h"
+
+namespace norm::nav {
+
+struct MppiConfig {
+  int samples = 1000;        // K (Nav2 batch_size)
+  int steps = 56;            // T (Nav2 time_steps)
+  double dt = 0.05;          // s per step, and the control period (Nav2 model_dt)
+  double temperature = 0.3;  // lambda of the softmax (Nav2)
+  double gamma = 0.015;      // control cost weight (Nav2)
+  double v_std = 0.2;        // m/s, noise on v (Nav2 vx_std)
+  double w_std = 0.4;        // rad/s, noise on omega (Nav2 wz_std)
+  double v_min = -0.2;       // m/s (reverse)
+  double w_max = 1.0;        // rad/s
+  double accel = 1.0;        // m/s^2 in the rollouts (as the base)
+  double decel = 2.0;        // m/s^2
+  double alpha = 2.0;        // rad/s^2
+  std::uint64_t seed = 1;
+  CriticParams critics;
+};
+
+enum class LimitMode : std::uint8_t { Immediate, Smooth };
+
+struct SpeedLimitConfig {
+  LimitMode mode = LimitMode::Smooth;
+  double accel = 0.5;  // m/s^2: how fast the admissible speed may rise
+  double jerk = 4.0;   // m/s^3: how fast a rise or a fall may start and end (commands too)
+  double brake = 1.5;  // m/s^2: how fast it falls (a slowdown starts at once)
+};
+
+struct Command {
+  double v = 0, w = 0;  // m/s, rad/s
+  bool ok = true;       // false: stop (v = w = 0), with the reason
+  std::string error;
+};
+
+// The point `ahead` metres along `path` from the robot's nearest point on
+// it (the goal when the path is shorter or missing).
+Vec2 carrot(const std::vector<Vec2>& path, Vec2 robot, Vec2 goal, double ahead);
+
+class Mppi {
+ public:
+  Mppi(const sim::World& world, MppiConfig cfg = {}, SpeedLimitConfig limit = {});
+  ~Mppi();
+  Mppi(const Mppi&) = delete;
+  Mppi& operator=(const Mppi&) = delete;
+
+  // A limit <= 0 or NaN stops the robot (limit 0) and returns the reason.
+  std::string set_speed_limit(double v);
+  double speed_limit() const;
+  double admissible_speed() const;  // where the smooth limit has got to
+
+  // One control cycle. `path`: the global plan to follow; `goal` its end.
+  Command compute(const sim::RobotState& state, const std::vector<Vec2>& path, Vec2 goal,
+                  const std::vector<sim::Body>& people);
+
+  const MppiConfig& config() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace norm::nav

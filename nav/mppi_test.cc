@@ -1,0 +1,121 @@
+// The controller in closed loop with the robot base: around a corner,
+// past a standing person, and under speed-limit changes in both modes.
+#include "nav/mppi.h"
+
+#include <doctest/doctest.h>
+
+#include <limits>
+
+#include "nav/planner.h"
+
+using namespace norm;
+using namespace norm::nav;
+
+namespace {
+struct Run {
+  double min_clearance = 1e9, min_person = 1e9, peak_jerk = 0, final_goal = 1e9;
+  std::uint32_t collisions = 0;
+  std::vector<double> speeds;
+};
+
+// Drives from `start` to `goal` for `seconds`; `limits` (time, limit) change the speed limit.
+Run drive(const sim::World& w, sim::RobotState start, Vec2 goal, double seconds, std::vector<sim::Body> people = {},
+          LimitMode mode = LimitMode::Smooth, std::vector<std::pair<double, double>> limits = {}, double jerk_from = 0) {
+  GlobalPlanner planner(w);
+  MppiConfig cfg;
+  cfg.samples = 400;  // enough for the tests, quick
+  SpeedLimitConfig lc;
+  lc.mode = mode;
+  Mppi mppi(w, cfg, lc);
+  sim::RobotPlant robot(start);
+  Run r;
+  double prev_a = 0, prev_v = start.v;
+  for (double t = 0; t < seconds; t += cfg.dt) {
+    for (auto& [at, lim] : limits)
+      if (std::fabs(t - at) < cfg.dt / 2) mppi.set_speed_limit(lim);
+    Plan plan = planner.plan(robot.state().pos, goal, people);
+    Command c = mppi.compute(robot.state(), plan.path, goal, people);
+    REQUIRE(c.ok);
+    robot.step(c.v, c.w, cfg.dt, w, people);
+    double v = robot.state().v, a = (v - prev_v) / cfg.dt, j = (a - prev_a) / cfg.dt;
+    if (t >= jerk_from) r.peak_jerk = std::max(r.peak_jerk, std::fabs(j));
+    prev_v = v, prev_a = a;
+    r.speeds.push_back(v);
+    if (!w.walls.empty()) r.min_clearance = std::min(r.min_clearance, w.field.clearance(robot.state().pos));
+    for (const sim::Body& p : people) r.min_person = std::min(r.min_person, sim::length(p.pos - robot.state().pos));
+  }
+  r.final_goal = sim::length(robot.state().pos - goal);
+  r.collisions = robot.wall_collisions() + robot.people_collisions();
+  return r;
+}
+
+sim::World l_corridor() {
+  sim::World w;
+  w.walls = {{{0, 0}, {10, 0}}, {{10, 0}, {10, 12}}, {{0, 2.5}, {7.5, 2.5}}, {{7.5, 2.5}, {7.5, 12}}, {{0, 0}, {0, 2.5}}};
+  w.finish();
+  return w;
+}
+}  // namespace
+
+TEST_CASE("the robot reaches a goal around an L-shaped corner without touching a wall") {
+  Run r = drive(l_corridor(), {{1, 1.25}, 0, 0, 0}, {8.75, 10}, 30);
+  CHECK(r.final_goal < 0.5);
+  CHECK(r.collisions == 0);
+  CHECK(r.min_clearance > 0.27);
+}
+
+TEST_CASE("the robot passes a standing person outside their personal space") {
+  sim::World w;
+  w.walls = {{{0, 0}, {14, 0}}, {{0, 4}, {14, 4}}};
+  w.finish();
+  std::vector<sim::Body> person = {{{7, 2}, {0, 0}, 0.25}};
+  Run r = drive(w, {{1, 2}, 0, 0, 0}, {13, 2}, 25, person);
+  CHECK(r.final_goal < 0.5);
+  CHECK(r.collisions == 0);
+  CHECK(r.min_person > 0.8);  // around them, not brushing past
+}
+
+TEST_CASE("a lower speed limit is met within the documented time; a higher one is never overshot") {
+  sim::World open;  // no walls
+  // at full speed by t = 3 s; the limit drops to 0.4 at 3 s, rises to 0.7 at 6 s
+  Run r = drive(open, {{0, 0}, 0, 0, 0}, {60, 0}, 9, {}, LimitMode::Smooth, {{3.0, 0.4}, {6.0, 0.7}});
+  // documented: (1.0 - 0.4) / brake (1.5 m/s^2) + 2 brake / jerk (4 m/s^3) = 1.15 s, plus a cycle
+  int drop = static_cast<int>(std::round(3.0 / 0.05)), met = static_cast<int>(std::round((3.0 + 1.15 + 0.05) / 0.05));
+  CHECK(r.speeds[static_cast<std::size_t>(drop - 1)] > 0.7);
+  for (std::size_t i = static_cast<std::size_t>(met); i < 120; ++i) CHECK(r.speeds[i] <= 0.4 + 0.02);
+  for (std::size_t i = 120; i < r.speeds.size(); ++i) CHECK(r.speeds[i] <= 0.7 + 0.02);
+  CHECK(r.speeds.back() > 0.6);  // and it does speed up again
+}
+
+TEST_CASE("the smooth reconfiguration removes the jerk spike of the immediate one") {
+  sim::World open;
+  std::vector<std::pair<double, double>> changes = {{3.0, 0.4}, {5.0, 1.0}};
+  // peak jerk from 2.5 s on: around the two changes, after the start-up
+  Run jumpy = drive(open, {{0, 0}, 0, 0, 0}, {80, 0}, 8, {}, LimitMode::Immediate, changes, 2.5);
+  Run smooth = drive(open, {{0, 0}, 0, 0, 0}, {80, 0}, 8, {}, LimitMode::Smooth, changes, 2.5);
+  MESSAGE("peak jerk: immediate " << jumpy.peak_jerk << " m/s^3, smooth " << smooth.peak_jerk << " m/s^3");
+  // The limit changes themselves are jerk-bounded (4 m/s^3); what remains
+  // is the sampling's own jitter.
+  CHECK(smooth.peak_jerk < 0.4 * jumpy.peak_jerk);
+}
+
+TEST_CASE("bad input stops the robot, never a NaN command") {
+  sim::World open;
+  Mppi m(open);
+  double nan = std::numeric_limits<double>::quiet_NaN();
+  Command c = m.compute({{nan, 0}, 0, 0, 0}, {}, {5, 0}, {});
+  CHECK_FALSE(c.ok);
+  CHECK(c.v == 0);
+  CHECK(c.error == "the robot's state is not a number: stopping");
+  c = m.compute({{0, 0}, 0, 0, 0}, {}, {nan, 0}, {});
+  CHECK(c.error == "the goal is not a number: stopping");
+  CHECK(m.set_speed_limit(nan) == "the speed limit is not a number: stopping");
+  CHECK(m.set_speed_limit(-1) == "the speed limit is not positive: stopping");
+  sim::RobotPlant base({{0, 0}, 0, 0.5, 0});
+  for (int i = 0; i < 80; ++i) {
+    c = m.compute(base.state(), {}, {5, 0}, {});
+    base.step(c.v, c.w, 0.05, open, {});
+  }
+  CHECK(c.ok);
+  CHECK(std::fabs(base.state().v) < 0.02);  // limit 0: it has stopped, smoothly
+}
