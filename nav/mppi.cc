@@ -168,6 +168,13 @@ struct Mppi::Impl {
       bool near_prev = i > 0 && sim::distance(sim::Segment{path[i - 1], path[i]}, start) < reach + 1;
       if (near_seg || near_prev || path.size() == 1) local.push_back(path[i]);
     }
+    // A plan bends at every cell where it turns: keep at most 24 points of it.
+    if (local.size() > 24) {
+      std::vector<Vec2> fewer;
+      for (std::size_t i = 0; i < local.size(); i += (local.size() + 23) / 24) fewer.push_back(local[i]);
+      if (!(fewer.back() == local.back())) fewer.push_back(local.back());
+      local.swap(fewer);
+    }
     for (int k = 0; k < K; ++k) {
       double c = goal_cost({x(k, T - 1), y(k, T - 1)}, goal, p);
       bool collided = false;
@@ -179,7 +186,7 @@ struct Mppi::Impl {
           if (oc >= p.collision) collided = true;
           else obstacle += oc;
         }
-        if (!local.empty() && (t % 4 == 3 || t == T - 1)) path_sum += distance_to_path(q, local) * 4;
+        if (!local.empty() && t % 8 == 7) path_sum += distance_to_path(q, local) * 8;
         for (const sim::Body* b : near) {
           social += social_cost(q, *b, p);
           if (sim::norm2(q - b->pos) < (radius + b->radius) * (radius + b->radius)) collided = true;  // people are not to be hit either
