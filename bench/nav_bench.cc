@@ -45,6 +45,7 @@ void BM_Mppi(benchmark::State& st) {
   const norm::sim::Scenario& sc = office();
   norm::nav::MppiConfig cfg;
   cfg.samples = static_cast<int>(st.range(0));
+  cfg.threads = static_cast<int>(st.range(1));
   norm::nav::Mppi mppi(sc.world, cfg);
   norm::nav::GlobalPlanner planner(sc.world);
   std::vector<norm::sim::Body> people;
@@ -54,7 +55,7 @@ void BM_Mppi(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(mppi.compute(s, plan.path, {38, 5}, people).v);
   st.counters["rollouts/s"] = benchmark::Counter(static_cast<double>(st.iterations() * st.range(0)), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Mppi)->Name("mppi")->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Mppi)->Name("mppi")->ArgNames({"samples", "threads"})->ArgsProduct({{1000, 2000}, {1, 2}})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
       argc, argv,
       norm::bench::RatioReporter("Global planner, ratios in this run",
                                  {R{"plan/office/across", "plan/office/10m", "across the map vs a 10 m replan"},
-                                  R{"mppi/2000", "mppi/1000", "2,000 vs 1,000 samples"}},
+                                  R{"mppi/samples:2000/threads:1/real_time", "mppi/samples:1000/threads:1/real_time", "2,000 vs 1,000 samples"},
+                                  R{"mppi/samples:2000/threads:1/real_time", "mppi/samples:2000/threads:2/real_time", "2 threads: the speed-up"}},
                                  "a control cycle at 20 Hz has 50 ms; Nav2's MPPI at 2,000 x 56: 7.5-12 ms per iteration"));
 }

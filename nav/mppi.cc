@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "sim/random.h"
 
@@ -119,11 +120,11 @@ struct Mppi::Impl {
   }
 
   // 4. Roll out through the differential drive with acceleration limits.
-  void rollout(const sim::RobotState& s) {
-    int K = cfg.samples, T = cfg.steps;
+  void rollout(const sim::RobotState& s, int k0, int k1) {
+    int T = cfg.steps;
     float dt = static_cast<float>(cfg.dt), up = static_cast<float>(cfg.accel * cfg.dt),
           down = static_cast<float>(cfg.decel * cfg.dt), turn = static_cast<float>(cfg.alpha * cfg.dt);
-    for (int k = 0; k < K; ++k) {
+    for (int k = k0; k < k1; ++k) {
       float px = static_cast<float>(s.pos.x), py = static_cast<float>(s.pos.y), h = static_cast<float>(s.heading);
       float pv = static_cast<float>(s.v), pw = static_cast<float>(s.omega);
       float c = std::cos(h), sn = std::sin(h);
@@ -150,19 +151,21 @@ struct Mppi::Impl {
   }
 
   // 5. Score: every critic adds to each sample's cost.
-  void score(const std::vector<Vec2>& path, Vec2 goal, const std::vector<sim::Body>& people, double radius) {
-    int K = cfg.samples, T = cfg.steps;
-    const CriticParams& p = cfg.critics;
-    double dt = cfg.dt, inv_t = 1.0 / T;
+  // What every sample's scoring shares: the people and path near the start.
+  std::vector<const sim::Body*> near;
+  std::vector<Vec2> local;
+  void prepare(const std::vector<Vec2>& path, const std::vector<sim::Body>& people) {
+    int T = cfg.steps;
+    double dt = cfg.dt;
     // Only people within reach of a trajectory matter.
     double reach = std::max(1.0, std::fabs(admissible) * dt * T) + 3.0;
-    std::vector<const sim::Body*> near;
+    near.clear();
+    local.clear();
     Vec2 start{x(0, 0), y(0, 0)};
     for (const sim::Body& b : people)
       if (sim::length(b.pos - start) < reach) near.push_back(&b);
     // The path's segments that come within reach of the start (a plan is
     // a few corner points: its segments, not its points, are what to follow).
-    std::vector<Vec2> local;
     for (std::size_t i = 0; i < path.size(); ++i) {
       bool near_seg = i + 1 < path.size() && sim::distance(sim::Segment{path[i], path[i + 1]}, start) < reach + 1;
       bool near_prev = i > 0 && sim::distance(sim::Segment{path[i - 1], path[i]}, start) < reach + 1;
@@ -175,7 +178,13 @@ struct Mppi::Impl {
       if (!(fewer.back() == local.back())) fewer.push_back(local.back());
       local.swap(fewer);
     }
-    for (int k = 0; k < K; ++k) {
+  }
+
+  void score(Vec2 goal, double radius, int k0, int k1) {
+    int T = cfg.steps;
+    const CriticParams& p = cfg.critics;
+    double dt = cfg.dt, inv_t = 1.0 / T;
+    for (int k = k0; k < k1; ++k) {
       double c = goal_cost({x(k, T - 1), y(k, T - 1)}, goal, p);
       bool collided = false;
       double path_sum = 0, obstacle = 0, social = 0, other = 0;
@@ -289,9 +298,26 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
   m.update_admissible();
   m.shift();
   m.sample();
-  m.rollout(s);
-  m.score(path, carrot(path, s.pos, goal, std::max(1.0, m.cfg.steps * m.cfg.dt * m.cfg.critics.lookahead_speed)), people,
-          0.27);
+  Vec2 target = carrot(path, s.pos, goal, std::max(1.0, m.cfg.steps * m.cfg.dt * m.cfg.critics.lookahead_speed));
+  // Roll out and score, over the samples split among the threads: each
+  // sample's work is its own, so the result does not depend on the split.
+  int K = m.cfg.samples, n = std::clamp(m.cfg.threads, 1, 64);
+  m.rollout(s, 0, std::min(K, 1));  // sample 0 first: prepare() reads its start
+  m.prepare(path, people);
+  if (n == 1) {
+    m.rollout(s, 1, K);
+    m.score(target, 0.27, 0, K);
+  } else {
+    std::vector<std::thread> pool;
+    for (int i = 0; i < n; ++i) {
+      int k0 = std::max(1, K * i / n), k1 = K * (i + 1) / n, s0 = K * i / n;
+      pool.emplace_back([&, k0, k1, s0] {
+        if (k0 < k1) m.rollout(s, k0, k1);
+        m.score(target, 0.27, s0, k1);
+      });
+    }
+    for (std::thread& t : pool) t.join();
+  }
   m.update();
   cmd.v = std::clamp(static_cast<double>(m.u_v[0]), m.limit > 0 ? std::min(m.cfg.v_min, 0.0) : 0.0, m.admissible);
   if (m.lim.mode == LimitMode::Smooth) cmd.v = m.smooth_command(cmd.v, s.v);

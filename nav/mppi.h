@@ -40,6 +40,7 @@ struct MppiConfig {
   double decel = 2.0;        // m/s^2
   double alpha = 2.0;        // rad/s^2
   std::uint64_t seed = 1;
+  int threads = 1;           // rollouts and critics split over this many threads (same result)
   CriticParams critics;
 };
 

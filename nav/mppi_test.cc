@@ -119,3 +119,21 @@ TEST_CASE("bad input stops the robot, never a NaN command") {
   CHECK(c.ok);
   CHECK(std::fabs(base.state().v) < 0.02);  // limit 0: it has stopped, smoothly
 }
+
+TEST_CASE("two threads give the same commands as one") {
+  sim::World w;
+  w.walls = {{{0, 0}, {14, 0}}, {{0, 4}, {14, 4}}};
+  w.finish();
+  std::vector<sim::Body> people = {{{7, 2}, {0.5, 0}, 0.25}};
+  MppiConfig one, two;
+  one.samples = two.samples = 300;
+  two.threads = 2;
+  Mppi a(w, one), b(w, two);
+  sim::RobotState s{{1, 2}, 0, 0.3, 0};
+  std::vector<Vec2> path = {{1, 2}, {13, 2}};
+  for (int i = 0; i < 20; ++i) {
+    Command ca = a.compute(s, path, {13, 2}, people), cb = b.compute(s, path, {13, 2}, people);
+    CHECK(ca.v == cb.v);
+    CHECK(ca.w == cb.w);
+  }
+}
