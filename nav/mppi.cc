@@ -19,7 +19,9 @@ double distance_to_path(Vec2 q, const std::vector<Vec2>& path) {
   return best;
 }
 
-using Batch = Eigen::Array<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;  // samples x time
+// samples x time, column-major: one time step of every sample is contiguous,
+// so each step is computed for all samples at once (vectorized).
+using Batch = Eigen::Array<float, Eigen::Dynamic, Eigen::Dynamic>;
 
 struct Mppi::Impl {
   const sim::World& world;
@@ -119,49 +121,53 @@ struct Mppi::Impl {
       }
   }
 
-  // 4. Roll out through the differential drive with acceleration limits.
+  // 4. Roll out through the differential drive with acceleration limits,
+  // one time step at a time for samples [k0, k1).
   void rollout(const sim::RobotState& s, int k0, int k1) {
-    int T = cfg.steps;
+    int T = cfg.steps, n = k1 - k0;
+    if (n <= 0) return;
     float dt = static_cast<float>(cfg.dt), up = static_cast<float>(cfg.accel * cfg.dt),
           down = static_cast<float>(cfg.decel * cfg.dt), turn = static_cast<float>(cfg.alpha * cfg.dt);
-    for (int k = k0; k < k1; ++k) {
-      float px = static_cast<float>(s.pos.x), py = static_cast<float>(s.pos.y), h = static_cast<float>(s.heading);
-      float pv = static_cast<float>(s.v), pw = static_cast<float>(s.omega);
-      float c = std::cos(h), sn = std::sin(h);
-      for (int t = 0; t < T; ++t) {
-        float dv = v(k, t) - pv;
-        bool speeding = std::fabs(v(k, t)) > std::fabs(pv);
-        pv += std::clamp(dv, -(speeding ? up : down), speeding ? up : down);
-        pw += std::clamp(w(k, t) - pw, -turn, turn);
-        v(k, t) = pv;  // the speeds the base would really reach
-        w(k, t) = pw;
-        // rotate the heading by pw dt (small angle: a short series)
-        float a = pw * dt, a2 = a * a;
-        float ca = 1 - a2 * 0.5f, sa = a * (1 - a2 * (1.0f / 6));
-        float nc = c * ca - sn * sa, ns = sn * ca + c * sa;
-        c = nc, sn = ns;
-        px += pv * c * dt;
-        py += pv * sn * dt;
-        h += a;
-        x(k, t) = px;
-        y(k, t) = py;
-        th(k, t) = h;
-      }
+    Eigen::ArrayXf pv = Eigen::ArrayXf::Constant(n, static_cast<float>(s.v));
+    Eigen::ArrayXf pw = Eigen::ArrayXf::Constant(n, static_cast<float>(s.omega));
+    Eigen::ArrayXf px = Eigen::ArrayXf::Constant(n, static_cast<float>(s.pos.x));
+    Eigen::ArrayXf py = Eigen::ArrayXf::Constant(n, static_cast<float>(s.pos.y));
+    Eigen::ArrayXf h = Eigen::ArrayXf::Constant(n, static_cast<float>(s.heading));
+    Eigen::ArrayXf c = Eigen::ArrayXf::Constant(n, std::cos(static_cast<float>(s.heading)));
+    Eigen::ArrayXf sn = Eigen::ArrayXf::Constant(n, std::sin(static_cast<float>(s.heading)));
+    for (int t = 0; t < T; ++t) {
+      auto vt = v.col(t).segment(k0, n);
+      auto wt = w.col(t).segment(k0, n);
+      Eigen::ArrayXf step = (vt.abs() > pv.abs()).select(Eigen::ArrayXf::Constant(n, up), Eigen::ArrayXf::Constant(n, down));
+      pv += (vt - pv).max(-step).min(step);
+      pw += (wt - pw).max(-turn).min(turn);
+      vt = pv;  // the speeds the base would really reach
+      wt = pw;
+      // rotate the heading by pw dt (small angle: a short series)
+      Eigen::ArrayXf a = pw * dt, a2 = a.square();
+      Eigen::ArrayXf ca = 1 - a2 * 0.5f, sa = a * (1 - a2 * (1.0f / 6));
+      Eigen::ArrayXf nc = c * ca - sn * sa;
+      sn = sn * ca + c * sa;
+      c = nc;
+      px += pv * c * dt;
+      py += pv * sn * dt;
+      h += a;
+      x.col(t).segment(k0, n) = px;
+      y.col(t).segment(k0, n) = py;
+      th.col(t).segment(k0, n) = h;
     }
   }
 
-  // 5. Score: every critic adds to each sample's cost.
   // What every sample's scoring shares: the people and path near the start.
   std::vector<const sim::Body*> near;
   std::vector<Vec2> local;
-  void prepare(const std::vector<Vec2>& path, const std::vector<sim::Body>& people) {
+  void prepare(const std::vector<Vec2>& path, const std::vector<sim::Body>& people, Vec2 start) {
     int T = cfg.steps;
     double dt = cfg.dt;
     // Only people within reach of a trajectory matter.
     double reach = std::max(1.0, std::fabs(admissible) * dt * T) + 3.0;
     near.clear();
     local.clear();
-    Vec2 start{x(0, 0), y(0, 0)};
     for (const sim::Body& b : people)
       if (sim::length(b.pos - start) < reach) near.push_back(&b);
     // The path's segments that come within reach of the start (a plan is
@@ -180,38 +186,55 @@ struct Mppi::Impl {
     }
   }
 
+  // 5. Every critic adds to each sample's cost, one time step for all
+  // samples [k0, k1) at a time.
   void score(Vec2 goal, double radius, int k0, int k1) {
-    int T = cfg.steps;
+    int T = cfg.steps, n = k1 - k0;
+    if (n <= 0) return;
     const CriticParams& p = cfg.critics;
-    double dt = cfg.dt, inv_t = 1.0 / T;
-    for (int k = k0; k < k1; ++k) {
-      double c = goal_cost({x(k, T - 1), y(k, T - 1)}, goal, p);
-      bool collided = false;
-      double path_sum = 0, obstacle = 0, social = 0, other = 0;
-      for (int t = 0; t < T; ++t) {
-        Vec2 q{x(k, t), y(k, t)};
-        if (!world.walls.empty()) {
-          double oc = obstacle_cost(world.field.clearance(q), radius, p);
-          if (oc >= p.collision) collided = true;
-          else obstacle += oc;
+    float dt = static_cast<float>(cfg.dt), inv_t = 1.0f / static_cast<float>(T);
+    Eigen::ArrayXf path_sum = Eigen::ArrayXf::Zero(n), obstacle = Eigen::ArrayXf::Zero(n),
+                   social = Eigen::ArrayXf::Zero(n), other = Eigen::ArrayXf::Zero(n), control = Eigen::ArrayXf::Zero(n),
+                   collided = Eigen::ArrayXf::Zero(n);
+    float adm = static_cast<float>(admissible), fwd = static_cast<float>(p.forward) * dt,
+          over = static_cast<float>(p.speed_limit) * dt;
+    float iv = static_cast<float>(1 / (cfg.v_std * cfg.v_std)), iw = static_cast<float>(1 / (cfg.w_std * cfg.w_std));
+    float inv_ss = static_cast<float>(1 / (2 * p.social_side * p.social_side));
+    for (int t = 0; t < T; ++t) {
+      auto X = x.col(t).segment(k0, n);
+      auto Y = y.col(t).segment(k0, n);
+      auto V = v.col(t).segment(k0, n);
+      if (!world.walls.empty())
+        for (int i = 0; i < n; ++i) {
+          double oc = obstacle_cost(world.field.clearance({X[i], Y[i]}), radius, p);
+          if (oc >= p.collision) collided[i] = 1;
+          else obstacle[i] += static_cast<float>(oc);
         }
-        if (!local.empty() && t % 8 == 7) path_sum += distance_to_path(q, local) * 8;
-        for (const sim::Body* b : near) {
-          social += social_cost(q, *b, p);
-          if (sim::norm2(q - b->pos) < (radius + b->radius) * (radius + b->radius)) collided = true;  // people are not to be hit either
-        }
-        other += forward_cost(v(k, t), dt, p) + speed_limit_cost(v(k, t), admissible, dt, p);
+      for (const sim::Body* b : near) {
+        float bx = static_cast<float>(b->pos.x), by = static_cast<float>(b->pos.y);
+        double speed = sim::length(b->vel);
+        float ax = speed > 0.05 ? static_cast<float>(b->vel.x / speed) : 1.0f, ay = speed > 0.05 ? static_cast<float>(b->vel.y / speed) : 0.0f;
+        float front = static_cast<float>(speed > 0.05 ? p.social_front + p.social_front_per_speed * speed : p.social_rear);
+        float rear = static_cast<float>(p.social_rear);
+        float inv_front = 1 / (2 * front * front), inv_rear = 1 / (2 * rear * rear);
+        Eigen::ArrayXf dx = X - bx, dy = Y - by;
+        Eigen::ArrayXf along = dx * ax + dy * ay, side = dy * ax - dx * ay;
+        Eigen::ArrayXf e = along.square() * (along > 0).select(Eigen::ArrayXf::Constant(n, inv_front), inv_rear) +
+                           side.square() * inv_ss;
+        social += (e < 12).select((-e).exp() * static_cast<float>(p.social), 0.0f);
+        float rr = static_cast<float>((radius + b->radius) * (radius + b->radius));
+        collided = collided.max((dx.square() + dy.square() < rr).cast<float>());
       }
-      c += p.path * path_sum * inv_t + obstacle * inv_t + social * inv_t + other;
-      if (collided) c += p.collision;
-      // Nav2's control cost: gamma / sigma^2 * u . eps
-      double cc = 0;
-      for (int t = 0; t < T; ++t)
-        cc += static_cast<double>(u_v[t] * eps_v(k, t)) / (cfg.v_std * cfg.v_std) +
-              static_cast<double>(u_w[t] * eps_w(k, t)) / (cfg.w_std * cfg.w_std);
-      c += cfg.gamma * cc;
-      cost[k] = static_cast<float>(c);
+      other += (-V).max(0) * fwd + (V - adm).max(0).square() * over;
+      control += eps_v.col(t).segment(k0, n) * (u_v[t] * iv) + eps_w.col(t).segment(k0, n) * (u_w[t] * iw);
+      if (!local.empty() && t % 8 == 7)
+        for (int i = 0; i < n; ++i) path_sum[i] += static_cast<float>(distance_to_path({X[i], Y[i]}, local)) * 8;
     }
+    Eigen::ArrayXf gx = x.col(T - 1).segment(k0, n) - static_cast<float>(goal.x);
+    Eigen::ArrayXf gy = y.col(T - 1).segment(k0, n) - static_cast<float>(goal.y);
+    cost.segment(k0, n) = (gx.square() + gy.square()).sqrt() * static_cast<float>(p.goal) +
+                          (path_sum * static_cast<float>(p.path) + obstacle + social) * inv_t + other +
+                          collided * static_cast<float>(p.collision) + control * static_cast<float>(cfg.gamma);
   }
 
   // 6. Softmax weights, the weighted average, Savitzky-Golay smoothing.
@@ -302,18 +325,20 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
   // Roll out and score, over the samples split among the threads: each
   // sample's work is its own, so the result does not depend on the split.
   int K = m.cfg.samples, n = std::clamp(m.cfg.threads, 1, 64);
-  m.rollout(s, 0, std::min(K, 1));  // sample 0 first: prepare() reads its start
-  m.prepare(path, people);
+  m.prepare(path, people, s.pos);
   if (n == 1) {
-    m.rollout(s, 1, K);
+    m.rollout(s, 0, K);
     m.score(target, 0.27, 0, K);
   } else {
+    // Chunks start at multiples of 16 samples, so every sample goes through
+    // the same (vector or scalar) arithmetic as with one thread: the same
+    // result, bit for bit.
     std::vector<std::thread> pool;
     for (int i = 0; i < n; ++i) {
-      int k0 = std::max(1, K * i / n), k1 = K * (i + 1) / n, s0 = K * i / n;
-      pool.emplace_back([&, k0, k1, s0] {
-        if (k0 < k1) m.rollout(s, k0, k1);
-        m.score(target, 0.27, s0, k1);
+      int k0 = (K * i / n) / 16 * 16, k1 = i + 1 == n ? K : (K * (i + 1) / n) / 16 * 16;
+      pool.emplace_back([&, k0, k1] {
+        m.rollout(s, k0, k1);
+        m.score(target, 0.27, k0, k1);
       });
     }
     for (std::thread& t : pool) t.join();
