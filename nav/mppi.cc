@@ -22,6 +22,10 @@ double distance_to_path(Vec2 q, const std::vector<Vec2>& path) {
 // samples x time, column-major: one time step of every sample is contiguous,
 // so each step is computed for all samples at once (vectorized).
 using Batch = Eigen::Array<float, Eigen::Dynamic, Eigen::Dynamic>;
+// The working vectors of one block of samples: on the stack (no allocation
+// in the loop, and none shared between threads).
+constexpr int kBlock = 256;
+using Vec = Eigen::Array<float, Eigen::Dynamic, 1, Eigen::ColMajor, kBlock, 1>;
 
 struct Mppi::Impl {
   const sim::World& world;
@@ -124,29 +128,32 @@ struct Mppi::Impl {
   // 4. Roll out through the differential drive with acceleration limits,
   // one time step at a time for samples [k0, k1).
   void rollout(const sim::RobotState& s, int k0, int k1) {
+    for (int b = k0; b < k1; b += kBlock) rollout_block(s, b, std::min(k1, b + kBlock));
+  }
+  void rollout_block(const sim::RobotState& s, int k0, int k1) {
     int T = cfg.steps, n = k1 - k0;
     if (n <= 0) return;
     float dt = static_cast<float>(cfg.dt), up = static_cast<float>(cfg.accel * cfg.dt),
           down = static_cast<float>(cfg.decel * cfg.dt), turn = static_cast<float>(cfg.alpha * cfg.dt);
-    Eigen::ArrayXf pv = Eigen::ArrayXf::Constant(n, static_cast<float>(s.v));
-    Eigen::ArrayXf pw = Eigen::ArrayXf::Constant(n, static_cast<float>(s.omega));
-    Eigen::ArrayXf px = Eigen::ArrayXf::Constant(n, static_cast<float>(s.pos.x));
-    Eigen::ArrayXf py = Eigen::ArrayXf::Constant(n, static_cast<float>(s.pos.y));
-    Eigen::ArrayXf h = Eigen::ArrayXf::Constant(n, static_cast<float>(s.heading));
-    Eigen::ArrayXf c = Eigen::ArrayXf::Constant(n, std::cos(static_cast<float>(s.heading)));
-    Eigen::ArrayXf sn = Eigen::ArrayXf::Constant(n, std::sin(static_cast<float>(s.heading)));
+    Vec pv = Vec::Constant(n, static_cast<float>(s.v));
+    Vec pw = Vec::Constant(n, static_cast<float>(s.omega));
+    Vec px = Vec::Constant(n, static_cast<float>(s.pos.x));
+    Vec py = Vec::Constant(n, static_cast<float>(s.pos.y));
+    Vec h = Vec::Constant(n, static_cast<float>(s.heading));
+    Vec c = Vec::Constant(n, std::cos(static_cast<float>(s.heading)));
+    Vec sn = Vec::Constant(n, std::sin(static_cast<float>(s.heading)));
     for (int t = 0; t < T; ++t) {
       auto vt = v.col(t).segment(k0, n);
       auto wt = w.col(t).segment(k0, n);
-      Eigen::ArrayXf step = (vt.abs() > pv.abs()).select(Eigen::ArrayXf::Constant(n, up), Eigen::ArrayXf::Constant(n, down));
+      Vec step = (vt.abs() > pv.abs()).select(Vec::Constant(n, up), Vec::Constant(n, down));
       pv += (vt - pv).max(-step).min(step);
       pw += (wt - pw).max(-turn).min(turn);
       vt = pv;  // the speeds the base would really reach
       wt = pw;
       // rotate the heading by pw dt (small angle: a short series)
-      Eigen::ArrayXf a = pw * dt, a2 = a.square();
-      Eigen::ArrayXf ca = 1 - a2 * 0.5f, sa = a * (1 - a2 * (1.0f / 6));
-      Eigen::ArrayXf nc = c * ca - sn * sa;
+      Vec a = pw * dt, a2 = a.square();
+      Vec ca = 1 - a2 * 0.5f, sa = a * (1 - a2 * (1.0f / 6));
+      Vec nc = c * ca - sn * sa;
       sn = sn * ca + c * sa;
       c = nc;
       px += pv * c * dt;
@@ -189,13 +196,16 @@ struct Mppi::Impl {
   // 5. Every critic adds to each sample's cost, one time step for all
   // samples [k0, k1) at a time.
   void score(Vec2 goal, double radius, int k0, int k1) {
+    for (int b = k0; b < k1; b += kBlock) score_block(goal, radius, b, std::min(k1, b + kBlock));
+  }
+  void score_block(Vec2 goal, double radius, int k0, int k1) {
     int T = cfg.steps, n = k1 - k0;
     if (n <= 0) return;
     const CriticParams& p = cfg.critics;
     float dt = static_cast<float>(cfg.dt), inv_t = 1.0f / static_cast<float>(T);
-    Eigen::ArrayXf path_sum = Eigen::ArrayXf::Zero(n), obstacle = Eigen::ArrayXf::Zero(n),
-                   social = Eigen::ArrayXf::Zero(n), other = Eigen::ArrayXf::Zero(n), control = Eigen::ArrayXf::Zero(n),
-                   collided = Eigen::ArrayXf::Zero(n);
+    Vec path_sum = Vec::Zero(n), obstacle = Vec::Zero(n),
+                   social = Vec::Zero(n), other = Vec::Zero(n), control = Vec::Zero(n),
+                   collided = Vec::Zero(n);
     float adm = static_cast<float>(admissible), fwd = static_cast<float>(p.forward) * dt,
           over = static_cast<float>(p.speed_limit) * dt;
     float iv = static_cast<float>(1 / (cfg.v_std * cfg.v_std)), iw = static_cast<float>(1 / (cfg.w_std * cfg.w_std));
@@ -217,9 +227,9 @@ struct Mppi::Impl {
         float front = static_cast<float>(speed > 0.05 ? p.social_front + p.social_front_per_speed * speed : p.social_rear);
         float rear = static_cast<float>(p.social_rear);
         float inv_front = 1 / (2 * front * front), inv_rear = 1 / (2 * rear * rear);
-        Eigen::ArrayXf dx = X - bx, dy = Y - by;
-        Eigen::ArrayXf along = dx * ax + dy * ay, side = dy * ax - dx * ay;
-        Eigen::ArrayXf e = along.square() * (along > 0).select(Eigen::ArrayXf::Constant(n, inv_front), inv_rear) +
+        Vec dx = X - bx, dy = Y - by;
+        Vec along = dx * ax + dy * ay, side = dy * ax - dx * ay;
+        Vec e = along.square() * (along > 0).select(Vec::Constant(n, inv_front), inv_rear) +
                            side.square() * inv_ss;
         social += (e < 12).select((-e).exp() * static_cast<float>(p.social), 0.0f);
         float rr = static_cast<float>((radius + b->radius) * (radius + b->radius));
@@ -227,11 +237,26 @@ struct Mppi::Impl {
       }
       other += (-V).max(0) * fwd + (V - adm).max(0).square() * over;
       control += eps_v.col(t).segment(k0, n) * (u_v[t] * iv) + eps_w.col(t).segment(k0, n) * (u_w[t] * iw);
-      if (!local.empty() && t % 8 == 7)
-        for (int i = 0; i < n; ++i) path_sum[i] += static_cast<float>(distance_to_path({X[i], Y[i]}, local)) * 8;
+      if (!local.empty() && t % 8 == 7) {
+        // distance to the path: the nearest of its segments, for all samples at once
+        Vec best = Vec::Constant(n, std::numeric_limits<float>::max());
+        if (local.size() == 1) {
+          best = ((X - static_cast<float>(local[0].x)).square() + (Y - static_cast<float>(local[0].y)).square());
+        }
+        for (std::size_t j = 1; j < local.size(); ++j) {
+          float ax = static_cast<float>(local[j - 1].x), ay = static_cast<float>(local[j - 1].y);
+          float dx = static_cast<float>(local[j].x) - ax, dy = static_cast<float>(local[j].y) - ay;
+          float len2 = dx * dx + dy * dy;
+          Vec rx = X - ax, ry = Y - ay;
+          Vec u = Vec::Zero(n);
+          if (len2 > 0) u = ((rx * dx + ry * dy) / len2).max(0.0f).min(1.0f);
+          best = best.min((rx - u * dx).square() + (ry - u * dy).square());
+        }
+        path_sum += best.sqrt() * 8;
+      }
     }
-    Eigen::ArrayXf gx = x.col(T - 1).segment(k0, n) - static_cast<float>(goal.x);
-    Eigen::ArrayXf gy = y.col(T - 1).segment(k0, n) - static_cast<float>(goal.y);
+    Vec gx = x.col(T - 1).segment(k0, n) - static_cast<float>(goal.x);
+    Vec gy = y.col(T - 1).segment(k0, n) - static_cast<float>(goal.y);
     cost.segment(k0, n) = (gx.square() + gy.square()).sqrt() * static_cast<float>(p.goal) +
                           (path_sum * static_cast<float>(p.path) + obstacle + social) * inv_t + other +
                           collided * static_cast<float>(p.collision) + control * static_cast<float>(cfg.gamma);
