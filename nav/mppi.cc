@@ -33,7 +33,7 @@ struct Mppi::Impl {
   SpeedLimitConfig lim;
   double limit = 1.0, admissible = 1.0, admissible_rate = 0;  // m/s, m/s, m/s^2
   Eigen::ArrayXf u_v, u_w;       // the optimal sequence (time)
-  Batch v, w, x, y, th;          // sampled controls and rolled-out states
+  Batch v, w, x, y;              // sampled controls and rolled-out positions
   Batch eps_v, eps_w;            // their noise
   Eigen::ArrayXf cost, weight;   // per sample
   std::vector<float> noise;      // a table of N(0, 1) draws, indexed at random each cycle
@@ -43,7 +43,7 @@ struct Mppi::Impl {
     int K = cfg.samples, T = cfg.steps;
     u_v = Eigen::ArrayXf::Zero(T);
     u_w = Eigen::ArrayXf::Zero(T);
-    for (Batch* b : {&v, &w, &x, &y, &th, &eps_v, &eps_w}) b->resize(K, T);
+    for (Batch* b : {&v, &w, &x, &y, &eps_v, &eps_w}) b->resize(K, T);
     cost.resize(K);
     weight.resize(K);
     noise.resize(1 << 16);
@@ -139,7 +139,6 @@ struct Mppi::Impl {
     Vec pw = Vec::Constant(n, static_cast<float>(s.omega));
     Vec px = Vec::Constant(n, static_cast<float>(s.pos.x));
     Vec py = Vec::Constant(n, static_cast<float>(s.pos.y));
-    Vec h = Vec::Constant(n, static_cast<float>(s.heading));
     Vec c = Vec::Constant(n, std::cos(static_cast<float>(s.heading)));
     Vec sn = Vec::Constant(n, std::sin(static_cast<float>(s.heading)));
     for (int t = 0; t < T; ++t) {
@@ -158,10 +157,8 @@ struct Mppi::Impl {
       c = nc;
       px += pv * c * dt;
       py += pv * sn * dt;
-      h += a;
       x.col(t).segment(k0, n) = px;
       y.col(t).segment(k0, n) = py;
-      th.col(t).segment(k0, n) = h;
     }
   }
 

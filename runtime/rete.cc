@@ -82,7 +82,7 @@ void Rete::start() { activate_children(0, root_token_); }
 // The live lists are rebuilt lazily: a memory that empties or fills marks
 // the alpha memories of its nodes, and the next element for one of them
 // rebuilds its list (in the static deepest-first order).
-void Rete::link(std::uint32_t memory, bool /*on*/) {
+void Rete::mark_dirty(std::uint32_t memory) {
   for (std::uint32_t n : dependents_[memory]) live_dirty_[net_.nodes[n].amem] = 1;
 }
 
@@ -118,7 +118,7 @@ TokenId Rete::new_token(std::uint32_t node, TokenId parent, WmeId w) {
   if (ns.head != kNil) tokens_[ns.head].prev = t;
   else ns.tail = t;
   ns.head = t;
-  if (ns.count++ == 0 && !dependents_[node].empty()) link(node, true);
+  if (ns.count++ == 0 && !dependents_[node].empty()) mark_dirty(node);
   if (parent != kNil) {
     Token& p = tokens_[parent];
     tk.next_sib = p.first_child;
@@ -141,7 +141,7 @@ void Rete::free_token(TokenId t) {
   NodeState& ns = node_state_[tk.node];
   (tk.prev != kNil ? tokens_[tk.prev].next : ns.head) = tk.next;
   (tk.next != kNil ? tokens_[tk.next].prev : ns.tail) = tk.prev;
-  if (--ns.count == 0 && !dependents_[tk.node].empty()) link(tk.node, false);
+  if (--ns.count == 0 && !dependents_[tk.node].empty()) mark_dirty(tk.node);
   if (tk.parent != kNil) {
     Token& p = tokens_[tk.parent];
     (tk.prev_sib != kNil ? tokens_[tk.prev_sib].next_sib : p.first_child) = tk.next_sib;

@@ -163,7 +163,7 @@ class Rete {
   void alpha_unlink(std::uint32_t item);
   template <class F>
   void for_each_match(std::uint32_t node, TokenId parent, F&& f);
-  void link(std::uint32_t memory, bool on);
+  void mark_dirty(std::uint32_t memory);  // it emptied or filled: its nodes' lists need a rebuild
   std::vector<std::uint8_t> slot_value_read_;
   std::vector<std::uint32_t> amem_stamp_;  // modify(): memories that hold the element
   std::uint32_t stamp_ = 0;  // by slot: some node or binding reads element values

@@ -239,7 +239,7 @@ class Lowerer {
     return out + ")";
   }
 
-  int score(const Item& it, const Scope& sc) const {
+  int score(const Item& it) const {
     if (it.kind != Item::Kind::Pos) return 1000;  // negations filter: as early as possible
     const Attribute& attr = p_.types[it.type].attrs[it.attr];
     // An equality on a unique attribute (^target true) keeps at most one
@@ -257,7 +257,6 @@ class Lowerer {
     if (it.id != 0) s += 1;
     const Attribute& a = p_.types[it.type].attrs[it.attr];
     if (a.multiple) s -= 3;  // binds one of many objects: more tokens below
-    (void)sc;
     return s;
   }
 
@@ -277,7 +276,7 @@ class Lowerer {
       int best_score = 0;
       for (std::size_t i = 0; i < items.size(); ++i) {
         if (!feasible(items[i], sc)) continue;
-        int s = score(items[i], sc);
+        int s = score(items[i]);
         if (best == items.size() || s > best_score) best = i, best_score = s;
       }
       if (best == items.size()) best = 0;  // cannot happen for checked programs
