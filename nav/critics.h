@@ -3,6 +3,7 @@
 // controller sums them. Distances in metres, speeds in m/s.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -29,6 +30,8 @@ struct CriticParams {
   double social_side = 0.5;   // m to the sides
   double forward = 20.0;      // per m/s of reversing, per second
   double speed_limit = 200.0; // per (m/s)^2 above the admissible speed, per second
+  double path_angle = 8.0;    // per rad between the final heading and the way to the target ...
+  double path_angle_from = 0.785;  // ... when the robot now faces more than this (rad) away from it
 };
 
 // Distance to the goal (m) times the weight.
@@ -65,6 +68,23 @@ inline double forward_cost(double v, double dt, const CriticParams& p) { return 
 inline double speed_limit_cost(double v, double limit, double dt, const CriticParams& p) {
   double over = v - limit;
   return over > 0 ? p.speed_limit * over * over * dt : 0;
+}
+
+// Facing the way to go (Nav2's path-angle critic): while the robot faces
+// more than `path_angle_from` away from the target, each trajectory pays
+// for the angle between its final heading and the way from its end to the
+// target, so turning round beats creeping backwards.
+inline double path_angle_cost(double start_heading, Vec2 start, double end_heading, Vec2 end,
+                              Vec2 target, const CriticParams& p) {
+  auto off = [](double heading, Vec2 from, Vec2 to) {
+    Vec2 d = to - from;
+    double l = sim::length(d);
+    if (l < 1e-9) return 0.0;
+    double c = (std::cos(heading) * d.x + std::sin(heading) * d.y) / l;
+    return std::acos(std::clamp(c, -1.0, 1.0));
+  };
+  if (off(start_heading, start, target) <= p.path_angle_from) return 0;
+  return p.path_angle * off(end_heading, end, target);
 }
 
 }  // namespace norm::nav

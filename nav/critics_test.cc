@@ -31,3 +31,14 @@ TEST_CASE("critics: the social cost is an asymmetric Gaussian, longer ahead of a
   CHECK(social_cost({2, 0}, walking, p) > social_cost({-2, 0}, walking, p));
   CHECK(social_cost({10, 10}, walking, p) == 0);
 }
+
+TEST_CASE("path angle: off while the robot faces the target; the final heading's angle to it when it faces away") {
+  CriticParams p;
+  // Facing the target (0.3 rad off, under 0.785): no cost, whatever the end.
+  CHECK(path_angle_cost(0.3, {0, 0}, 3.0, {1, 0}, {5, 0}, p) == 0);
+  // Facing away (pi): the end at (1, 0) heading pi/2, target (5, 0): the
+  // angle from +y to +x is pi/2, so the cost is 8 * pi/2.
+  CHECK(path_angle_cost(3.14159265, {0, 0}, 1.5707963, {1, 0}, {5, 0}, p) == doctest::Approx(8 * 1.5707963));
+  // Turned round by the end: nothing to pay.
+  CHECK(path_angle_cost(3.14159265, {0, 0}, 0.0, {1, 0}, {5, 0}, p) == doctest::Approx(0).epsilon(1e-9));
+}

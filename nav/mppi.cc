@@ -60,13 +60,14 @@ struct Mppi::Impl {
       admissible_rate = 0;
       return;
     }
-    double diff = limit - admissible, J = lim.jerk * cfg.dt, r = admissible_rate;
+    double diff = limit - admissible, r = admissible_rate;
     if (std::fabs(diff) < 1e-9) {
       admissible_rate = 0;
       return;
     }
     double dir = diff > 0 ? 1 : -1, rmax = diff > 0 ? lim.accel : lim.brake;
-    double ease = r * r / (2 * lim.jerk);  // what the rate still covers while it goes back to 0
+    double jz = diff > 0 ? lim.jerk : lim.brake_jerk, J = jz * cfg.dt;
+    double ease = r * r / (2 * jz);  // what the rate still covers while it goes back to 0
     double target = dir * r > 0 && std::fabs(diff) <= ease ? 0 : dir * rmax;
     r += std::clamp(target - r, -J, J);
     admissible += r * cfg.dt;
@@ -85,10 +86,14 @@ struct Mppi::Impl {
   // S-curve too (acceleration bounded by the base's limits, its change by
   // `jerk`, easing off so as not to overshoot what it tracks).
   double smooth_command(double v_want, double v_now) {
-    double dt = cfg.dt, J = lim.jerk * dt, a = command_accel;
+    double dt = cfg.dt, a = command_accel;
     double diff = v_want - v_now;
     double dir = diff > 0 ? 1 : -1, amax = diff > 0 ? cfg.accel : std::min(cfg.decel, lim.brake);
-    double ease = a * a / (2 * lim.jerk);
+    // The brake's jerk only while a lower limit is being met: the sampling's
+    // small ups and downs are smoothed with the gentler one.
+    bool slowing = v_now > admissible + 1e-3 || admissible_rate < 0;
+    double jz = slowing ? lim.brake_jerk : lim.jerk, J = jz * dt;
+    double ease = a * a / (2 * jz);
     double target = std::fabs(diff) < 1e-6 ? 0 : (dir * a > 0 && std::fabs(diff) <= ease ? 0 : dir * amax);
     a += std::clamp(target - a, -J, J);
     double next = v_now + a * dt;
@@ -160,11 +165,15 @@ struct Mppi::Impl {
       x.col(t).segment(k0, n) = px;
       y.col(t).segment(k0, n) = py;
     }
+    end_c.segment(k0, n) = c;
+    end_s.segment(k0, n) = sn;
   }
 
   // What every sample's scoring shares: the people and path near the start.
   std::vector<const sim::Body*> near;
   std::vector<Vec2> local;
+  Eigen::ArrayXf end_c, end_s;  // each sample's final heading (cos, sin)
+  bool facing_away = false;     // the robot faces away from the target: the path-angle critic is on
   void prepare(const std::vector<Vec2>& path, const std::vector<sim::Body>& people, Vec2 start) {
     int T = cfg.steps;
     double dt = cfg.dt;
@@ -200,9 +209,10 @@ struct Mppi::Impl {
     if (n <= 0) return;
     const CriticParams& p = cfg.critics;
     float dt = static_cast<float>(cfg.dt), inv_t = 1.0f / static_cast<float>(T);
-    Vec path_sum = Vec::Zero(n), obstacle = Vec::Zero(n),
-                   social = Vec::Zero(n), other = Vec::Zero(n), control = Vec::Zero(n),
-                   collided = Vec::Zero(n);
+    Vec path_sum = Vec::Zero(n), obstacle = Vec::Zero(n), social = Vec::Zero(n),
+        other = Vec::Zero(n), control = Vec::Zero(n), collided = Vec::Zero(n),
+        contact = Vec::Constant(n, 1.0f), clear(n), min_clear = Vec::Constant(n, 1e9f);
+    const float rad = static_cast<float>(radius), margin = static_cast<float>(p.obstacle_margin);
     float adm = static_cast<float>(admissible), fwd = static_cast<float>(p.forward) * dt,
           over = static_cast<float>(p.speed_limit) * dt;
     float iv = static_cast<float>(1 / (cfg.v_std * cfg.v_std)), iw = static_cast<float>(1 / (cfg.w_std * cfg.w_std));
@@ -211,27 +221,36 @@ struct Mppi::Impl {
       auto X = x.col(t).segment(k0, n);
       auto Y = y.col(t).segment(k0, n);
       auto V = v.col(t).segment(k0, n);
-      if (!world.walls.empty())
-        for (int i = 0; i < n; ++i) {
-          double oc = obstacle_cost(world.field.clearance({X[i], Y[i]}), radius, p);
-          if (oc >= p.collision) collided[i] = 1;
-          else obstacle[i] += static_cast<float>(oc);
-        }
-      for (const sim::Body* b : near) {
-        float bx = static_cast<float>(b->pos.x), by = static_cast<float>(b->pos.y);
-        double speed = sim::length(b->vel);
-        float ax = speed > 0.05 ? static_cast<float>(b->vel.x / speed) : 1.0f, ay = speed > 0.05 ? static_cast<float>(b->vel.y / speed) : 0.0f;
-        float front = static_cast<float>(speed > 0.05 ? p.social_front + p.social_front_per_speed * speed : p.social_rear);
-        float rear = static_cast<float>(p.social_rear);
-        float inv_front = 1 / (2 * front * front), inv_rear = 1 / (2 * rear * rear);
-        Vec dx = X - bx, dy = Y - by;
-        Vec along = dx * ax + dy * ay, side = dy * ax - dx * ay;
-        Vec e = along.square() * (along > 0).select(Vec::Constant(n, inv_front), inv_rear) +
-                           side.square() * inv_ss;
-        social += (e < 12).select((-e).exp() * static_cast<float>(p.social), 0.0f);
-        float rr = static_cast<float>((radius + b->radius) * (radius + b->radius));
-        collided = collided.max((dx.square() + dy.square() < rr).cast<float>());
+      if (!world.walls.empty()) {
+        // obstacle_cost, in float: clearance for every sample, then the cost
+        for (int i = 0; i < n; ++i) clear[i] = world.field.clearance_f(X[i], Y[i]);
+        Vec inside = (margin - (clear - rad)).max(0.0f);
+        obstacle += inside * static_cast<float>(p.obstacle);
+        min_clear = min_clear.min(clear);
       }
+      // People every second step (0.1 s, under 10 cm apart): the personal
+      // space is a Gaussian of half a metre or more, so the cost is smooth
+      // at that spacing; the step counts double.
+      if (t % 2 == 1)
+        for (const sim::Body* b : near) {
+          float bx = static_cast<float>(b->pos.x), by = static_cast<float>(b->pos.y);
+          double speed = sim::length(b->vel);
+          float ax = speed > 0.05 ? static_cast<float>(b->vel.x / speed) : 1.0f,
+                ay = speed > 0.05 ? static_cast<float>(b->vel.y / speed) : 0.0f;
+          float front = static_cast<float>(
+              speed > 0.05 ? p.social_front + p.social_front_per_speed * speed : p.social_rear);
+          float rear = static_cast<float>(p.social_rear);
+          float inv_front = 1 / (2 * front * front), inv_rear = 1 / (2 * rear * rear);
+          Vec dx = X - bx, dy = Y - by;
+          Vec along = dx * ax + dy * ay, side = dy * ax - dx * ay;
+          // Ahead and behind as max/min, not a select, so that Eigen vectorizes
+          // it; e is capped at 30 (e^-30: nothing) instead of cut at 12.
+          Vec e = along.max(0.0f).square() * inv_front + along.min(0.0f).square() * inv_rear +
+                  side.square() * inv_ss;
+          social += (-(e.min(30.0f))).exp() * static_cast<float>(2 * p.social);
+          float rr = static_cast<float>((radius + b->radius) * (radius + b->radius));
+          contact = contact.min(dx.square() + dy.square() - rr);
+        }
       other += (-V).max(0) * fwd + (V - adm).max(0).square() * over;
       control += eps_v.col(t).segment(k0, n) * (u_v[t] * iv) + eps_w.col(t).segment(k0, n) * (u_w[t] * iw);
       if (!local.empty() && t % 8 == 7) {
@@ -252,11 +271,21 @@ struct Mppi::Impl {
         path_sum += best.sqrt() * 8;
       }
     }
+    collided = collided.max((contact < 0).cast<float>())
+                   .max((min_clear < rad).cast<float>());  // a person, a wall
     Vec gx = x.col(T - 1).segment(k0, n) - static_cast<float>(goal.x);
     Vec gy = y.col(T - 1).segment(k0, n) - static_cast<float>(goal.y);
-    cost.segment(k0, n) = (gx.square() + gy.square()).sqrt() * static_cast<float>(p.goal) +
-                          (path_sum * static_cast<float>(p.path) + obstacle + social) * inv_t + other +
-                          collided * static_cast<float>(p.collision) + control * static_cast<float>(cfg.gamma);
+    Vec gd = (gx.square() + gy.square()).sqrt();
+    if (facing_away) {  // path_angle_cost, for all samples: the angle from the final heading to -g
+      Vec cosang = -(end_c.segment(k0, n) * gx + end_s.segment(k0, n) * gy) / gd.max(1e-6f);
+      other +=
+          (gd > 1e-6f)
+              .select(cosang.max(-1.0f).min(1.0f).acos() * static_cast<float>(p.path_angle), 0.0f);
+    }
+    cost.segment(k0, n) = gd * static_cast<float>(p.goal) +
+                          (path_sum * static_cast<float>(p.path) + obstacle + social) * inv_t +
+                          other + collided * static_cast<float>(p.collision) +
+                          control * static_cast<float>(cfg.gamma);
   }
 
   // 6. Softmax weights, the weighted average, Savitzky-Golay smoothing.
@@ -340,14 +369,27 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
     cmd.error = "the goal is not a number: stopping";
     return cmd;
   }
+  // A slowdown starts from the speed the robot has, not from an admissible
+  // speed above it that it never reached: the S-curve then ends sooner.
+  if (m.lim.mode == LimitMode::Smooth && m.limit < m.admissible && s.v < m.admissible &&
+      m.admissible_rate >= 0)
+    m.admissible = std::max(m.limit, s.v), m.admissible_rate = 0;
   m.update_admissible();
   m.shift();
+  if (m.end_c.size() != m.cfg.samples) m.end_c.resize(m.cfg.samples), m.end_s.resize(m.cfg.samples);
   m.sample();
   Vec2 target = carrot(path, s.pos, goal, std::max(1.0, m.cfg.steps * m.cfg.dt * m.cfg.critics.lookahead_speed));
   // Roll out and score, over the samples split among the threads: each
   // sample's work is its own, so the result does not depend on the split.
   int K = m.cfg.samples, n = std::clamp(m.cfg.threads, 1, 64);
   m.prepare(path, people, s.pos);
+  {
+    Vec2 d = target - s.pos;
+    double l = sim::length(d);
+    m.facing_away = l > 1e-9 && std::acos(std::clamp(
+                                    (std::cos(s.heading) * d.x + std::sin(s.heading) * d.y) / l,
+                                    -1.0, 1.0)) > m.cfg.critics.path_angle_from;
+  }
   if (n == 1) {
     m.rollout(s, 0, K);
     m.score(target, 0.27, 0, K);

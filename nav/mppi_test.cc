@@ -79,8 +79,11 @@ TEST_CASE("a lower speed limit is met within the documented time; a higher one i
   sim::World open;  // no walls
   // at full speed by t = 3 s; the limit drops to 0.4 at 3 s, rises to 0.7 at 6 s
   Run r = drive(open, {{0, 0}, 0, 0, 0}, {60, 0}, 9, {}, LimitMode::Smooth, {{3.0, 0.4}, {6.0, 0.7}});
-  // documented: (1.0 - 0.4) / brake (1.5 m/s^2) + 2 brake / jerk (4 m/s^3) = 1.15 s, plus a cycle
-  int drop = static_cast<int>(std::round(3.0 / 0.05)), met = static_cast<int>(std::round((3.0 + 1.15 + 0.05) / 0.05));
+  // documented: (1.0 - 0.4) / brake + 2 brake / brake_jerk, plus a cycle (0.75 s)
+  SpeedLimitConfig lc;
+  double within = (1.0 - 0.4) / lc.brake + 2 * lc.brake / lc.brake_jerk + 0.05;
+  CHECK(within == doctest::Approx(0.75));
+  int drop = static_cast<int>(std::round(3.0 / 0.05)), met = static_cast<int>(std::ceil((3.0 + within) / 0.05 - 1e-9));
   CHECK(r.speeds[static_cast<std::size_t>(drop - 1)] > 0.7);
   for (std::size_t i = static_cast<std::size_t>(met); i < 120; ++i) CHECK(r.speeds[i] <= 0.4 + 0.02);
   for (std::size_t i = 120; i < r.speeds.size(); ++i) CHECK(r.speeds[i] <= 0.7 + 0.02);

@@ -9,8 +9,9 @@
 
 namespace norm::sim {
 
-Crowd::Crowd(const Scenario& sc, SocialForceParams params) : sc_(sc), p_(params), specs_(sc.pedestrians) {
-  Random rng(sc.seed);  // people differ: each desired speed is drawn around the scenario's
+Crowd::Crowd(const Scenario& sc, SocialForceParams params, std::uint64_t seed)
+    : sc_(sc), p_(params), specs_(sc.pedestrians) {
+  Random rng(seed ? seed : sc.seed);  // people differ: each desired speed is drawn around the scenario's
   queues_.resize(sc.queues.size());
   followed_ = specs_.size();
   if (sc.person.path.size() >= 2) {

@@ -33,7 +33,8 @@ struct Pedestrian {
 
 class Crowd {
  public:
-  Crowd(const Scenario& sc, SocialForceParams params = {});
+  // `seed` draws the desired speeds; 0: the scenario's own seed.
+  Crowd(const Scenario& sc, SocialForceParams params = {}, std::uint64_t seed = 0);
 
   // One step of dt seconds. `others` are bodies people avoid but do not
   // move; the first is the robot (a reactive followed person waits for it).

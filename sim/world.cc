@@ -50,6 +50,11 @@ DistanceField::DistanceField(const std::vector<Segment>& walls, const DistanceFi
         cell = std::min(cell, static_cast<float>(std::min(distance(s, p), cfg.max_distance)));
       }
   }
+  fox_ = static_cast<float>(origin_.x);
+  foy_ = static_cast<float>(origin_.y);
+  inv_res_ = static_cast<float>(1 / cfg_.resolution);
+  fnx_ = static_cast<float>(nx_ - 1);
+  fny_ = static_cast<float>(ny_ - 1);
 }
 
 double DistanceField::at(long ix, long iy) const { return d_[static_cast<std::size_t>(iy * nx_ + ix)]; }

@@ -39,6 +39,17 @@ class DistanceField {
   DistanceField(const std::vector<Segment>& walls, const DistanceFieldConfig& cfg = {});
 
   double clearance(Vec2 p) const;  // m, at most cfg.max_distance
+  // The same interpolation in float, inline: the controller's inner loop
+  // calls it for every sample and step. Off the grid: clearance().
+  float clearance_f(float x, float y) const {
+    float fx = (x - fox_) * inv_res_, fy = (y - foy_) * inv_res_;
+    if (!(fx >= 0 && fy >= 0 && fx < fnx_ && fy < fny_))
+      return static_cast<float>(clearance({x, y}));
+    long ix = static_cast<long>(fx), iy = static_cast<long>(fy);
+    float tx = fx - static_cast<float>(ix), ty = fy - static_cast<float>(iy);
+    const float* r = d_.data() + iy * nx_ + ix;
+    return (r[0] * (1 - tx) + r[1] * tx) * (1 - ty) + (r[nx_] * (1 - tx) + r[nx_ + 1] * tx) * ty;
+  }
   // The direction in which clearance grows fastest (unit length; zero far
   // from every wall or exactly on the ridge between two).
   Vec2 gradient(Vec2 p) const;
@@ -52,6 +63,8 @@ class DistanceField {
   Vec2 origin_;
   long nx_ = 0, ny_ = 0;
   std::vector<float> d_;  // row-major, nx_ * ny_ corner samples
+  // float copies for clearance_f (an empty field: everything off the grid)
+  float fox_ = 0, foy_ = 0, inv_res_ = 0, fnx_ = -1, fny_ = -1;
 };
 
 struct World {
