@@ -31,3 +31,8 @@ add_executable(norm_nav_bench nav_bench.cc)
 target_link_libraries(norm_nav_bench PRIVATE norm_nav norm_bench_gen benchmark::benchmark)
 target_compile_definitions(norm_nav_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 norm_warnings(norm_nav_bench)
+
+add_executable(norm_experiment_bench experiment_bench.cc)
+target_link_libraries(norm_experiment_bench PRIVATE norm_experiment norm_rete benchmark::benchmark)
+target_compile_definitions(norm_experiment_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+norm_warnings(norm_experiment_bench)

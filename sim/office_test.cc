@@ -1,7 +1,8 @@
 // The office map of the thesis (examples/office): every scenario reads
 // clean, and the crowd runs it: the followed person gets through each
-// section at 0.3 m/s (queueing in section 1), nobody walks into a wall,
-// and the same seed gives the same run.
+// section at 0.8 m/s (queueing in section 1), nobody walks into a wall,
+// and the same seed gives the same run. The robot is not in these runs (a
+// reactive person would wait for a robot that stands still).
 #include <doctest/doctest.h>
 
 #include <string>
@@ -35,7 +36,7 @@ RunResult run(const Scenario& s) {
   RunResult r;
   Body robot{s.robot.start, {}, s.robot.radius};
   for (double t = 0; t < s.duration; t += s.time_step) {
-    crowd.step(s.time_step, {robot});
+    crowd.step(s.time_step, {});
     const Pedestrian& person = crowd.people()[crowd.followed()];
     r.queued = r.queued || crowd.in_queue(crowd.followed());
     if (person.arrived && r.arrived_at < 0) r.arrived_at = t;
@@ -57,11 +58,11 @@ TEST_CASE("the office scenarios run: the person gets through every section") {
     CHECK(r.worst_clearance > 0.1);           // nobody in a wall
     if (k == 0 || k == 1) CHECK(r.queued);    // section 1: the person queues
     if (k == 0) {
-      CHECK(r.arrived_at > 240);              // the whole map takes about 4-5 minutes
-      CHECK(r.arrived_at < 300);
+      CHECK(r.arrived_at > 100);              // the whole map: 77 m of path and a queue
+      CHECK(r.arrived_at < 200);
     }
     if (k > 0) {
-      CHECK(r.arrived_at > 55);               // a section takes 1-1.5 minutes
+      CHECK(r.arrived_at > 20);               // a section: about 20-25 m, or the queue
       CHECK(r.arrived_at < 95);
     }
   }

@@ -4,9 +4,10 @@ find_package(doctest REQUIRED)
 file(GLOB_RECURSE NORM_UNIT_TESTS CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/compiler/*_test.cc ${PROJECT_SOURCE_DIR}/runtime/*_test.cc
      ${PROJECT_SOURCE_DIR}/sim/*_test.cc ${PROJECT_SOURCE_DIR}/nav/*_test.cc
+     ${PROJECT_SOURCE_DIR}/experiment/*_test.cc
      ${PROJECT_SOURCE_DIR}/tests/unit/*_test.cc)
 add_executable(norm_unit_tests unit/main.cc ${NORM_UNIT_TESTS})
-target_link_libraries(norm_unit_tests PRIVATE norm_analysis norm_rete norm_sim norm_nav doctest::doctest)
+target_link_libraries(norm_unit_tests PRIVATE norm_analysis norm_rete norm_sim norm_nav norm_experiment doctest::doctest)
 target_compile_definitions(norm_unit_tests PRIVATE
   NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NORM_BINARY="$<TARGET_FILE:norm>")
 norm_warnings(norm_unit_tests)

@@ -1,10 +1,10 @@
-# Scenario 0: the whole office map, all four sections (about 4.7 minutes).
+# Scenario 0: the whole office map, all four sections (2-4.5 minutes with the robot).
 name: office-0
 map: office-map.yaml
 duration: 320
 seed: 1
 robot: {start: [1, 5], max_speed: 1.0, radius: 0.3}
-person: {path: [[2, 5], [8.5, 4], [16, 5], [40, 5], [58, 5], [77, 5]], speed: 0.3, queue: counter, queue_after: 1}
+person: {path: [[2, 5], [8.5, 4], [16, 5], [40, 5], [58, 5], [77, 5]], speed: 0.8, queue: counter, queue_after: 1, wait_for_robot: 6}
 pedestrians:
   # 1. three people queue at the counter
   - {start: [6, 2.5], queue: counter}

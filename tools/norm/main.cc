@@ -6,6 +6,7 @@
 
 #include "compiler/diag/diagnostic.h"
 #include "tools/norm/check_command.h"
+#include "tools/norm/experiment_command.h"
 #include "tools/norm/runtime_commands.h"
 #include "tools/norm/sim_command.h"
 
@@ -119,6 +120,48 @@ int main(int argc, char** argv) {
   cmd_sim->add_flag("--timing", sim.timing, "Print the computing time per step");
   cmd_sim->add_flag("--hash", sim.hash, "Print a hash of the final state (the same seed gives the same hash)");
 
+  norm::cli::ExperimentArgs experiment;
+  CLI::App* cmd_exp = app.add_subcommand(
+      "experiment",
+      "Run scenarios x systems x seeds in closed loop (norms -> navigator -> robot in the crowd) "
+      "and print\n"
+      "Table III. Systems: baseline-slow (0.4 m/s), baseline-fast (1.0 m/s), norms, norms-smooth.\n"
+      "Metrics: docs/metrics.md. `norm experiment merge FILES` joins the records of shards.");
+  cmd_exp->add_option("scenarios", experiment.scenarios,
+                      "scenario files (default: examples/office/scenario-0..5.yaml)");
+  cmd_exp->add_option("--systems", experiment.systems,
+                      "comma-separated systems (default: all four)");
+  cmd_exp->add_option("--seeds", experiment.seeds, "seeds per scenario and system (default 3)");
+  cmd_exp->add_option("--norms", experiment.norms,
+                      "the .norm file of the norm systems and of the reference speed "
+                      "(default norms/social-speed.norm)");
+  cmd_exp->add_option("-j,--jobs", experiment.jobs, "runs at once (default: one per core)");
+  cmd_exp->add_option("--shard", experiment.shard,
+                      "K/N: run only the K-th of N interleaved parts of the sweep");
+  cmd_exp->add_option("-o,--out-dir", experiment.out_dir,
+                      "folder of results.jsonl and traces/ (default norm-results)");
+  cmd_exp->add_option("--format", experiment.format, "tables as text, markdown, csv or json")
+      ->check(CLI::IsMember({"text", "markdown", "csv", "json"}));
+  cmd_exp->add_flag("--traces", experiment.traces,
+                    "Write each run's control cycles as CSV in OUT-DIR/traces/");
+  cmd_exp->add_option("--samples", experiment.samples,
+                      "MPPI samples per cycle (default 1000, as Nav2)");
+  cmd_exp->add_option("--decision-every", experiment.decision_every,
+                      "control cycles per decision (default 1)");
+  cmd_exp->add_option("--noise", experiment.noise,
+                      "perception: standard deviation of distance errors, m");
+  cmd_exp->add_option("--miss", experiment.miss,
+                      "perception: chance a person is missed in a frame");
+  cmd_exp->add_flag("-q,--quiet", experiment.quiet, "No progress");
+  cmd_exp->add_option("--results-md", experiment.results_md,
+                      "Also write the tables as Markdown to this file");
+  norm::cli::MergeArgs merge;
+  CLI::App* cmd_merge =
+      cmd_exp->add_subcommand("merge", "Join run records (results*.jsonl) and print the tables");
+  cmd_merge->add_option("files", merge.files, "JSON Lines files of `norm experiment`")->required();
+  cmd_merge->add_option("--format", merge.format, "text, markdown, csv or json")
+      ->check(CLI::IsMember({"text", "markdown", "csv", "json"}));
+
   std::vector<const char*> cargv = {argv[0]};
   for (const std::string& a : args) cargv.push_back(a.c_str());
   try {
@@ -151,5 +194,11 @@ int main(int argc, char** argv) {
   if (cmd_test->parsed()) return norm::cli::run_test(test);
   if (cmd_sim->parsed()) return norm::cli::run_sim(sim);
   if (cmd_matrix->parsed()) return norm::cli::run_matrix(matrix);
+  if (cmd_merge->parsed()) return norm::cli::run_merge(merge);
+  if (cmd_exp->parsed()) {
+    std::string line = "norm";
+    for (const std::string& a : args) line += " " + a;
+    return norm::cli::run_experiment(experiment, line);
+  }
   return 2;
 }

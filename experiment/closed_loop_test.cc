@@ -1,0 +1,145 @@
+// The closed loop end to end on the office map's scenario 1 (the queue),
+// with each system: the runs finish, the metrics are finite, and the
+// orderings the thesis found hold (qualitative checks, not tuned numbers).
+// Also: a schema that does not match perception is refused before a run,
+// and the same seed gives the same run.
+#include "experiment/closed_loop.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "norm/compile.h"
+
+using namespace norm;
+using namespace norm::exp;
+
+namespace {
+const sim::Scenario& scenario1() {
+  static sim::Scenario s = [] {
+    std::vector<std::string> errors;
+    auto sc = sim::load_scenario(std::string(NORM_SOURCE_DIR) + "/examples/office/scenario-1.yaml",
+                                 errors);
+    REQUIRE(sc.has_value());
+    return *sc;
+  }();
+  return s;
+}
+
+rt::NetworkPtr social_speed() {
+  static rt::NetworkPtr net = [] {
+    std::string error;
+    rt::NetworkPtr n =
+        rt::compile_norm(std::string(NORM_SOURCE_DIR) + "/norms/social-speed.norm", error);
+    REQUIRE_MESSAGE(n, error);
+    return n;
+  }();
+  return net;
+}
+
+RunResult run(System s, std::uint64_t seed = 1, int samples = 1000) {
+  RunSpec spec;
+  spec.scenario = &scenario1();
+  spec.system = s;
+  spec.seed = seed;
+  spec.norms = social_speed();
+  spec.norms_name = "social-speed.norm";
+  spec.config.samples = samples;
+  return run_closed_loop(spec);
+}
+
+std::uint64_t hash_trace(const RunResult& r) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const Sample& q : r.trace.samples)
+    for (double d :
+         {q.t, q.x, q.y, q.heading, q.v, q.w, q.limit, q.norm_limit, q.target_distance}) {
+      std::uint64_t b;
+      std::memcpy(&b, &d, sizeof b);
+      h = (h ^ b) * 1099511628211ull;
+    }
+  return h;
+}
+}  // namespace
+
+TEST_CASE("scenario 1 with each system: the thesis's orderings hold") {
+  std::map<System, Metrics> m;
+  for (System s : all_systems()) {
+    RunResult r = run(s);
+    CAPTURE(system_name(s));
+    REQUIRE(r.error.empty());
+    CHECK(r.settled);
+    for (const MetricInfo& i : metric_infos()) CHECK(std::isfinite(r.metrics.*i.field));
+    m[s] = r.metrics;
+    MESSAGE(std::string(system_name(s))
+            << ": distance " << r.metrics.distance << " m, duration " << r.metrics.duration
+            << " s, violation " << r.metrics.violation_share << " %, jerk energy "
+            << r.metrics.jerk_energy);
+  }
+  const Metrics &slow = m[System::BaselineSlow], &fast = m[System::BaselineFast],
+                &norms = m[System::Norms], &smooth = m[System::NormsSmooth];
+  // baseline-slow: no violation, the longest run, the largest distance
+  CHECK(slow.violation_share == 0);
+  CHECK(slow.duration > fast.duration);
+  CHECK(slow.duration > norms.duration);
+  CHECK(slow.distance > fast.distance);
+  CHECK(slow.distance > norms.distance);
+  // baseline-fast: the fastest, violating far more than the norms
+  CHECK(fast.duration <= norms.duration);
+  CHECK(fast.violation_share > 20);
+  CHECK(fast.violation_share > 5 * norms.violation_share);
+  // norms: a small violation share, a duration between the baselines
+  CHECK(norms.violation_share < 10);
+  // norms-smooth: about the same violation, far less jerk
+  CHECK(smooth.violation_share < norms.violation_share + 5);
+  CHECK(smooth.jerk_energy < 0.5 * norms.jerk_energy);
+  CHECK(smooth.duration < slow.duration);
+}
+
+TEST_CASE("the same seed gives the same run, bit for bit; another seed another run") {
+  RunResult a = run(System::Norms, 7, 200), b = run(System::Norms, 7, 200),
+            c = run(System::Norms, 8, 200);
+  CHECK(hash_trace(a) == hash_trace(b));
+  CHECK(a.metrics.jerk_energy == b.metrics.jerk_energy);
+  CHECK(hash_trace(a) != hash_trace(c));
+}
+
+namespace {
+std::string schema_errors(const std::string& source) {
+  std::string error;
+  rt::NetworkPtr net = rt::compile_norm_source("bad.norm", source, error);
+  REQUIRE_MESSAGE(net, error);
+  return check_norms(net, "bad.norm");
+}
+}  // namespace
+
+TEST_CASE(
+    "a norm schema that perception cannot fill is refused before the run, with the file's name") {
+  // an attribute perception does not provide
+  CHECK(schema_errors(R"(norm gaze
+input agent multiple { ^id int unique ^gaze bool }
+output { ^max-speed speed = 1.0 m/s }
+operator look (state ^agent <a>) (<a> ^gaze true) --> (^max-speed 0.4 m/s)
+)") == "bad.norm: error: `agent ^gaze` is not an attribute perception provides (it is not "
+       "`optional`)\n");
+  // an enum that lacks a value perception reports
+  CHECK(schema_errors(R"(norm places
+enum topology { open, corridor }
+input environment { ^topology topology }
+output { ^max-speed speed = 1.0 m/s }
+operator slow (state ^environment.topology corridor) --> (^max-speed 0.4 m/s)
+)") == "bad.norm: error: enum `topology` (of `environment ^topology`) has no value "
+       "`nearing-intersection`, "
+       "`on-intersection`, which perception reports\n");
+  // no speed for the navigator
+  CHECK(schema_errors(R"(norm quiet
+input environment { ^density int }
+output { ^volume number = 1 }
+operator hush (state ^environment.density 3) --> (^volume 0)
+)") == "bad.norm: error: `environment ^density` must be an enum (perception provides it so)\n"
+       "bad.norm: error: the program has no `^max-speed` output of type speed: the navigator needs "
+       "one\n");
+  // the shipped norms fit
+  CHECK(check_norms(social_speed(), "social-speed.norm").empty());
+}

@@ -1,0 +1,58 @@
+// The metrics of a run, as docs/metrics.md defines them: the thesis's
+// Table III (distance to the person, run duration, speed-violation
+// magnitude and duration, acceleration and jerk energy) and the common
+// social-navigation ones (minimum distance, space intrusions, collisions,
+// path length, time not moving, success).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "experiment/trace.h"
+
+namespace norm::exp {
+
+struct MetricParams {
+  double top_speed = 1.0;             // m/s: a norm "applies" while it limits the speed below this
+  double violation_tolerance = 0.02;  // m/s: speed above the norm's by more than this violates it
+  double moving_speed = 0.05;         // m/s: slower counts as not moving
+  double intimate = 0.45, personal = 1.2, social = 3.6;  // m: Hall's zones (centre to centre)
+};
+
+struct Metrics {
+  double distance = 0;         // m, mean distance to the followed person
+  double duration = 0;         // s, until the person arrived and the robot settled (or the timeout)
+  double violation = 0;        // m/s, mean excess over the norm's speed while violating it
+  double violation_peak = 0;   // m/s, largest excess
+  double violation_share = 0;  // %, of the time the norm applies
+  double norm_share = 0;       // %, of the run during which a norm applies
+  double accel_energy = 0;     // (m/s^2)^2, mean squared acceleration
+  double jerk_energy = 0;      // (m/s^3)^2, mean squared jerk
+  double accel_integral = 0;   // (m/s^2)^2 s, the time integral
+  double jerk_integral = 0;    // (m/s^3)^2 s
+  double peak_jerk = 0;        // m/s^3
+  double mean_speed = 0;       // m/s
+  double min_distance = 0;     // m, to any other person
+  double intimate = 0, personal = 0, social = 0;  // %, of the time another person is that close
+  double collisions = 0;                          // contacts begun with walls and people
+  double path_length = 0;                         // m
+  double not_moving = 0;                          // %, of the run
+  double success = 0;  // 1: the person arrived and the robot settled, without a collision
+};
+
+Metrics compute_metrics(const Trace& trace, double duration, bool settled, double collisions,
+                        const MetricParams& p = {});
+
+// The metrics by name, in table order, with their units, for the tables
+// and the JSON Lines: {"distance", &Metrics::distance}, ...
+struct MetricInfo {
+  const char* name;
+  const char* header;  // for the tables
+  const char* unit;
+  double Metrics::*field;
+  int digits;
+};
+const std::vector<MetricInfo>& metric_infos();
+
+}  // namespace norm::exp

@@ -1,0 +1,35 @@
+// What a closed-loop run records each control cycle: the robot, the
+// navigator's settings, the reference norms' speed, the people near it.
+// The metrics (experiment/metrics.h) are computed from it; `norm
+// experiment --traces` writes it as CSV.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace norm::exp {
+
+struct Sample {
+  double t = 0;                   // s since the start
+  double x = 0, y = 0;            // m, the robot
+  double heading = 0;             // rad
+  double v = 0, w = 0;            // m/s, rad/s: the base's measured speed
+  double limit = 1;               // m/s: the speed limit the navigator was given
+  double admissible = 1;          // m/s: where the navigator's (smooth) limit had got to
+  double norm_limit = 1;          // m/s: the reference norms' ^max-speed for this situation
+  double target_distance = 0;     // m, robot centre to the followed person's centre
+  double nearest = 1e9;           // m, robot centre to the nearest other person's centre
+  double goal_x = 0, goal_y = 0;  // m, the waypoint
+  std::int32_t op = -1;           // operator applied by the reference norms this cycle (-1: none)
+  std::uint8_t outcome = 0;       // rt::OutcomeKind of that decision
+  bool person_arrived = false;
+};
+
+struct Trace {
+  std::vector<Sample> samples;
+  std::vector<std::string> operators;  // names, by operator number
+  std::vector<std::string> outcomes;   // names, by outcome kind
+};
+
+}  // namespace norm::exp

@@ -1,0 +1,304 @@
+#include "tools/norm/experiment_command.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "experiment/closed_loop.h"
+#include "experiment/sweep.h"
+#include "experiment/table.h"
+#include "norm/compile.h"
+#include "sim/scenario.h"
+#include "tools/norm/json.h"
+
+namespace norm::cli {
+namespace {
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, sep);)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string print_tables(const std::vector<exp::RunRecord>& records, exp::TableFormat f) {
+  std::vector<exp::TableRow> rows = exp::aggregate(records);
+  std::size_t seeds = rows.empty() ? 0 : rows[0].runs;
+  std::string out;
+  if (f == exp::TableFormat::Json) {
+    out += "{\"table3\":" + exp::render_table(rows, exp::table3_columns(), f, true, "");
+    out += ",\"social\":" + exp::render_table(rows, exp::social_columns(), f, true, "") + "}\n";
+    return out;
+  }
+  std::string of = fmt::format(" (mean over {} seed{})", seeds, seeds == 1 ? "" : "s");
+  out += exp::render_table(rows, exp::table3_columns(), f, false,
+                           "Table III: performance results" + of);
+  out += "\n";
+  out += exp::render_table(rows, exp::table3_columns(), f, true,
+                           "Table III, mean ± standard deviation over seeds");
+  out += "\n";
+  out += exp::render_table(rows, exp::social_columns(), f, true,
+                           "Social navigation metrics, mean ± standard deviation over seeds");
+  return out;
+}
+
+class Progress {
+ public:
+  Progress(std::size_t total, bool quiet) : total_(total), quiet_(quiet), tty_(isatty(2) != 0) {}
+  void done(const exp::RunResult& r) {
+    ++count_;
+    simulated_ += r.simulated;
+    if (quiet_) return;
+    double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (tty_) {
+      std::size_t width = 30, filled = width * count_ / std::max<std::size_t>(1, total_);
+      double eta =
+          count_ ? elapsed / static_cast<double>(count_) * static_cast<double>(total_ - count_) : 0;
+      fmt::print(stderr, "\r[{}{}] {}/{} runs  {:.0f} s  ETA {:.0f} s  {:.0f}x real time ",
+                 std::string(filled, '#'), std::string(width - filled, '.'), count_, total_,
+                 elapsed, eta, simulated_ / std::max(elapsed, 1e-9));
+      if (count_ == total_) fmt::print(stderr, "\n");
+    } else {
+      fmt::print(stderr, "norm: run {}/{}: {} {} seed {}: {:.1f} s simulated in {:.2f} s{}\n",
+                 count_, total_, r.scenario, r.system, r.seed, r.simulated, r.wall,
+                 r.settled ? "" : " (did not settle)");
+    }
+  }
+
+ private:
+  std::size_t total_, count_ = 0;
+  bool quiet_, tty_;
+  double simulated_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+bool read_records(const std::string& path, std::vector<exp::RunRecord>& out) {
+  std::ifstream in(path);
+  if (!in) return fmt::print(stderr, "norm: error: cannot read `{}`\n", path), false;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    Json j;
+    std::string err;
+    auto fail = [&](const std::string& why) {
+      fmt::print(stderr, "{}:{}: error: {}\n", path, n, why);
+      return false;
+    };
+    if (!parse_json(line, j, err)) return fail(err);
+    if (j.kind != Json::Kind::Object) return fail("a run record is a JSON object");
+    exp::RunRecord r;
+    bool metrics = false;
+    for (const auto& [k, v] : j.members) {
+      if (k == "scenario" && v.kind == Json::Kind::String)
+        r.scenario = v.text;
+      else if (k == "system" && v.kind == Json::Kind::String)
+        r.system = v.text;
+      else if (k == "norms" && v.kind == Json::Kind::String)
+        r.norms = v.text;
+      else if (k == "seed" && v.kind == Json::Kind::Number)
+        r.seed = static_cast<std::uint64_t>(v.number);
+      else if (k == "simulated" && v.kind == Json::Kind::Number)
+        r.simulated = v.number;
+      else if (k == "wall" && v.kind == Json::Kind::Number)
+        r.wall = v.number;
+      else if (k == "metrics" && v.kind == Json::Kind::Object) {
+        metrics = true;
+        for (const exp::MetricInfo& m : exp::metric_infos()) {
+          auto it = std::find_if(v.members.begin(), v.members.end(),
+                                 [&](const auto& p) { return p.first == m.name; });
+          if (it == v.members.end() || it->second.kind != Json::Kind::Number)
+            return fail(fmt::format("metric `{}` is missing or not a number", m.name));
+          r.metrics.*m.field = it->second.number;
+        }
+      }
+    }
+    if (r.scenario.empty() || r.system.empty() || !metrics)
+      return fail("a run record needs `scenario`, `system` and `metrics`");
+    out.push_back(std::move(r));
+  }
+  return true;
+}
+
+}  // namespace
+
+int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
+  exp::TableFormat format;
+  if (!exp::parse_table_format(a.format, format))
+    return fmt::print(stderr, "norm: error: --format must be text, markdown, csv or json\n"), 2;
+  std::vector<exp::System> systems;
+  for (const std::string& s : split(a.systems, ',')) {
+    exp::System sys;
+    if (!exp::parse_system(s, sys))
+      return fmt::print(stderr,
+                        "norm: error: unknown system `{}` (baseline-slow, baseline-fast, norms, "
+                        "norms-smooth)\n",
+                        s),
+             2;
+    systems.push_back(sys);
+  }
+  if (systems.empty()) return fmt::print(stderr, "norm: error: --systems names no system\n"), 2;
+  if (a.seeds < 1) return fmt::print(stderr, "norm: error: --seeds must be at least 1\n"), 2;
+  std::size_t shard_k = 1, shard_n = 1;
+  if (!a.shard.empty()) {
+    char slash = 0;
+    std::istringstream in(a.shard);
+    if (!(in >> shard_k >> slash >> shard_n) || slash != '/' || !in.eof() || shard_n < 1 ||
+        shard_k < 1 || shard_k > shard_n)
+      return fmt::print(stderr, "norm: error: --shard must be K/N with 1 <= K <= N, not `{}`\n",
+                        a.shard),
+             2;
+  }
+  std::vector<std::string> files = a.scenarios;
+  if (files.empty())
+    for (int k = 0; k <= 5; ++k)
+      files.push_back(fmt::format("examples/office/scenario-{}.yaml", k));
+
+  // Everything is checked before the first run starts.
+  std::vector<std::unique_ptr<sim::Scenario>> scenarios;
+  int bad = 0;
+  for (const std::string& f : files) {
+    std::vector<std::string> errors;
+    std::optional<sim::Scenario> sc = sim::load_scenario(f, errors);
+    for (const std::string& e : errors) fmt::print(stderr, "{}\n", e);
+    if (!sc) {
+      ++bad;
+      continue;
+    }
+    if (sc->person.path.size() < 2) {
+      fmt::print(stderr,
+                 "{}: error: the scenario has no followed person (`person:`): nothing to follow\n",
+                 f);
+      ++bad;
+      continue;
+    }
+    scenarios.push_back(std::make_unique<sim::Scenario>(std::move(*sc)));
+  }
+  std::string error;
+  rt::NetworkPtr net = rt::compile_norm(a.norms, error);
+  if (!net) {
+    fmt::print(stderr, "{}", error);
+    ++bad;
+  } else if (std::string e = exp::check_norms(net, a.norms); !e.empty()) {
+    fmt::print(stderr, "{}", e);
+    ++bad;
+  }
+  if (bad) return fmt::print(stderr, "norm: the experiment did not start\n"), 1;
+
+  exp::LoopConfig cfg;
+  cfg.samples = a.samples;
+  cfg.decision_every = a.decision_every;
+  cfg.perception.distance_noise = a.noise;
+  cfg.perception.miss_rate = a.miss;
+  std::vector<exp::RunSpec> specs;
+  std::size_t index = 0;
+  for (const auto& sc : scenarios)
+    for (exp::System s : systems)
+      for (int seed = 1; seed <= a.seeds; ++seed, ++index) {
+        if (index % shard_n != shard_k - 1) continue;
+        exp::RunSpec spec;
+        spec.scenario = sc.get();
+        spec.system = s;
+        spec.seed = static_cast<std::uint64_t>(seed);
+        spec.norms = net;
+        spec.norms_name = a.norms;
+        spec.config = cfg;
+        specs.push_back(spec);
+      }
+  int jobs =
+      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::error_code ec;
+  std::filesystem::create_directories(a.out_dir, ec);
+  std::string results_path =
+      a.out_dir + "/" +
+      (shard_n > 1 ? fmt::format("results-{}-of-{}.jsonl", shard_k, shard_n) : "results.jsonl");
+  std::ofstream out(results_path);
+  if (!out) return fmt::print(stderr, "norm: error: cannot write `{}`\n", results_path), 1;
+
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<exp::RunResult> results(specs.size());
+  Progress progress(specs.size(), a.quiet);
+  std::string run_error;
+  exp::run_sweep(specs, jobs, [&](std::size_t i, exp::RunResult&& r) {
+    progress.done(r);
+    if (!r.error.empty() && run_error.empty()) run_error = r.error;
+    if (!a.traces) r.trace = {};  // the CSV files are the only readers of the traces
+    results[i] = std::move(r);
+  });
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!run_error.empty()) return fmt::print(stderr, "{}", run_error), 1;
+
+  std::vector<exp::RunRecord> records;
+  double simulated = 0, computing = 0;
+  for (const exp::RunResult& r : results) {
+    records.push_back({r.scenario, r.system, r.norms, r.seed, r.metrics, r.simulated, r.wall});
+    out << exp::run_json(records.back()) << "\n";
+    simulated += r.simulated;
+    computing += r.wall;
+  }
+  out.close();
+  if (a.traces) {
+    std::filesystem::create_directories(a.out_dir + "/traces", ec);
+    for (const exp::RunResult& r : results) {
+      std::string path =
+          fmt::format("{}/traces/{}-{}-{}.csv", a.out_dir, r.scenario, r.system, r.seed);
+      std::ofstream csv(path);
+      if (!csv) return fmt::print(stderr, "norm: error: cannot write `{}`\n", path), 1;
+      csv << "t,x,y,heading,v,w,limit,admissible,norm_limit,target_distance,nearest,goal_x,goal_y,"
+             "operator,outcome\n";
+      for (const exp::Sample& q : r.trace.samples)
+        csv << fmt::format(
+            "{:.2f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{:.4f},{:.3f},{:.4f},{:.4f},{:.3f},{:"
+            ".3f},{},{}\n",
+            q.t, q.x, q.y, q.heading, q.v, q.w, q.limit, q.admissible, q.norm_limit,
+            q.target_distance, std::min(q.nearest, 99.0), q.goal_x, q.goal_y,
+            q.op < 0 ? std::string() : r.trace.operators[static_cast<std::size_t>(q.op)],
+            r.trace.outcomes[q.outcome]);
+    }
+  }
+  fmt::print("{}", print_tables(records, format));
+  fmt::print(stderr,
+             "norm: {} runs, {:.0f} s simulated in {:.1f} s on {} job{}: {:.0f} simulated seconds "
+             "per wall second "
+             "({:.0f} per core-second)\n",
+             records.size(), simulated, wall, jobs, jobs == 1 ? "" : "s",
+             simulated / std::max(wall, 1e-9), simulated / std::max(computing, 1e-9));
+  fmt::print(stderr, "norm: results in {}\n", results_path);
+  if (!a.results_md.empty()) {
+    std::ofstream md(a.results_md);
+    if (!md) return fmt::print(stderr, "norm: error: cannot write `{}`\n", a.results_md), 1;
+    md << "<!-- Generated by `" << command_line << "`; do not edit by hand. -->\n\n";
+    md << print_tables(records, exp::TableFormat::Markdown);
+  }
+  return 0;
+}
+
+int run_merge(const MergeArgs& a) {
+  exp::TableFormat format;
+  if (!exp::parse_table_format(a.format, format))
+    return fmt::print(stderr, "norm: error: --format must be text, markdown, csv or json\n"), 2;
+  std::vector<exp::RunRecord> records;
+  for (const std::string& f : a.files)
+    if (!read_records(f, records)) return 1;
+  if (records.empty()) return fmt::print(stderr, "norm: error: no run records in the files\n"), 1;
+  // A run given twice (the same shard merged twice) would weigh double.
+  for (std::size_t i = 0; i < records.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (records[i].scenario == records[j].scenario && records[i].system == records[j].system &&
+          records[i].seed == records[j].seed)
+        return fmt::print(stderr, "norm: error: run {} {} seed {} appears twice\n",
+                          records[i].scenario, records[i].system, records[i].seed),
+               1;
+  fmt::print("{}", print_tables(records, format));
+  return 0;
+}
+
+}  // namespace norm::cli

@@ -1,0 +1,36 @@
+// `norm experiment`: scenarios x systems x seeds in closed loop, Table III
+// printed, one JSON Lines record per run; `norm experiment merge` joins the
+// records of shards into one table.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace norm::cli {
+
+struct ExperimentArgs {
+  std::vector<std::string> scenarios;  // default: examples/office/scenario-0..5.yaml
+  std::string systems = "baseline-slow,baseline-fast,norms,norms-smooth";
+  int seeds = 3;
+  std::string norms = "norms/social-speed.norm";
+  int jobs = 0;                          // 0: one per core
+  std::string shard;                     // "K/N": only runs K, K+N, ... (1-based)
+  std::string out_dir = "norm-results";  // results.jsonl (and traces/)
+  std::string format = "text";           // text, markdown, csv, json
+  bool traces = false;                   // write DIR/traces/SCENARIO-SYSTEM-SEED.csv
+  int samples = 1000;                    // MPPI samples
+  int decision_every = 1;
+  double noise = 0, miss = 0;  // perception: distance noise (m), miss rate
+  bool quiet = false;
+  std::string stdlib_dir;
+  std::string results_md;  // write docs/results.md-style Markdown here
+};
+int run_experiment(const ExperimentArgs& args, const std::string& command_line);
+
+struct MergeArgs {
+  std::vector<std::string> files;
+  std::string format = "text";
+};
+int run_merge(const MergeArgs& args);
+
+}  // namespace norm::cli
