@@ -83,7 +83,12 @@ RunResult run_closed_loop(const RunSpec& spec) {
   const long sub = std::max(1L, std::lround(cfg.control_period / dt));
   const long max_cycles =
       static_cast<long>(std::ceil(sc.duration / (dt * static_cast<double>(sub))));
+  const long snap_every =
+      cfg.snapshot_every > 0
+          ? std::max(1L, std::lround(cfg.snapshot_every / (dt * static_cast<double>(sub))))
+          : 0;
   const std::size_t followed = crowd.followed();
+  r.trace.followed = followed;
   const bool has_person = followed < crowd.people().size();
   nav::PersonPose pose;
   if (has_person) {
@@ -178,6 +183,16 @@ RunResult run_closed_loop(const RunSpec& spec) {
     }
     q.person_arrived = has_person && crowd.people()[followed].arrived;
     r.trace.samples.push_back(q);
+    if (snap_every && cycle % snap_every == 0) {
+      Snapshot sn;
+      sn.t = t;
+      for (const sim::Pedestrian& p : crowd.people()) sn.people.push_back(p.body.pos);
+      std::size_t stride = std::max<std::size_t>(1, plan.path.size() / 24);
+      for (std::size_t k = 0; k < plan.path.size(); k += stride) sn.path.push_back(plan.path[k]);
+      if (!plan.path.empty() && !(sn.path.back() == plan.path.back()))
+        sn.path.push_back(plan.path.back());
+      r.trace.snapshots.push_back(std::move(sn));
+    }
     // Settled: the person has arrived, the robot is at its waypoint and at rest.
     bool at_rest = q.person_arrived && std::fabs(after.v) < cfg.settle_speed &&
                    sim::length(after.pos - goal) < cfg.settle_radius;

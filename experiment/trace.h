@@ -1,12 +1,14 @@
 // What a closed-loop run records each control cycle: the robot, the
 // navigator's settings, the reference norms' speed, the people near it.
 // The metrics (experiment/metrics.h) are computed from it; `norm
-// experiment --traces` writes it as CSV.
+// experiment --traces` writes it as CSV; the report plots and replays it.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "sim/geometry.h"
 
 namespace norm::exp {
 
@@ -26,10 +28,19 @@ struct Sample {
   bool person_arrived = false;
 };
 
+// Where everyone is, for the report's replay: every `snapshot_every` seconds.
+struct Snapshot {
+  double t = 0;                   // s
+  std::vector<sim::Vec2> people;  // m, by person index (the followed one is Trace::followed)
+  std::vector<sim::Vec2> path;    // the global plan then, thinned to at most 25 points
+};
+
 struct Trace {
   std::vector<Sample> samples;
   std::vector<std::string> operators;  // names, by operator number
   std::vector<std::string> outcomes;   // names, by outcome kind
+  std::vector<Snapshot> snapshots;
+  std::size_t followed = 0;  // the followed person's index in Snapshot::people
 };
 
 }  // namespace norm::exp

@@ -48,3 +48,9 @@ endif()
 add_test(NAME example/embed COMMAND norm_embed_example ${PROJECT_SOURCE_DIR}/norms/social-speed-complete.norm)
 set_tests_properties(example/embed PROPERTIES PASS_REGULAR_EXPRESSION
   "distance 1.0 m: follow .*max-speed 0.4 m/s.*distance 4.5 m: pursuit .*max-speed 1 m/s.*distance 6.5 m: corridor-pursuit")
+
+# The experiment's HTML report, opened in headless Chromium.
+add_test(NAME report/chromium
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh $<TARGET_FILE:norm> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/report-test)
+set_tests_properties(report/chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

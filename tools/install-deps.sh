@@ -8,16 +8,25 @@ pkgs=(
   libyaml-dev                      # scenario files
   doctest-dev libbenchmark-dev     # tests and benchmarks
   clang-14 libclang-rt-14-dev      # the libFuzzer target
+  chromium                         # the report's test in a headless browser
 )
+# npm brings the report's plotting library (experiment/report/package.json);
+# a machine that has npm from elsewhere keeps it.
+command -v npm >/dev/null || pkgs+=(npm)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: everything is installed"
-  exit 0
-fi
 SUDO=""
 [ "$(id -u)" -ne 0 ] && SUDO=sudo
-$SUDO apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: every Debian package is installed"
+else
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+# The versions pinned in package-lock.json, into experiment/report/node_modules.
+cd "$(dirname "$0")/../experiment/report"
+if [ ! -f node_modules/uplot/dist/uPlot.iife.min.js ]; then
+  npm ci --no-audit --no-fund --loglevel=error
+fi

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "experiment/closed_loop.h"
+#include "experiment/report.h"
 #include "experiment/sweep.h"
 #include "experiment/table.h"
 #include "norm/compile.h"
@@ -198,6 +199,13 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   cfg.decision_every = a.decision_every;
   cfg.perception.distance_noise = a.noise;
   cfg.perception.miss_rate = a.miss;
+  if (a.report) cfg.snapshot_every = 0.25;
+  if (a.report && !exp::report_available())
+    return fmt::print(
+               stderr,
+               "norm: error: this build has no report (uPlot was not installed when it was built: "
+               "tools/install-deps.sh installs it); run with --no-report\n"),
+           1;
   std::vector<exp::RunSpec> specs;
   std::size_t index = 0;
   for (const auto& sc : scenarios)
@@ -230,7 +238,8 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   exp::run_sweep(specs, jobs, [&](std::size_t i, exp::RunResult&& r) {
     progress.done(r);
     if (!r.error.empty() && run_error.empty()) run_error = r.error;
-    if (!a.traces) r.trace = {};  // the CSV files are the only readers of the traces
+    if (!a.traces && !a.report)
+      r.trace = {};  // the CSV files and the report are their only readers
     results[i] = std::move(r);
   });
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -272,6 +281,18 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
              records.size(), simulated, wall, jobs, jobs == 1 ? "" : "s",
              simulated / std::max(wall, 1e-9), simulated / std::max(computing, 1e-9));
   fmt::print(stderr, "norm: results in {}\n", results_path);
+  if (a.report) {
+    std::vector<const sim::Scenario*> list;
+    std::vector<std::string> names;
+    for (const auto& sc : scenarios) list.push_back(sc.get()), names.push_back(sc->name);
+    std::string report =
+        a.out_dir + "/" +
+        (shard_n > 1 ? fmt::format("report-{}-of-{}.html", shard_k, shard_n) : "report.html");
+    if (std::string err = exp::write_report(report, results, records, list, names, command_line);
+        !err.empty())
+      return fmt::print(stderr, "norm: error: {}\n", err), 1;
+    fmt::print(stderr, "norm: report in {}\n", report);
+  }
   if (!a.results_md.empty()) {
     std::ofstream md(a.results_md);
     if (!md) return fmt::print(stderr, "norm: error: cannot write `{}`\n", a.results_md), 1;

@@ -15,8 +15,9 @@ struct ExperimentArgs {
   std::string norms = "norms/social-speed.norm";
   int jobs = 0;                          // 0: one per core
   std::string shard;                     // "K/N": only runs K, K+N, ... (1-based)
-  std::string out_dir = "norm-results";  // results.jsonl (and traces/)
+  std::string out_dir = "norm-results";  // results.jsonl, report.html (and traces/)
   std::string format = "text";           // text, markdown, csv, json
+  bool report = true;           // write DIR/report.html
   bool traces = false;                   // write DIR/traces/SCENARIO-SYSTEM-SEED.csv
   int samples = 1000;                    // MPPI samples
   int decision_every = 1;

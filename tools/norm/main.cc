@@ -139,9 +139,10 @@ int main(int argc, char** argv) {
   cmd_exp->add_option("--shard", experiment.shard,
                       "K/N: run only the K-th of N interleaved parts of the sweep");
   cmd_exp->add_option("-o,--out-dir", experiment.out_dir,
-                      "folder of results.jsonl and traces/ (default norm-results)");
+                      "folder of results.jsonl, report.html and traces/ (default norm-results)");
   cmd_exp->add_option("--format", experiment.format, "tables as text, markdown, csv or json")
       ->check(CLI::IsMember({"text", "markdown", "csv", "json"}));
+  cmd_exp->add_flag("!--no-report", experiment.report, "Do not write OUT-DIR/report.html (plots and replay of every run)");
   cmd_exp->add_flag("--traces", experiment.traces,
                     "Write each run's control cycles as CSV in OUT-DIR/traces/");
   cmd_exp->add_option("--samples", experiment.samples,
