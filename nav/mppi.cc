@@ -46,7 +46,9 @@ struct Mppi::Impl {
     for (Batch* b : {&v, &w, &x, &y, &eps_v, &eps_w}) b->resize(K, T);
     cost.resize(K);
     weight.resize(K);
-    noise.resize(1 << 16);
+    std::size_t table = 1 << 16;  // draws; at least four times the samples
+    while (table < 4 * static_cast<std::size_t>(K)) table *= 2;
+    noise.resize(table);
     for (float& n : noise) n = static_cast<float>(rng.gaussian());
   }
 
@@ -112,22 +114,25 @@ struct Mppi::Impl {
   // 3. Sample noisy controls around it, within the limits.
   void sample() {
     int K = cfg.samples, T = cfg.steps;
-    std::uint32_t mask = static_cast<std::uint32_t>(noise.size() - 1);
-    std::uint32_t a = static_cast<std::uint32_t>(rng.next()), b = static_cast<std::uint32_t>(rng.next()) | 1u;
     // a limit of 0 means stop: no reversing either
     float vmax = static_cast<float>(admissible), vmin = limit > 0 ? static_cast<float>(std::min(cfg.v_min, 0.0)) : 0.0f;
     float wmax = static_cast<float>(cfg.w_max);
-    for (int k = 0; k < K; ++k)
-      for (int t = 0; t < T; ++t) {
-        a += b;  // a Weyl sequence over the table: cheap, and different each cycle
-        float nv = noise[a & mask] * static_cast<float>(cfg.v_std);
-        float nw = noise[(a >> 16) & mask] * static_cast<float>(cfg.w_std);
-        if (k == 0) nv = nw = 0;  // one sample is the current optimum itself
-        eps_v(k, t) = nv;
-        eps_w(k, t) = nw;
-        v(k, t) = std::clamp(u_v[t] + nv, vmin, vmax);
-        w(k, t) = std::clamp(u_w[t] + nw, -wmax, wmax);
-      }
+    float sv = static_cast<float>(cfg.v_std), sw = static_cast<float>(cfg.w_std);
+    const std::uint64_t span = noise.size() - static_cast<std::size_t>(K) + 1;
+    for (int t = 0; t < T; ++t) {
+      // Each time step reads K consecutive draws of the table from a random
+      // place (a copy the compiler vectorizes, not a gather): sample k's
+      // noise over time comes from T independent places.
+      const float* nv = noise.data() + rng.next() % span;
+      const float* nw = noise.data() + rng.next() % span;
+      eps_v.col(t) = Eigen::Map<const Eigen::ArrayXf>(nv, K) * sv;
+      eps_w.col(t) = Eigen::Map<const Eigen::ArrayXf>(nw, K) * sw;
+      float* ev = &eps_v(0, t);
+      float* ew = &eps_w(0, t);
+      ev[0] = ew[0] = 0;  // one sample is the current optimum itself
+      v.col(t) = (eps_v.col(t) + u_v[t]).max(vmin).min(vmax);
+      w.col(t) = (eps_w.col(t) + u_w[t]).max(-wmax).min(wmax);
+    }
   }
 
   // 4. Roll out through the differential drive with acceleration limits,
@@ -149,7 +154,10 @@ struct Mppi::Impl {
     for (int t = 0; t < T; ++t) {
       auto vt = v.col(t).segment(k0, n);
       auto wt = w.col(t).segment(k0, n);
-      Vec step = (vt.abs() > pv.abs()).select(Vec::Constant(n, up), Vec::Constant(n, down));
+      // speeding up (|vt| > |pv|) is bounded by `up`, slowing by `down`: a
+      // 0/1 step from max/min rather than a select, which Eigen does not vectorize
+      Vec faster = ((vt.abs() - pv.abs()) * 1e30f).max(0.0f).min(1.0f);
+      Vec step = down + (up - down) * faster;
       pv += (vt - pv).max(-step).min(step);
       pw += (wt - pw).max(-turn).min(turn);
       vt = pv;  // the speeds the base would really reach
@@ -201,6 +209,27 @@ struct Mppi::Impl {
 
   // 5. Every critic adds to each sample's cost, one time step for all
   // samples [k0, k1) at a time.
+  // The distance field at n points: the cell indices and weights as vectors,
+  // the four corner loads per point scalar (a gather); clearance_f's formula.
+  template <class XS, class YS>
+  void clearance(const XS& X, const YS& Y, Vec& out, int n) const {
+    sim::DistanceField::Grid g = world.field.grid();
+    Vec fx = (X - g.ox) * g.inv_res, fy = (Y - g.oy) * g.inv_res;
+    if (!(fx.minCoeff() >= 0 && fy.minCoeff() >= 0 && fx.maxCoeff() < g.max_fx &&
+          fy.maxCoeff() < g.max_fy)) {
+      for (int i = 0; i < n; ++i)
+        out[i] = world.field.clearance_f(X[i], Y[i]);  // some are off the grid
+      return;
+    }
+    Vec ix = fx.floor(), iy = fy.floor(), tx = fx - ix, ty = fy - iy;
+    Vec c00(n), c10(n), c01(n), c11(n);
+    for (int i = 0; i < n; ++i) {
+      const float* r = g.d + static_cast<long>(iy[i]) * g.nx + static_cast<long>(ix[i]);
+      c00[i] = r[0], c10[i] = r[1], c01[i] = r[g.nx], c11[i] = r[g.nx + 1];
+    }
+    out = (c00 * (1 - tx) + c10 * tx) * (1 - ty) + (c01 * (1 - tx) + c11 * tx) * ty;
+  }
+
   void score(Vec2 goal, double radius, int k0, int k1) {
     for (int b = k0; b < k1; b += kBlock) score_block(goal, radius, b, std::min(k1, b + kBlock));
   }
@@ -221,11 +250,14 @@ struct Mppi::Impl {
       auto X = x.col(t).segment(k0, n);
       auto Y = y.col(t).segment(k0, n);
       auto V = v.col(t).segment(k0, n);
-      if (!world.walls.empty()) {
-        // obstacle_cost, in float: clearance for every sample, then the cost
-        for (int i = 0; i < n; ++i) clear[i] = world.field.clearance_f(X[i], Y[i]);
+      // Walls every second step too (double weight): 10 cm apart at 1 m/s,
+      // so a contact between two looks is at most 5 cm deep (the clearance
+      // changes by at most the distance moved), and the margin's cost keeps
+      // trajectories well away from that.
+      if (!world.walls.empty() && t % 2 == 1) {
+        clearance(X, Y, clear, n);
         Vec inside = (margin - (clear - rad)).max(0.0f);
-        obstacle += inside * static_cast<float>(p.obstacle);
+        obstacle += inside * static_cast<float>(2 * p.obstacle);
         min_clear = min_clear.min(clear);
       }
       // People every second step (0.1 s, under 10 cm apart): the personal

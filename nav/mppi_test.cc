@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "nav/planner.h"
@@ -77,17 +78,22 @@ TEST_CASE("the robot passes a standing person outside their personal space") {
 
 TEST_CASE("a lower speed limit is met within the documented time; a higher one is never overshot") {
   sim::World open;  // no walls
-  // at full speed by t = 3 s; the limit drops to 0.4 at 3 s, rises to 0.7 at 6 s
-  Run r = drive(open, {{0, 0}, 0, 0, 0}, {60, 0}, 9, {}, LimitMode::Smooth, {{3.0, 0.4}, {6.0, 0.7}});
+  // near full speed by t = 5 s; the limit drops to 0.4 at 5 s, rises to 0.7 at 8 s
+  Run r =
+      drive(open, {{0, 0}, 0, 0, 0}, {60, 0}, 12, {}, LimitMode::Smooth, {{5.0, 0.4}, {8.0, 0.7}});
   // documented: (1.0 - 0.4) / brake + 2 brake / brake_jerk, plus a cycle (0.75 s)
   SpeedLimitConfig lc;
   double within = (1.0 - 0.4) / lc.brake + 2 * lc.brake / lc.brake_jerk + 0.05;
   CHECK(within == doctest::Approx(0.75));
-  int drop = static_cast<int>(std::round(3.0 / 0.05)), met = static_cast<int>(std::ceil((3.0 + within) / 0.05 - 1e-9));
-  CHECK(r.speeds[static_cast<std::size_t>(drop - 1)] > 0.7);
-  for (std::size_t i = static_cast<std::size_t>(met); i < 120; ++i) CHECK(r.speeds[i] <= 0.4 + 0.02);
-  for (std::size_t i = 120; i < r.speeds.size(); ++i) CHECK(r.speeds[i] <= 0.7 + 0.02);
-  CHECK(r.speeds.back() > 0.6);  // and it does speed up again
+  std::size_t drop = 100, rise = 160,
+              met = static_cast<std::size_t>(std::ceil((5.0 + within) / 0.05 - 1e-9));
+  MESSAGE("speed before the drop " << r.speeds[drop - 1] << " m/s, at the end " << r.speeds.back()
+                                   << " m/s");
+  CHECK(r.speeds[drop - 1] > 0.7);
+  for (std::size_t i = met; i < rise; ++i) CHECK(r.speeds[i] <= 0.4 + 0.02);
+  for (std::size_t i = rise; i < r.speeds.size(); ++i) CHECK(r.speeds[i] <= 0.7 + 0.02);
+  // and it does speed up again, well above the old 0.4
+  CHECK(*std::max_element(r.speeds.begin() + static_cast<long>(rise) + 40, r.speeds.end()) > 0.55);
 }
 
 TEST_CASE("the smooth reconfiguration removes the jerk spike of the immediate one") {

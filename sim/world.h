@@ -53,6 +53,14 @@ class DistanceField {
   // The direction in which clearance grows fastest (unit length; zero far
   // from every wall or exactly on the ridge between two).
   Vec2 gradient(Vec2 p) const;
+  // The grid itself, for a caller that interpolates many points at once
+  // (the controller): clearance_f's arithmetic over `d`, row-major, `nx` wide.
+  struct Grid {
+    const float* d;
+    float ox, oy, inv_res, max_fx, max_fy;  // a point is on the grid when 0 <= f < max_f
+    long nx;
+  };
+  Grid grid() const { return {d_.data(), fox_, foy_, inv_res_, fnx_, fny_, nx_}; }
   const DistanceFieldConfig& config() const { return cfg_; }
   std::size_t cells() const { return d_.size(); }
 
