@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "experiment/binding.h"
 #include "nav/mppi.h"
@@ -153,7 +154,15 @@ RunResult run_closed_loop(const RunSpec& spec) {
       planned_for = goal;
       next_plan = cycle + std::max(1L, std::lround(cfg.replan_period / cfg.control_period));
     }
-    nav::Command cmd = mppi.compute(rs, plan.path, goal, near);
+    // At the waypoint, face the way the person walks (behind them) or face
+    // them (in front): the goal-angle critic.
+    double goal_heading = std::numeric_limits<double>::quiet_NaN();
+    if (has_person) {
+      sim::Vec2 face =
+          use.waypoint == nav::WaypointMode::InFront ? pose.heading * -1.0 : pose.heading;
+      goal_heading = std::atan2(face.y, face.x);
+    }
+    nav::Command cmd = mppi.compute(rs, plan.path, goal, near, goal_heading);
     // The world moves for one control period under that command.
     for (long k = 0; k < sub; ++k) {
       others[0] = robot.body();

@@ -64,18 +64,25 @@ std::uint64_t hash_trace(const RunResult& r) {
 }  // namespace
 
 TEST_CASE("scenario 1 with each system: the thesis's orderings hold") {
+  // The means over three seeds, as the thesis's table and `norm experiment` give them.
   std::map<System, Metrics> m;
   for (System s : all_systems()) {
-    RunResult r = run(s);
-    CAPTURE(system_name(s));
-    REQUIRE(r.error.empty());
-    CHECK(r.settled);
-    for (const MetricInfo& i : metric_infos()) CHECK(std::isfinite(r.metrics.*i.field));
-    m[s] = r.metrics;
+    Metrics mean;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      RunResult r = run(s, seed);
+      CAPTURE(system_name(s));
+      CAPTURE(seed);
+      REQUIRE(r.error.empty());
+      CHECK(r.settled);
+      for (const MetricInfo& i : metric_infos()) {
+        CHECK(std::isfinite(r.metrics.*i.field));
+        mean.*i.field += r.metrics.*i.field / 3;
+      }
+    }
+    m[s] = mean;
     MESSAGE(std::string(system_name(s))
-            << ": distance " << r.metrics.distance << " m, duration " << r.metrics.duration
-            << " s, violation " << r.metrics.violation_share << " %, jerk energy "
-            << r.metrics.jerk_energy);
+            << ": distance " << mean.distance << " m, duration " << mean.duration
+            << " s, violation " << mean.violation_share << " %, jerk energy " << mean.jerk_energy);
   }
   const Metrics &slow = m[System::BaselineSlow], &fast = m[System::BaselineFast],
                 &norms = m[System::Norms], &smooth = m[System::NormsSmooth];

@@ -32,6 +32,8 @@ struct CriticParams {
   double speed_limit = 200.0; // per (m/s)^2 above the admissible speed, per second
   double path_angle = 8.0;    // per rad between the final heading and the way to the target ...
   double path_angle_from = 0.785;  // ... when the robot now faces more than this (rad) away from it
+  double goal_angle = 6.0;         // per rad between the final heading and the goal's heading ...
+  double goal_angle_within = 1.0;  // ... when the robot is this close (m) to the goal
 };
 
 // Distance to the goal (m) times the weight.
@@ -85,6 +87,15 @@ inline double path_angle_cost(double start_heading, Vec2 start, double end_headi
   };
   if (off(start_heading, start, target) <= p.path_angle_from) return 0;
   return p.path_angle * off(end_heading, end, target);
+}
+
+// Arriving facing the right way (Nav2's goal-angle critic): within
+// `goal_angle_within` of the goal, each trajectory pays for the angle
+// between its final heading and the goal's (none when that is NaN).
+inline double goal_angle_cost(double distance_to_goal, double end_heading, double goal_heading,
+                              const CriticParams& p) {
+  if (!(distance_to_goal <= p.goal_angle_within) || !std::isfinite(goal_heading)) return 0;
+  return p.goal_angle * std::acos(std::clamp(std::cos(end_heading - goal_heading), -1.0, 1.0));
 }
 
 }  // namespace norm::nav

@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include <limits>
+
 using namespace norm;
 using namespace norm::nav;
 
@@ -41,4 +43,14 @@ TEST_CASE("path angle: off while the robot faces the target; the final heading's
   CHECK(path_angle_cost(3.14159265, {0, 0}, 1.5707963, {1, 0}, {5, 0}, p) == doctest::Approx(8 * 1.5707963));
   // Turned round by the end: nothing to pay.
   CHECK(path_angle_cost(3.14159265, {0, 0}, 0.0, {1, 0}, {5, 0}, p) == doctest::Approx(0).epsilon(1e-9));
+}
+
+TEST_CASE("goal angle: only near the goal; the angle between the final heading and the goal's") {
+  CriticParams p;
+  CHECK(goal_angle_cost(1.5, 0.0, 1.0, p) == 0);  // farther than 1 m
+  CHECK(goal_angle_cost(0.5, 0.0, std::numeric_limits<double>::quiet_NaN(), p) ==
+        0);                                                          // no heading wanted
+  CHECK(goal_angle_cost(0.5, 0.0, 1.0, p) == doctest::Approx(6.0));  // 1 rad off: 6 per rad
+  CHECK(goal_angle_cost(0.5, 3.0, -3.0, p) ==
+        doctest::Approx(6.0 * (2 * 3.14159265358979 - 6.0)));  // the short way round
 }

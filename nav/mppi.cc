@@ -182,6 +182,8 @@ struct Mppi::Impl {
   std::vector<Vec2> local;
   Eigen::ArrayXf end_c, end_s;  // each sample's final heading (cos, sin)
   bool facing_away = false;     // the robot faces away from the target: the path-angle critic is on
+  bool goal_angle_on = false;   // the robot is near the goal: the goal-angle critic is on ...
+  float goal_c = 1, goal_s = 0;  // ... with the goal's heading (cos, sin)
   void prepare(const std::vector<Vec2>& path, const std::vector<sim::Body>& people, Vec2 start) {
     int T = cfg.steps;
     double dt = cfg.dt;
@@ -314,6 +316,10 @@ struct Mppi::Impl {
           (gd > 1e-6f)
               .select(cosang.max(-1.0f).min(1.0f).acos() * static_cast<float>(p.path_angle), 0.0f);
     }
+    if (goal_angle_on) {  // goal_angle_cost, for all samples
+      Vec cosg = end_c.segment(k0, n) * goal_c + end_s.segment(k0, n) * goal_s;
+      other += cosg.max(-1.0f).min(1.0f).acos() * static_cast<float>(p.goal_angle);
+    }
     cost.segment(k0, n) = gd * static_cast<float>(p.goal) +
                           (path_sum * static_cast<float>(p.path) + obstacle + social) * inv_t +
                           other + collided * static_cast<float>(p.collision) +
@@ -385,7 +391,7 @@ std::string Mppi::set_speed_limit(double v) {
 }
 
 Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, Vec2 goal,
-                      const std::vector<sim::Body>& people) {
+                      const std::vector<sim::Body>& people, double goal_heading) {
   Impl& m = *impl_;
   Command cmd;
   auto finite = [](double a) { return std::isfinite(a); };
@@ -421,6 +427,14 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
     m.facing_away = l > 1e-9 && std::acos(std::clamp(
                                     (std::cos(s.heading) * d.x + std::sin(s.heading) * d.y) / l,
                                     -1.0, 1.0)) > m.cfg.critics.path_angle_from;
+    // Near the goal, its heading matters and the way to it no longer does.
+    m.goal_angle_on =
+        std::isfinite(goal_heading) && sim::length(goal - s.pos) <= m.cfg.critics.goal_angle_within;
+    if (m.goal_angle_on) {
+      m.facing_away = false;
+      m.goal_c = static_cast<float>(std::cos(goal_heading));
+      m.goal_s = static_cast<float>(std::sin(goal_heading));
+    }
   }
   if (n == 1) {
     m.rollout(s, 0, K);

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -76,9 +77,11 @@ class Mppi {
   double speed_limit() const;
   double admissible_speed() const;  // where the smooth limit has got to
 
-  // One control cycle. `path`: the global plan to follow; `goal` its end.
+  // One control cycle. `path`: the global plan to follow; `goal` its end;
+  // `goal_heading` (rad) the way to face there (NaN: any).
   Command compute(const sim::RobotState& state, const std::vector<Vec2>& path, Vec2 goal,
-                  const std::vector<sim::Body>& people);
+                  const std::vector<sim::Body>& people,
+                  double goal_heading = std::numeric_limits<double>::quiet_NaN());
 
   const MppiConfig& config() const;
 

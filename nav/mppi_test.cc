@@ -146,3 +146,29 @@ TEST_CASE("two threads give the same commands as one") {
     CHECK(ca.w == cb.w);
   }
 }
+
+TEST_CASE("with a goal heading the robot arrives facing it (the goal-angle critic)") {
+  sim::World open;
+  GlobalPlanner planner(open);
+  MppiConfig cfg;
+  cfg.samples = 400;
+  auto arrive = [&](double goal_heading) {
+    Mppi mppi(open, cfg);
+    sim::RobotPlant robot({{0, 0}, 0, 0, 0});
+    Vec2 goal{4, 0};
+    for (int k = 0; k < 400; ++k) {  // 20 s
+      Plan plan = planner.plan(robot.state().pos, goal);
+      Command c = mppi.compute(robot.state(), plan.path, goal, {}, goal_heading);
+      robot.step(c.v, c.w, cfg.dt, open, {});
+    }
+    return robot.state();
+  };
+  // Arriving along +x, asked to face +y there: it turns within 0.35 rad of it.
+  sim::RobotState s = arrive(1.5707963);
+  MESSAGE("at (" << s.pos.x << ", " << s.pos.y << ") heading " << s.heading);
+  CHECK(sim::length(s.pos - Vec2{4, 0}) < 0.5);
+  CHECK(std::fabs(std::remainder(s.heading - 1.5707963, 2 * 3.14159265358979)) < 0.35);
+  // Without a goal heading it is not turned that way.
+  sim::RobotState free = arrive(std::numeric_limits<double>::quiet_NaN());
+  CHECK(std::fabs(std::remainder(free.heading - 1.5707963, 2 * 3.14159265358979)) > 0.7);
+}
