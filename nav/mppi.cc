@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
+#include <memory>
 
+#include "nav/worker_pool.h"
 #include "sim/random.h"
 
 namespace norm::nav {
@@ -182,6 +183,7 @@ struct Mppi::Impl {
   std::vector<Vec2> local;
   Eigen::ArrayXf end_c, end_s;  // each sample's final heading (cos, sin)
   bool facing_away = false;     // the robot faces away from the target: the path-angle critic is on
+  std::unique_ptr<WorkerPool> pool;  // threads > 1: started at the first cycle
   bool goal_angle_on = false;   // the robot is near the goal: the goal-angle critic is on ...
   float goal_c = 1, goal_s = 0;  // ... with the goal's heading (cos, sin)
   void prepare(const std::vector<Vec2>& path, const std::vector<sim::Body>& people, Vec2 start) {
@@ -443,15 +445,12 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
     // Chunks start at multiples of 16 samples, so every sample goes through
     // the same (vector or scalar) arithmetic as with one thread: the same
     // result, bit for bit.
-    std::vector<std::thread> pool;
-    for (int i = 0; i < n; ++i) {
+    if (!m.pool || m.pool->parts() != n) m.pool = std::make_unique<WorkerPool>(n);
+    m.pool->run([&](int i) {
       int k0 = (K * i / n) / 16 * 16, k1 = i + 1 == n ? K : (K * (i + 1) / n) / 16 * 16;
-      pool.emplace_back([&, k0, k1] {
-        m.rollout(s, k0, k1);
-        m.score(target, 0.27, k0, k1);
-      });
-    }
-    for (std::thread& t : pool) t.join();
+      m.rollout(s, k0, k1);
+      m.score(target, 0.27, k0, k1);
+    });
   }
   m.update();
   cmd.v = std::clamp(static_cast<double>(m.u_v[0]), m.limit > 0 ? std::min(m.cfg.v_min, 0.0) : 0.0, m.admissible);
