@@ -197,6 +197,49 @@ std::string render_table(const std::vector<TableRow>& rows, const std::vector<st
   return out;
 }
 
+std::string render_summary(const std::vector<TableRow>& rows, TableFormat format) {
+  std::string out;
+  std::vector<std::string> scenarios;
+  for (const TableRow& r : rows)
+    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end())
+      scenarios.push_back(r.scenario);
+  auto find = [&](const std::string& sc, const char* sys) -> const TableRow* {
+    for (const TableRow& r : rows)
+      if (r.scenario == sc && r.system == sys) return &r;
+    return nullptr;
+  };
+  // Where v lies against the baselines, lower being better.
+  auto place = [](double v, double a, double b) {
+    double lo = std::min(a, b), hi = std::max(a, b);
+    return v < lo ? "better than both" : v <= hi ? "between them" : "worse than both";
+  };
+  for (const std::string& sc : scenarios) {
+    const TableRow *n = find(sc, "norms"), *s = find(sc, "norms-smooth"),
+                   *slow = find(sc, "baseline-slow"), *fast = find(sc, "baseline-fast");
+    if (!n || !s) continue;
+    std::string line = fmt::format(
+        "{}: norms-smooth against norms: violation {:.1f} % against {:.1f} % ({:+.1f} points), "
+        "jerk energy {:.2f} "
+        "against {:.2f} ({:.1f}x lower)",
+        sc, s->mean.violation_share, n->mean.violation_share,
+        s->mean.violation_share - n->mean.violation_share, s->mean.jerk_energy, n->mean.jerk_energy,
+        n->mean.jerk_energy / std::max(s->mean.jerk_energy, 1e-12));
+    if (slow && fast)
+      line += fmt::format(
+          "; distance {:.2f} m ({}: {:.2f}-{:.2f}), duration {:.1f} s ({}: {:.1f}-{:.1f})",
+          s->mean.distance, place(s->mean.distance, slow->mean.distance, fast->mean.distance),
+          std::min(slow->mean.distance, fast->mean.distance),
+          std::max(slow->mean.distance, fast->mean.distance), s->mean.duration,
+          place(s->mean.duration, slow->mean.duration, fast->mean.duration),
+          std::min(slow->mean.duration, fast->mean.duration),
+          std::max(slow->mean.duration, fast->mean.duration));
+    out += (format == TableFormat::Markdown ? "- " : "") + line + "\n";
+  }
+  if (out.empty()) return out;
+  std::string title = "Smooth reconfiguration (norms-smooth), against norms and the baselines";
+  return (format == TableFormat::Markdown ? "### " + title + "\n\n" : title + "\n") + out;
+}
+
 std::string run_json(const RunRecord& r) {
   std::string out = fmt::format(
       "{{\"scenario\":{},\"system\":{},\"seed\":{},\"norms\":{},\"simulated\":{},\"wall\":{}",

@@ -39,6 +39,12 @@ std::string render_table(const std::vector<TableRow>& rows, const std::vector<st
 const std::vector<std::string>& table3_columns();
 const std::vector<std::string>& social_columns();
 
+// The go-beyond comparison, one line per scenario that has the systems it
+// needs: norms-smooth against norms (violation share, jerk energy) and
+// against the two baselines (distance, duration: between them, better than
+// both, or worse).
+std::string render_summary(const std::vector<TableRow>& rows, TableFormat format);
+
 // One run as a JSON object on one line; the inverse is in the CLI (merge).
 std::string run_json(const RunRecord& r);
 

@@ -48,6 +48,8 @@ std::string print_tables(const std::vector<exp::RunRecord>& records, exp::TableF
   out += "\n";
   out += exp::render_table(rows, exp::social_columns(), f, true,
                            "Social navigation metrics, mean ± standard deviation over seeds");
+  if (f == exp::TableFormat::Text || f == exp::TableFormat::Markdown)
+    if (std::string s = exp::render_summary(rows, f); !s.empty()) out += "\n" + s;
   return out;
 }
 
