@@ -1,5 +1,7 @@
 #include "experiment/closed_loop.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -118,8 +120,10 @@ RunResult run_closed_loop(const RunSpec& spec) {
         return r;
       }
       agent.set_time(t);
-      agent.step();
+      const rt::Decision& step = agent.step();
       ++r.decisions;
+      if (!step.error.empty() && r.decision_errors++ == 0)
+        r.first_decision_error = fmt::format("at {:.2f} s: {}", t, step.error);
       settings = binding.read(agent);
     }
     const rt::Decision& d = agent.last();

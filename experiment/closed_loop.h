@@ -62,6 +62,9 @@ struct RunResult {
   double simulated = 0;  // s
   double wall = 0;       // s of computing
   std::uint64_t decisions = 0;
+  std::uint64_t decision_errors =
+      0;                             // cycles whose decision reported an error (runaway rules, ...)
+  std::string first_decision_error;  // "at 12.35 s: ..."
   std::string error;  // set when the run could not start (the metrics are then empty)
 };
 

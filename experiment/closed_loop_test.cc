@@ -150,3 +150,27 @@ operator hush (state ^environment.density 3) --> (^volume 0)
   // the shipped norms fit
   CHECK(check_norms(social_speed(), "social-speed.norm").empty());
 }
+
+TEST_CASE("a decision that reports an error (runaway rules) is counted, with the first message") {
+  std::string error;
+  rt::NetworkPtr net = rt::compile_norm_source("runaway.norm", R"(norm runaway
+import std.perception
+derived { ^a bool ^b bool }
+rule r1 (state <s>) -(state ^b true) --> (<s> ^a true)
+rule r2 (state <s> ^a true) --> (<s> ^b true)
+operator go (state ^environment.topology open) --> (^max-speed 0.4 m/s)
+)",
+                                               error);
+  REQUIRE_MESSAGE(net, error);
+  RunSpec spec;
+  spec.scenario = &scenario1();
+  spec.system = System::Norms;
+  spec.norms = net;
+  spec.norms_name = "runaway.norm";
+  spec.config.samples = 50;
+  RunResult r = run_closed_loop(spec);
+  CHECK(r.error.empty());  // the run goes on, as the agent does
+  CHECK(r.decision_errors == r.decisions);
+  CHECK(r.first_decision_error.rfind(
+            "at 0.00 s: runaway rules: still firing after 100 elaboration waves", 0) == 0);
+}

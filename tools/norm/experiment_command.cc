@@ -250,6 +250,11 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   std::vector<exp::RunRecord> records;
   double simulated = 0, computing = 0;
   for (const exp::RunResult& r : results) {
+    if (r.decision_errors)
+      fmt::print(stderr,
+                 "norm: warning: {} {} seed {}: {} decision{} reported an error; the first {}\n",
+                 r.scenario, r.system, r.seed, r.decision_errors, r.decision_errors == 1 ? "" : "s",
+                 r.first_decision_error);
     records.push_back({r.scenario, r.system, r.norms, r.seed, r.metrics, r.simulated, r.wall});
     out << exp::run_json(records.back()) << "\n";
     simulated += r.simulated;
