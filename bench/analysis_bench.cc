@@ -60,16 +60,20 @@ void BM_Analysis(benchmark::State& state) {
 }
 
 // Argument 0 is the thesis's norms; others are generated operator counts.
-BENCHMARK(BM_FrontEnd)->Arg(0)->Arg(25)->Arg(50)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Analysis)->Arg(0)->Arg(25)->Arg(50)->Unit(benchmark::kMillisecond);
+// 25: full enumeration; 50 and more: the pairwise mode.
+BENCHMARK(BM_FrontEnd)->Arg(0)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Analysis)->Arg(0)->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
 int main(int argc, char** argv) {
   return norm::bench::run_with_ratios(
       argc, argv,
-      norm::bench::RatioReporter("analysis / front end (same run; 0 = the thesis norms)",
-                                 {{"BM_Analysis/0", "BM_FrontEnd/0", ""},
-                                  {"BM_Analysis/25", "BM_FrontEnd/25", ""},
-                                  {"BM_Analysis/50", "BM_FrontEnd/50", ""}}));
+      norm::bench::RatioReporter(
+          "analysis / front end (same run; 0 = the thesis norms)",
+          {{"BM_Analysis/0", "BM_FrontEnd/0", ""},
+           {"BM_Analysis/25", "BM_FrontEnd/25", ""},
+           {"BM_Analysis/50", "BM_FrontEnd/50", ""},
+           {"BM_Analysis/100", "BM_FrontEnd/100", ""},
+           {"BM_Analysis/200", "BM_FrontEnd/200", "target: the analysis under 1 s"}}));
 }

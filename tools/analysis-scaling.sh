@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 limit=${1:-60}
 budget=${2:-2000000}
 dir=$(mktemp -d)
-printf '| operators | regions | searches | steps | analysis (ms) | complete |\n|---:|---:|---:|---:|---:|---|\n'
+printf '| operators | mode | regions | searches | steps | analysis (ms) | within the budget |\n|---:|---|---:|---:|---:|---:|---|\n'
 for n in 25 50 100 200 400; do
   build/bench/norm_gen_base "$n" 10 > "$dir/b$n.norm"
   out=$(timeout "$limit" build/tools/norm/norm check --stats --analysis-budget "$budget" "$dir/b$n.norm" 2>&1)
@@ -19,6 +19,6 @@ for n in 25 50 100 200 400; do
     printf '| %d | | | more than %d s |\n' "$n" "$limit"
     continue
   fi
-  echo "$line" | sed -E "s/.*analysis: ([0-9]+) operators, ([0-9]+) regions, ([0-9]+) searches, ([0-9]+) steps, ([0-9.]+) ms/| \1 | \2 | \3 | \4 | \5 | $complete |/"
+  echo "$line" | sed -E "s/.*analysis: ([0-9]+) operators, ([0-9]+) regions, ([0-9]+) searches, ([0-9]+) steps, ([0-9.]+) ms, ([a-z]+)/| \1 | \6 | \2 | \3 | \4 | \5 | $complete |/"
 done
 rm -rf "$dir"

@@ -20,6 +20,10 @@ struct AnalysisOptions {
   // Search steps for the whole analysis (deterministic, unlike a time
   // limit); when spent, the analysis stops and says it is not exact.
   long max_work = 2'000'000;
+  // Bases with more operators are analysed pairwise (targeted queries:
+  // every finding real, X cells exact, nothing claimed absent): full
+  // enumeration grows exponentially with unrelated operators.
+  std::size_t pairwise_above = 40;
 };
 
 // One feasible combination: exactly these operators proposed, exactly these
@@ -35,6 +39,8 @@ struct Region {
 struct Analysis {
   std::vector<Region> regions;
   bool exact = true;                  // false: see `unknowns`
+  bool pairwise = false;     // found by the pairwise mode (AnalysisOptions::pairwise_above)
+  bool pairs_exact = false;  // pairwise: every operator and pair query was decided
   std::vector<std::string> unknowns;  // why some part is not decided exactly
   // co[a][b]: operators a and b are proposed together in some region (by
   // operator position in p.operators()).

@@ -247,13 +247,210 @@ class Enumerator {
   long work_ = 0;  // near-miss variants, kept alive for their formulas
 };
 
+// Large norm bases: instead of every region, the ones that targeted
+// queries lead to. Each operator alone (unreachable ones are exact), each
+// pair (so the matrix's X cells are exact), each unordered pair with every
+// operator that beats either of them absent (a tie hunt), and a working
+// memory where nothing is proposed. Every region is taken from its
+// witness concretely, so what is reported is real; what is not found is
+// not claimed absent (the analysis says it is not exact).
+class PairwiseSearch {
+ public:
+  PairwiseSearch(const Program& p, const AnalysisOptions& o, Analysis& out)
+      : p_(p),
+        opts_(o),
+        out_(out),
+        lower_(p),
+        domains_(analysis::collect_domains(p)),
+        table_(p),
+        tested_(tested_attributes(p)),
+        ops_(p.operators()) {
+    for (Index op : ops_) {
+      positive_.push_back(lower_.instance(op));
+      negative_.push_back(analysis::negate(positive_.back()));
+    }
+    out_.co.assign(ops_.size(), std::vector<bool>(ops_.size(), false));
+    impasse_ = out_.co;
+    for (std::size_t i = 0; i < ops_.size(); ++i) index_[ops_[i]] = i;
+    // beaten[i]: the operators with a preference over operator i, or one that wins alone
+    beaten_.resize(ops_.size());
+    related_.assign(ops_.size(), std::vector<bool>(ops_.size(), false));
+    for (const PreferenceTable::Entry& e : table_.entries()) {
+      bool unary = e.kind == Preference::Kind::Best || e.kind == Preference::Kind::Require;
+      if (unary) {
+        for (auto& b : beaten_) b.push_back(e.left);
+        continue;
+      }
+      if (e.right == kNone || !index_.count(e.left) || !index_.count(e.right)) continue;
+      std::size_t l = index_[e.left], r = index_[e.right];
+      related_[l][r] = related_[r][l] = true;
+      if (e.kind == Preference::Kind::Better) beaten_[r].push_back(e.left);
+    }
+  }
+
+  void run() {
+    work_ = opts_.max_work;
+    collect_allowed();
+    std::size_t n = ops_.size();
+    std::vector<bool> reachable(n, false);
+    for (std::size_t i = 0; i < n && alive(); ++i) {
+      if (out_.co[i][i]) {
+        reachable[i] = true;
+        continue;
+      }
+      reachable[i] = query({positive_[i]});
+    }
+    for (std::size_t i = 0; i < n && alive(); ++i)
+      for (std::size_t j = i + 1; j < n && alive(); ++j)
+        if (reachable[i] && reachable[j] && !out_.co[i][j] && !disjoint(i, j))
+          query({positive_[i], positive_[j]});
+    // Tie hunts: a and b proposed, nothing that beats either of them.
+    for (std::size_t i = 0; i < n && alive(); ++i)
+      for (std::size_t j = i + 1; j < n && alive(); ++j) {
+        if (!out_.co[i][j] || related_[i][j] || tie_seen(ops_[i], ops_[j])) continue;
+        std::vector<NodeP> f = {positive_[i], positive_[j]};
+        for (Index c : beaten_[i]) f.push_back(negative_[index_[c]]);
+        for (Index c : beaten_[j]) f.push_back(negative_[index_[c]]);
+        query(f);
+      }
+    if (alive()) query(negative_);  // a gap
+    out_.pairs_exact = !cut_;
+    out_.steps = opts_.max_work - work_;
+    note(fmt::format(
+        "a base of more than {} operators is analysed pairwise (each operator, each pair, each "
+        "unordered pair with what beats them absent): every finding has a checked witness, and the "
+        "matrix's X cells are exact, but sets of three or more are only seen where those queries "
+        "lead, so nothing is claimed absent",
+        opts_.pairwise_above));
+    for (const std::string& u : lower_.unknowns) note(u);
+  }
+
+ private:
+  bool alive() {
+    if (work_ > 0) return true;
+    cut_ = true;
+    note(
+        fmt::format("the analysis stopped after {} regions, its budget of {} search steps spent "
+                    "(a larger norm base needs --analysis-budget, or --no-analysis)",
+                    out_.regions.size(), opts_.max_work));
+    return false;
+  }
+
+  // The enum and bool values each operator's positive conditions allow for
+  // the attributes of single objects (the state, an input that is not
+  // `multiple`): one value each in any working memory, so two operators
+  // whose sets for one attribute do not meet are never proposed together.
+  // A quick exact answer for most X cells, before any search.
+  void collect_allowed() {
+    allowed_.resize(ops_.size());
+    std::vector<bool> single(p_.types.size(), false);
+    single[kStateType] = true;
+    for (const Attribute& a : p_.types[kStateType].attrs)
+      if (a.type.kind == TypeKind::Object && !a.multiple) single[a.type.id] = true;
+    for (std::size_t i = 0; i < ops_.size(); ++i)
+      for (const Condition& c : p_.productions[ops_[i]].conditions) {
+        if (c.kind != Condition::Kind::Positive || !single[c.pattern.type]) continue;
+        for (const AttrCondition& ac : c.pattern.attrs) {
+          const Attribute& attr = p_.types[c.pattern.type].attrs[ac.attr];
+          bool small_enum =
+              attr.type.kind == TypeKind::Enum && p_.enums[attr.type.id].values.size() <= 64;
+          if (attr.origin != AttrOrigin::Input || !(small_enum || attr.type.kind == TypeKind::Bool))
+            continue;
+          auto bit = [](const Value& v) {
+            return std::uint64_t{1} << static_cast<unsigned>(v.integer & 63);
+          };
+          std::uint64_t mask = ~std::uint64_t{0};
+          for (const ValueTest& t : ac.tests) {
+            if (t.is_var) continue;
+            if (!t.disjuncts.empty()) {
+              std::uint64_t any = 0;
+              for (const Value& v : t.disjuncts) any |= bit(v);
+              mask &= any;
+            } else if (t.rel == Rel::Eq) {
+              mask &= bit(t.value);
+            } else if (t.rel == Rel::Ne) {
+              mask &= ~bit(t.value);
+            }
+          }
+          auto [it, fresh] = allowed_[i].emplace(std::make_pair(c.pattern.type, ac.attr), mask);
+          if (!fresh) it->second &= mask;
+        }
+      }
+  }
+  bool disjoint(std::size_t i, std::size_t j) const {
+    for (const auto& [key, mask] : allowed_[i]) {
+      auto it = allowed_[j].find(key);
+      if (it != allowed_[j].end() && (mask & it->second) == 0) return true;
+    }
+    return false;
+  }
+
+  // A tie (or conflict) region with both already found.
+  bool tie_seen(Index a, Index b) const { return impasse_[index_.at(a)][index_.at(b)]; }
+
+  // Solves; a model becomes a region (from its witness, concretely).
+  bool query(const std::vector<NodeP>& f) {
+    analysis::SolveResult r = analysis::solve(p_, domains_, f, opts_.max_objects, work_);
+    ++out_.searches;
+    if (!r.model) {
+      if (r.capped) {
+        cut_ = true;
+        note(fmt::format("some combinations need more than {} objects of one input to decide",
+                         opts_.max_objects));
+      }
+      return false;
+    }
+    Region reg;
+    reg.witness = r.model->wm;
+    reg.candidates = proposed(p_, reg.witness);
+    reg.active = active_preferences(p_, reg.witness);
+    if (!seen_.insert({reg.candidates, reg.active}).second) return true;
+    reg.outcome = decide(p_, table_, reg.candidates, reg.active);
+    reg.description = describe(p_, reg.witness, tested_);
+    for (Index a : reg.candidates)
+      for (Index b : reg.candidates) out_.co[index_[a]][index_[b]] = true;
+    for (Index a : reg.outcome.involved)
+      for (Index b : reg.outcome.involved) impasse_[index_[a]][index_[b]] = true;
+    out_.regions.push_back(std::move(reg));
+    return true;
+  }
+
+  void note(const std::string& why) {
+    out_.exact = false;
+    if (std::find(out_.unknowns.begin(), out_.unknowns.end(), why) == out_.unknowns.end())
+      out_.unknowns.push_back(why);
+  }
+
+  const Program& p_;
+  const AnalysisOptions& opts_;
+  Analysis& out_;
+  analysis::Lowering lower_;
+  analysis::Domains domains_;
+  PreferenceTable table_;
+  std::set<std::pair<Index, Index>> tested_;
+  std::vector<Index> ops_;
+  std::map<Index, std::size_t> index_;
+  std::vector<NodeP> positive_, negative_;
+  std::vector<std::vector<Index>> beaten_;
+  std::vector<std::vector<bool>> related_, impasse_;
+  std::vector<std::map<std::pair<Index, Index>, std::uint64_t>> allowed_;
+  std::set<std::pair<std::vector<Index>, std::vector<bool>>> seen_;
+  bool cut_ = false;  // a query was cut short: the pairs are not all decided
+  long work_ = 0;
+};
+
 }  // namespace
 
 Analysis analyze(const Program& p, const AnalysisOptions& opts) {
   Analysis out;
   out.operators = p.operators();
-  Enumerator(p, opts, out).run();
   std::size_t n = out.operators.size();
+  if (n > opts.pairwise_above) {
+    out.pairwise = true;
+    PairwiseSearch(p, opts, out).run();
+    return out;
+  }
+  Enumerator(p, opts, out).run();
   out.co.assign(n, std::vector<bool>(n, false));
   for (const Region& r : out.regions)
     for (Index a : r.candidates)

@@ -78,11 +78,19 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
     if (r.outcome.kind == Outcome::Kind::Tie) ties.insert(r.outcome.involved);
     if (r.outcome.kind == Outcome::Kind::ConstraintFailure) failures.insert(r.outcome.involved);
   }
+  // The first region's witness for each impasse (a large base has thousands).
+  std::map<std::pair<Outcome::Kind, std::vector<Index>>, const std::string*> first_witness;
+  for (const Region& r : a.regions)
+    first_witness.emplace(std::make_pair(r.outcome.kind, r.outcome.involved), &r.description);
   auto witness_of = [&](Outcome::Kind k, const std::vector<Index>& involved) {
-    for (const Region& r : a.regions)
-      if (r.outcome.kind == k && r.outcome.involved == involved) return r.description;
-    return std::string{};
+    auto it = first_witness.find({k, involved});
+    return it == first_witness.end() ? std::string{} : *it->second;
   };
+  // Pairs a binary preference relates, either way round.
+  std::set<std::pair<Index, Index>> related_pairs;
+  for (const auto& e : table.entries())
+    if (e.kind == Preference::Kind::Better || e.kind == Preference::Kind::Indifferent)
+      related_pairs.insert({std::min(e.left, e.right), std::max(e.left, e.right)});
   for (const auto& set : conflicts) {
     Loc loc = op_loc(set[0]);
     for (const auto& e : table.entries())
@@ -111,11 +119,17 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
                           names(p, set), witness_of(Outcome::Kind::ConstraintFailure, set)));
     note_ops(d, {set.begin() + 1, set.end()});
   }
+  // Only the smallest tying sets: a set is left out when a smaller one
+  // inside it ties too (pairs, the usual case, are always kept).
   for (const auto& set : ties) {
     bool minimal = true;
-    for (const auto& other : ties)
-      if (other != set && std::includes(set.begin(), set.end(), other.begin(), other.end()))
-        minimal = false;
+    if (set.size() >= 3)
+      for (const auto& other : ties)
+        if (other.size() < set.size() &&
+            std::includes(set.begin(), set.end(), other.begin(), other.end())) {
+          minimal = false;
+          break;
+        }
     if (!minimal) continue;
     Diagnostic& d = diags.warning(
         "missing", op_loc(set[0]),
@@ -126,11 +140,8 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
     std::string fix;
     for (std::size_t i = 0; i < set.size(); ++i)
       for (std::size_t j = i + 1; j < set.size(); ++j) {
-        bool related = false;
-        for (const auto& e : table.entries())
-          if ((e.kind == Preference::Kind::Better || e.kind == Preference::Kind::Indifferent) &&
-              ((e.left == set[i] && e.right == set[j]) || (e.left == set[j] && e.right == set[i])))
-            related = true;
+        bool related =
+            related_pairs.count({std::min(set[i], set[j]), std::max(set[i], set[j])}) > 0;
         if (!related) fix += (fix.empty() ? "" : "\n       ") + suggestion(p, set[i], set[j]);
       }
     if (fix.empty() && set.size() > 2)
@@ -181,8 +192,11 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
   }
 
   // What follows claims that something never happens: only an exact
-  // analysis (every region found) may say so.
-  if (!a.exact) return;
+  // analysis (every region found) may say so; the pairwise mode, when no
+  // query was cut short, knows exactly which operators and pairs can be
+  // proposed (unreachable operators, preferences on X cells), not more.
+  const bool full = a.exact, pairs = a.exact || (a.pairwise && a.pairs_exact);
+  if (!pairs) return;
 
   // Unreachable and dead operators.
   for (std::size_t i = 0; i < a.operators.size(); ++i) {
@@ -202,7 +216,7 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
       diags.warning("unreachable", op_loc(op),
                     fmt::format("operator `{}` is never proposed: its conditions cannot hold together",
                                 p.productions[op].name));
-    else if (!wins)
+    else if (full && !wins)
       diags.warning("dead", op_loc(op),
                     fmt::format("operator `{}` is never selected: wherever it is proposed, another "
                                 "operator wins or an impasse occurs",
@@ -212,7 +226,7 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
   // Subsumed operators: same actions, and never proposed without the other.
   for (Index x : a.operators)
     for (Index y : a.operators) {
-      if (x == y || !same_actions(p.productions[x], p.productions[y])) continue;
+      if (!full || x == y || !same_actions(p.productions[x], p.productions[y])) continue;
       bool seen = false, always = true;
       for (const Region& r : a.regions) {
         bool hx = std::count(r.candidates.begin(), r.candidates.end(), x) > 0;

@@ -692,7 +692,10 @@ std::string check_witness(const Program& p, const Grid& g, const Region& r, std:
   return err;
 }
 
-Verdict check_program(const std::string& text) {
+// `pairwise`: the analysis runs in its pairwise mode (for large bases),
+// which may miss regions but must not invent any, and whose X cells (pairs
+// never proposed together) must be exact.
+Verdict check_program(const std::string& text, bool pairwise = false) {
   Verdict v;
   auto t0 = Clock::now();
   test::Result res;
@@ -727,6 +730,7 @@ Verdict check_program(const std::string& text) {
   }
 
   AnalysisOptions opts;
+  if (pairwise) opts.pairwise_above = 0;
   t0 = Clock::now();
   Analysis an;
   try {
@@ -803,6 +807,24 @@ Verdict check_program(const std::string& text) {
       fail("brute force finds " + key_text(p, ops, ca.first, ca.second, kw.first) +
            " (e.g. [" + kw.second + "]), the analysis says " + outcome_kind_text(it->second.first));
     }
+  }
+  if (pairwise) {
+    // X cells: brute force seeing two operators together refutes one,
+    // unless the analysis said a pair query was cut short.
+    bool cut = false;
+    for (const std::string& u : an.unknowns)
+      cut = cut || u.find("objects of one input") != std::string::npos ||
+            u.find("budget") != std::string::npos;
+    for (const auto& [ca, kw] : bf.keys)
+      for (std::size_t a = 0; a < ops.size() && !cut; ++a)
+        for (std::size_t b = 0; b < ops.size(); ++b)
+          if ((ca.first >> a & 1) && (ca.first >> b & 1) && !an.co[a][b]) {
+            fail("brute force proposes " + p.productions[ops[a]].name + " and " +
+                 p.productions[ops[b]].name + " together (e.g. [" + kw.second +
+                 "]); the pairwise analysis says never");
+            a = ops.size();
+            break;
+          }
   }
   for (const auto& [ca, kr] : an_keys) {
     if (bf.keys.count(ca)) continue;
@@ -1161,4 +1183,27 @@ TEST_CASE("analysis property: random programs against brute force") {
                                                     << small << "---\n"
                                                     << v.report);
   }
+}
+
+TEST_CASE("analysis property: the pairwise mode against brute force (sound, exact X cells)") {
+  const std::size_t n = env_size("NORM_PROPERTY_PAIRWISE_PROGRAMS", 2000);
+  const std::uint64_t seed = env_size("NORM_PROPERTY_SEED", 20240611) ^ 0x9e3779b9u;
+  std::size_t failed = 0, checked = 0, lost = 0, regions = 0;
+  std::string first_failure;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::string text = Generator(mix(seed, i)).program();
+    Verdict v = check_program(text, true);
+    if (v.kind == Verdict::Kind::NoCompile) continue;
+    ++checked;
+    lost += v.lost;
+    regions += v.regions;
+    if (v.kind == Verdict::Kind::Fail) {
+      if (failed++ == 0) first_failure = "program " + std::to_string(i) + ":\n" + text + v.report;
+    }
+  }
+  MESSAGE(checked << " programs in pairwise mode: " << regions << " regions found, " << lost
+                  << " brute-force regions not found (allowed: it claims nothing absent), "
+                  << failed << " failures");
+  CHECK_MESSAGE(failed == 0, first_failure);
+  CHECK(checked > n / 2);
 }

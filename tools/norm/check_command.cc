@@ -32,12 +32,18 @@ int run_check(const CheckArgs& args) {
       auto t0 = std::chrono::steady_clock::now();
       AnalysisOptions aopts;
       if (args.analysis_budget > 0) aopts.max_work = args.analysis_budget;
+      if (args.analysis_mode == "full")
+        aopts.pairwise_above = static_cast<std::size_t>(-1);
+      else if (args.analysis_mode == "pairwise")
+        aopts.pairwise_above = 0;
       Analysis a = analyze(*program, aopts);
       auto t1 = std::chrono::steady_clock::now();
       if (args.stats)
-        fmt::print(stderr, "{}: analysis: {} operators, {} regions, {} searches, {} steps, {:.2f} ms\n", file,
-                   a.operators.size(), a.regions.size(), a.searches, a.steps,
-                   std::chrono::duration<double, std::milli>(t1 - t0).count());
+        fmt::print(stderr,
+                   "{}: analysis: {} operators, {} regions, {} searches, {} steps, {:.2f} ms, {}\n",
+                   file, a.operators.size(), a.regions.size(), a.searches, a.steps,
+                   std::chrono::duration<double, std::milli>(t1 - t0).count(),
+                   a.pairwise ? "pairwise" : "full");
       report_findings(*program, a, diags);
       diags.sort();
     }

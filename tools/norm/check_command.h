@@ -17,6 +17,7 @@ struct CheckArgs {
   bool analysis = true;  // run the preference analysis on a clean program
   bool stats = false;    // print the analysis' size and time
   long analysis_budget = 0;  // search steps; 0: the default
+  std::string analysis_mode = "auto";  // full, pairwise, or auto (pairwise above 40 operators)
 };
 
 struct MatrixArgs {

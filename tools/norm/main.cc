@@ -61,6 +61,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"text", "json", "sarif", "dot"}));
   cmd_check->add_flag("!--no-analysis", check.analysis, "Skip the preference analysis (conflict, missing, gap, ...)");
   cmd_check->add_flag("--stats", check.stats, "Print the size and time of the preference analysis");
+  cmd_check
+      ->add_option(
+          "--analysis-mode", check.analysis_mode,
+          "full: every region (exact; grows exponentially with unrelated operators); pairwise: "
+          "targeted queries (every finding real, X cells exact, nothing claimed absent); auto "
+          "(default): pairwise above 40 operators")
+      ->check(CLI::IsMember({"auto", "full", "pairwise"}));
   cmd_check->add_option("--analysis-budget", check.analysis_budget,
                         "Search steps the analysis may take (deterministic; default 2000000, about 2 s)");
   cmd_check->add_option("--dump", check.dump,
