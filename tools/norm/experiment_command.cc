@@ -199,6 +199,14 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   exp::LoopConfig cfg;
   cfg.samples = a.samples;
   cfg.decision_every = a.decision_every;
+  if (!(a.control_rate >= 1 && a.control_rate <= 1000))
+    return fmt::print(stderr, "norm: error: --control-rate must be between 1 and 1000 Hz, not {}\n", a.control_rate), 2;
+  if (a.decision_every < 1) return fmt::print(stderr, "norm: error: --decision-every must be at least 1\n"), 2;
+  if (a.samples < 16 || a.samples > 100000)
+    return fmt::print(stderr, "norm: error: --samples must be between 16 and 100000, not {}\n", a.samples), 2;
+  if (!(a.noise >= 0 && a.noise <= 10) || !(a.miss >= 0 && a.miss <= 1))
+    return fmt::print(stderr, "norm: error: --noise must be in [0, 10] m and --miss in [0, 1]\n"), 2;
+  cfg.control_period = 1.0 / a.control_rate;
   cfg.perception.distance_noise = a.noise;
   cfg.perception.miss_rate = a.miss;
   if (a.report) cfg.snapshot_every = 0.25;

@@ -21,6 +21,7 @@ struct ExperimentArgs {
   bool traces = false;                   // write DIR/traces/SCENARIO-SYSTEM-SEED.csv
   int samples = 1000;                    // MPPI samples
   int decision_every = 1;
+  double control_rate = 20;     // Hz: MPPI and the base's commands (Nav2: 20-30)
   double noise = 0, miss = 0;  // perception: distance noise (m), miss rate
   bool quiet = false;
   std::string stdlib_dir;

@@ -156,6 +156,9 @@ int main(int argc, char** argv) {
                       "MPPI samples per cycle (default 1000, as Nav2)");
   cmd_exp->add_option("--decision-every", experiment.decision_every,
                       "control cycles per decision (default 1)");
+  cmd_exp->add_option("--control-rate", experiment.control_rate,
+                      "Hz of the controller and the base's commands (default 20, Nav2's); the simulation steps at "
+                      "the scenario's time_step, so a period shorter than it is rounded up to it");
   cmd_exp->add_option("--noise", experiment.noise,
                       "perception: standard deviation of distance errors, m");
   cmd_exp->add_option("--miss", experiment.miss,
