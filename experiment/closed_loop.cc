@@ -115,8 +115,7 @@ RunResult run_closed_loop(const RunSpec& spec) {
     if (cycle % std::max(1, cfg.decision_every) == 0) {
       sim::Percept p = perception.perceive(sc.world, robot.body(), crowd);
       if (rt::Status s = binding.write(agent, p); !s.ok()) {
-        r.error = spec.norms_name + ": error: perception frame at " + std::to_string(t) +
-                  " s: " + s.error + "\n";
+        r.error = fmt::format("{}: error: the perception frame at {:.2f} s: {}\n", spec.norms_name, t, s.error);
         return r;
       }
       agent.set_time(t);
