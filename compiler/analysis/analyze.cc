@@ -49,7 +49,8 @@ std::string describe(const Program& p, const WorkingMemory& wm,
     add(fmt::format("{}={}", st.attrs[a].name, wm.state[a] ? p.format(*wm.state[a]) : "(absent)"));
   }
   for (const Attribute& link : st.attrs) {
-    if (link.type.kind != TypeKind::Object || !tested.count({kStateType, st.find(link.name)})) continue;
+    if (link.type.kind != TypeKind::Object || !tested.count({kStateType, st.find(link.name)}))
+      continue;
     const ObjectType& t = p.types[link.type.id];
     int n = 0;
     for (const WmObject& o : wm.objects) {
@@ -59,19 +60,48 @@ std::string describe(const Program& p, const WorkingMemory& wm,
         if (tested.count({link.type.id, a}))
           part += fmt::format("{}{}={}", part.empty() ? "" : " ", t.attrs[a].name,
                               o.attrs[a] ? p.format(*o.attrs[a]) : "(absent)");
-      if (link.multiple) out += fmt::format("{}{} {}: {}", out.empty() ? "" : ", ", t.name, ++n, part);
-      else add(part);
+      if (link.multiple)
+        out += fmt::format("{}{} {}: {}", out.empty() ? "" : ", ", t.name, ++n, part);
+      else
+        add(part);
     }
     if (link.multiple && n == 0) out += fmt::format("{}no {}", out.empty() ? "" : ", ", t.name);
   }
   return out.empty() ? "any working memory" : out;
 }
 
-class Enumerator {
+// What both searches share: the program lowered to formulas, the value
+// domains, the preference table, and how an unknown is noted.
+class Search {
+ protected:
+  Search(const Program& p, const AnalysisOptions& o, Analysis& out)
+      : p_(p),
+        opts_(o),
+        out_(out),
+        lower_(p),
+        domains_(analysis::collect_domains(p)),
+        table_(p),
+        tested_(tested_attributes(p)) {}
+
+  void note(const std::string& why) {
+    out_.exact = false;
+    if (std::find(out_.unknowns.begin(), out_.unknowns.end(), why) == out_.unknowns.end())
+      out_.unknowns.push_back(why);
+  }
+
+  const Program& p_;
+  const AnalysisOptions& opts_;
+  Analysis& out_;
+  analysis::Lowering lower_;
+  analysis::Domains domains_;
+  PreferenceTable table_;
+  std::set<std::pair<Index, Index>> tested_;
+  long work_ = 0;
+};
+
+class Enumerator : Search {
  public:
-  Enumerator(const Program& p, const AnalysisOptions& o, Analysis& out)
-      : p_(p), opts_(o), out_(out), lower_(p), domains_(analysis::collect_domains(p)), table_(p),
-        tested_(tested_attributes(p)) {
+  Enumerator(const Program& p, const AnalysisOptions& o, Analysis& out) : Search(p, o, out) {
     for (Index op : p.operators()) items_.push_back({op, true, kNone});
     for (std::size_t i = 0; i < p.preferences.size(); ++i)
       if (p.preferences[i].when != kNone)
@@ -127,11 +157,14 @@ class Enumerator {
             analysis::SolveResult r = analysis::solve(p_, domains_, f, opts_.max_objects, work_);
             if (!r.model || !proposed(p_, r.model->wm).empty()) continue;  // (checked concretely)
             const Attribute& attr = p_.types[pat.type].attrs[pat.attrs[a].attr];
-            std::string test = vt.is_var ? fmt::format("{} <{}>", rel_text(vt.rel), pr.vars[vt.var].name)
-                               : !vt.disjuncts.empty() ? std::string("<< ... >>")
-                                                       : fmt::format("{} {}", rel_text(vt.rel), p_.format(vt.value));
-            out_.near_misses.push_back(fmt::format("{} (`{}` needs ^{} {})", describe(p_, r.model->wm, tested_),
-                                                   pr.name, attr.name, test));
+            std::string test = vt.is_var
+                                   ? fmt::format("{} <{}>", rel_text(vt.rel), pr.vars[vt.var].name)
+                               : !vt.disjuncts.empty()
+                                   ? std::string("<< ... >>")
+                                   : fmt::format("{} {}", rel_text(vt.rel), p_.format(vt.value));
+            out_.near_misses.push_back(fmt::format("{} (`{}` needs ^{} {})",
+                                                   describe(p_, r.model->wm, tested_), pr.name,
+                                                   attr.name, test));
             if (out_.near_misses.size() >= 6) return;
           }
       }
@@ -145,18 +178,13 @@ class Enumerator {
     Index preference;
   };
 
-  void note(const std::string& why) {
-    out_.exact = false;
-    if (std::find(out_.unknowns.begin(), out_.unknowns.end(), why) == out_.unknowns.end())
-      out_.unknowns.push_back(why);
-  }
-
   void dfs(std::size_t i, std::vector<NodeP>& chosen, std::vector<bool>& in,
            const analysis::Model& witness) {
     if (out_.regions.size() >= opts_.max_regions || work_ <= 0) {
-      note(fmt::format("the analysis stopped after {} regions, its budget of {} search steps spent "
-                       "(a larger norm base needs --analysis-budget, or --no-analysis)",
-                       out_.regions.size(), opts_.max_work));
+      note(
+          fmt::format("the analysis stopped after {} regions, its budget of {} search steps spent "
+                      "(a larger norm base needs --analysis-budget, or --no-analysis)",
+                      out_.regions.size(), opts_.max_work));
       return;
     }
     if (i == items_.size()) {
@@ -172,13 +200,15 @@ class Enumerator {
       } else if (choice && !compatible(i, in)) {
         // Some item already chosen can never hold together with this one.
       } else if (work_ <= 0) {
-        note(fmt::format("the analysis stopped after {} regions, its budget of {} search steps spent "
-                         "(a larger norm base needs --analysis-budget, or --no-analysis)",
-                         out_.regions.size(), opts_.max_work));
+        note(fmt::format(
+            "the analysis stopped after {} regions, its budget of {} search steps spent "
+            "(a larger norm base needs --analysis-budget, or --no-analysis)",
+            out_.regions.size(), opts_.max_work));
       } else {
         analysis::SolveResult r = analysis::solve(p_, domains_, chosen, opts_.max_objects, work_);
         ++out_.searches;
-        if (r.model) dfs(i + 1, chosen, in, *r.model);
+        if (r.model)
+          dfs(i + 1, chosen, in, *r.model);
         else if (r.capped)
           note(fmt::format("some combinations need more than {} objects of one input to decide",
                            opts_.max_objects));
@@ -195,7 +225,8 @@ class Enumerator {
     // even where the full formula would be too hard to refute.
     auto solo = solo_.find(i);
     if (solo == solo_.end()) {
-      analysis::SolveResult r = analysis::solve(p_, domains_, {positive_[i]}, opts_.max_objects, work_);
+      analysis::SolveResult r =
+          analysis::solve(p_, domains_, {positive_[i]}, opts_.max_objects, work_);
       ++out_.searches;
       solo = solo_.emplace(i, r.model.has_value() || r.capped).first;
     }
@@ -232,19 +263,12 @@ class Enumerator {
     out_.regions.push_back(std::move(r));
   }
 
-  const Program& p_;
-  const AnalysisOptions& opts_;
-  Analysis& out_;
-  analysis::Lowering lower_;
-  analysis::Domains domains_;
-  PreferenceTable table_;
-  std::set<std::pair<Index, Index>> tested_;
   std::vector<Item> items_;
   std::vector<NodeP> positive_, negative_;
-  std::vector<std::unique_ptr<Production>> variants_;
+  std::vector<std::unique_ptr<Production>>
+      variants_;  // near-miss variants, kept alive for their formulas
   std::map<std::pair<std::size_t, std::size_t>, bool> pairs_;
   std::map<std::size_t, bool> solo_;
-  long work_ = 0;  // near-miss variants, kept alive for their formulas
 };
 
 // Large norm bases: instead of every region, the ones that targeted
@@ -254,17 +278,10 @@ class Enumerator {
 // memory where nothing is proposed. Every region is taken from its
 // witness concretely, so what is reported is real; what is not found is
 // not claimed absent (the analysis says it is not exact).
-class PairwiseSearch {
+class PairwiseSearch : Search {
  public:
   PairwiseSearch(const Program& p, const AnalysisOptions& o, Analysis& out)
-      : p_(p),
-        opts_(o),
-        out_(out),
-        lower_(p),
-        domains_(analysis::collect_domains(p)),
-        table_(p),
-        tested_(tested_attributes(p)),
-        ops_(p.operators()) {
+      : Search(p, o, out), ops_(p.operators()) {
     for (Index op : ops_) {
       positive_.push_back(lower_.instance(op));
       negative_.push_back(analysis::negate(positive_.back()));
@@ -415,19 +432,6 @@ class PairwiseSearch {
     return true;
   }
 
-  void note(const std::string& why) {
-    out_.exact = false;
-    if (std::find(out_.unknowns.begin(), out_.unknowns.end(), why) == out_.unknowns.end())
-      out_.unknowns.push_back(why);
-  }
-
-  const Program& p_;
-  const AnalysisOptions& opts_;
-  Analysis& out_;
-  analysis::Lowering lower_;
-  analysis::Domains domains_;
-  PreferenceTable table_;
-  std::set<std::pair<Index, Index>> tested_;
   std::vector<Index> ops_;
   std::map<Index, std::size_t> index_;
   std::vector<NodeP> positive_, negative_;
@@ -436,7 +440,6 @@ class PairwiseSearch {
   std::vector<std::map<std::pair<Index, Index>, std::uint64_t>> allowed_;
   std::set<std::pair<std::vector<Index>, std::vector<bool>>> seen_;
   bool cut_ = false;  // a query was cut short: the pairs are not all decided
-  long work_ = 0;
 };
 
 }  // namespace
