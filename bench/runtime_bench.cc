@@ -30,6 +30,7 @@
 #include "compiler/rete/lower.h"
 #include "compiler/sema/compile.h"
 #include "norm/agent.h"
+#include "runtime/jit/jit.h"
 #include "runtime/network.h"
 #include "runtime/normc.h"
 
@@ -122,6 +123,7 @@ void BM_ThesisRete(benchmark::State& st) {
   const Compiled& c = thesis();
   rt::AgentOptions ao;
   ao.timing = false;  // the benchmark times the whole cycle itself
+  ao.jit = st.range(1) != 0;
   rt::Agent agent(c.net, ao);
   rt::AttrRef topo = agent.attr("environment", "topology"), dens = agent.attr("environment", "density");
   rt::AttrRef dist = agent.attr("agent", "distance"), target = agent.attr("agent", "target"),
@@ -168,7 +170,10 @@ void BM_ThesisRete(benchmark::State& st) {
   st.counters["allocs/cycle"] = static_cast<double>(g_allocs.load() - a0) / static_cast<double>(cycles);
   report_percentiles(st, ns);
 }
-BENCHMARK(BM_ThesisRete)->Name("cycle/thesis/rete")->Arg(3)->Arg(50);
+BENCHMARK(BM_ThesisRete)
+    ->Name("cycle/thesis/rete")
+    ->ArgNames({"people", "jit"})
+    ->ArgsProduct({{3, 50}, {0, 1}});
 
 void BM_ThesisReference(benchmark::State& st) {
   const Compiled& c = thesis();
@@ -257,6 +262,7 @@ void BM_ScaleCycle(benchmark::State& st) {
   const Compiled& c = base(static_cast<int>(st.range(0)));
   rt::AgentOptions ao;
   ao.timing = false;
+  ao.jit = st.range(3) != 0;
   rt::Agent agent(c.net, ao);
   rt::ObjectId env;
   agent.add_object("env", &env);
@@ -319,8 +325,35 @@ void BM_ScaleCycle(benchmark::State& st) {
 // (operators, changes per cycle, only others change)
 BENCHMARK(BM_ScaleCycle)
     ->Name("cycle")
-    ->ArgNames({"ops", "changes", "others"})
-    ->ArgsProduct({{100, 1000, 10000}, {2, 17}, {0, 1}});
+    ->ArgNames({"ops", "changes", "others", "jit"})
+    ->ArgsProduct({{100, 1000, 10000}, {2, 17}, {0, 1}, {0}})
+    ->Args({1000, 2, 0, 1})
+    ->Args({10000, 2, 0, 1})
+    ->Args({1000, 17, 0, 1})
+    ->Args({10000, 17, 0, 1});
+
+// Compiling a network's alpha tests to native code (runtime/jit): the
+// thesis's norms (0) and generated bases.
+void BM_JitCompile(benchmark::State& st) {
+  const Compiled& c = st.range(0) == 0 ? thesis() : base(static_cast<int>(st.range(0)));
+  std::size_t compiled = 0;
+  for (auto _ : st) {
+    std::string error;
+    auto jit = rt::Jit::compile(*c.net, error);
+    if (!jit) {
+      st.SkipWithError(error.c_str());
+      return;
+    }
+    compiled = jit->compiled();
+  }
+  st.counters["alpha_memories"] = static_cast<double>(compiled);
+}
+BENCHMARK(BM_JitCompile)
+    ->Name("jit-compile")
+    ->Arg(0)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
@@ -330,13 +363,29 @@ int main(int argc, char** argv) {
       argc, argv,
       norm::bench::RatioReporter(
           "Decision cycle, ratios in this run",
-          {R{"cycle/thesis/reference", "cycle/thesis/rete/3", "the RETE runtime is this many times faster"},
-           R{"cycle/thesis/rete/50", "cycle/thesis/rete/3", "50 people perceived instead of 3"},
-           R{"cycle/ops:10000/changes:2/others:0", "cycle/ops:100/changes:2/others:0",
+          {R{"cycle/thesis/reference", "cycle/thesis/rete/people:3/jit:0",
+             "the RETE runtime is this many times faster"},
+           R{"cycle/thesis/rete/people:50/jit:0", "cycle/thesis/rete/people:3/jit:0",
+             "50 people perceived instead of 3"},
+           R{"cycle/thesis/rete/people:3/jit:0", "cycle/thesis/rete/people:3/jit:1",
+             "the JIT's speed-up, thesis norms"},
+           R{"cycle/thesis/rete/people:50/jit:0", "cycle/thesis/rete/people:50/jit:1",
+             "the JIT's speed-up, 50 people"},
+           R{"cycle/ops:10000/changes:2/others:0/jit:0", "cycle/ops:100/changes:2/others:0/jit:0",
              "10,000 vs 100 operators, 1% of inputs change"},
-           R{"cycle/ops:10000/changes:2/others:1", "cycle/ops:100/changes:2/others:1",
+           R{"cycle/ops:10000/changes:2/others:1/jit:0", "cycle/ops:100/changes:2/others:1/jit:0",
              "the same, changes that no operator's match depends on"},
-           R{"cycle/ops:1000/changes:17/others:0", "cycle/ops:1000/changes:2/others:0",
-             "1,000 operators: 10% vs 1% of inputs change"}},
-          "reference figure: Soar 9.6.3, same nine operators: 3-10 us kernel, 25-35 us per decision with I/O"));
+           R{"cycle/ops:1000/changes:17/others:0/jit:0", "cycle/ops:1000/changes:2/others:0/jit:0",
+             "1,000 operators: 10% vs 1% of inputs change"},
+           R{"cycle/ops:1000/changes:2/others:0/jit:0", "cycle/ops:1000/changes:2/others:0/jit:1",
+             "the JIT's speed-up, 1,000 operators, 1% change"},
+           R{"cycle/ops:10000/changes:2/others:0/jit:0", "cycle/ops:10000/changes:2/others:0/jit:1",
+             "the JIT's speed-up, 10,000 operators, 1% change"},
+           R{"cycle/ops:1000/changes:17/others:0/jit:0", "cycle/ops:1000/changes:17/others:0/jit:1",
+             "the JIT's speed-up, 1,000 operators, 10% change"},
+           R{"cycle/ops:10000/changes:17/others:0/jit:0",
+             "cycle/ops:10000/changes:17/others:0/jit:1",
+             "the JIT's speed-up, 10,000 operators, 10% change"}},
+          "reference figure: Soar 9.6.3, same nine operators: 3-10 us kernel, 25-35 us per "
+          "decision with I/O"));
 }

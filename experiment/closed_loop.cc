@@ -50,6 +50,7 @@ RunResult run_closed_loop(const RunSpec& spec) {
   rt::AgentOptions ao;
   ao.seed = sub_seed(spec.seed, 1);
   ao.timing = false;
+  ao.jit = cfg.jit;
   rt::Agent agent(spec.norms, ao);
   PerceptionBinding binding;
   std::vector<std::string> errors;

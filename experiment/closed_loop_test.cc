@@ -12,6 +12,7 @@
 #include <map>
 
 #include "norm/compile.h"
+#include "runtime/jit/jit.h"
 
 using namespace norm;
 using namespace norm::exp;
@@ -102,6 +103,30 @@ TEST_CASE("scenario 1 with each system: the thesis's orderings hold") {
   CHECK(smooth.violation_share < norms.violation_share + 5);
   CHECK(smooth.jerk_energy < 0.5 * norms.jerk_energy);
   CHECK(smooth.duration < slow.duration);
+}
+
+TEST_CASE("the JIT gives the same run as the interpreter, bit for bit, on every system") {
+  if (!rt::jit_available()) return;  // a build without LLVM
+  for (System sys : all_systems()) {
+    RunSpec spec;
+    spec.scenario = &scenario1();
+    spec.system = sys;
+    spec.seed = 2;
+    spec.norms = social_speed();
+    spec.norms_name = "social-speed.norm";
+    spec.config.samples = 200;
+    RunResult plain = run_closed_loop(spec);
+    spec.config.jit = true;
+    RunResult jit = run_closed_loop(spec);
+    CAPTURE(system_name(sys));
+    CHECK(hash_trace(plain) == hash_trace(jit));
+    CHECK(plain.decisions == jit.decisions);
+    bool same_ops = plain.trace.samples.size() == jit.trace.samples.size();
+    for (std::size_t i = 0; same_ops && i < plain.trace.samples.size(); ++i)
+      same_ops = plain.trace.samples[i].op == jit.trace.samples[i].op &&
+                 plain.trace.samples[i].outcome == jit.trace.samples[i].outcome;
+    CHECK(same_ops);
+  }
 }
 
 TEST_CASE("the same seed gives the same run, bit for bit; another seed another run") {

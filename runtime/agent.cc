@@ -39,6 +39,10 @@ bool Decision::impasse() const {
 Agent::Impl::Impl(NetworkPtr n, AgentOptions o)
     : net(std::move(n)), opts(o), rete(*net, this), decider(*net), rng(o.seed) {
   rete.set_string_order(string_order, this);
+  if (o.jit) {
+    jit = Jit::compile(*net, jit_error);
+    if (jit) rete.set_alpha_code(jit->alpha().data()), rete.set_join_code(jit->joins().data());
+  }
   const Network& nw = *net;
   objects.resize(1);
   objects[0].live = true;
@@ -444,4 +448,19 @@ std::uint32_t Agent::live_elements() const { return impl_->rete.live_wmes(); }
 std::uint32_t Agent::live_tokens() const { return impl_->rete.live_tokens(); }
 std::uint64_t Agent::token_activity() const { return impl_->rete.token_activity(); }
 
+}  // namespace norm::rt
+
+namespace norm::rt {
+const std::string& Agent::jit_error() const {
+  return impl_->jit_error;
+}
+std::size_t Agent::jit_compiled() const {
+  return impl_->jit ? impl_->jit->compiled() : 0;
+}
+std::size_t Agent::jit_compiled_joins() const {
+  return impl_->jit ? impl_->jit->compiled_joins() : 0;
+}
+double Agent::jit_compile_ms() const {
+  return impl_->jit ? impl_->jit->compile_ms() : 0;
+}
 }  // namespace norm::rt

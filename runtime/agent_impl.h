@@ -7,6 +7,7 @@
 
 #include "norm/agent.h"
 #include "runtime/decide.h"
+#include "runtime/jit/jit.h"
 #include "runtime/network.h"
 #include "runtime/rete.h"
 
@@ -70,6 +71,8 @@ struct Agent::Impl final : MatchListener {
   bool time_set = false;
   std::uint64_t cycle = 0, rng;
   std::string elaboration_error;
+  std::unique_ptr<Jit> jit;  // AgentOptions::jit
+  std::string jit_error;
 };
 
 }  // namespace norm::rt

@@ -236,6 +236,10 @@ const Val* Rete::field(TokenId t, std::uint16_t levels_up, Field f, Val& scratch
 }
 
 bool Rete::join_passes(std::uint32_t node, TokenId parent, WmeId wid) const {
+  if (join_code_ && join_code_[node]) {
+    std::uint8_t r = join_code_[node](wmes_.data(), tokens_.data(), parent, wid);
+    if (r != 2) return r != 0;
+  }
   const Node& nd = net_.nodes[node];
   const Wme& w = wmes_[wid];
   for (std::uint32_t i = nd.first_test; i < nd.first_test + nd.n_tests; ++i) {
@@ -253,6 +257,7 @@ bool Rete::join_passes(std::uint32_t node, TokenId parent, WmeId wid) const {
 }
 
 bool Rete::alpha_passes(std::uint32_t amem, const Val& v) const {
+  if (alpha_code_ && alpha_code_[amem]) return alpha_code_[amem](&v);
   const AlphaMem& am = net_.alpha[amem];
   for (std::uint32_t i = am.first_test; i < am.first_test + am.n_tests; ++i) {
     const ConstTest& ct = net_.const_tests[i];

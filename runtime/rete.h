@@ -93,6 +93,13 @@ class Rete {
 
   // How strings order (for < on strings): set by the agent.
   void set_string_order(StringOrder order, const void* ctx) { order_ = order, order_ctx_ = ctx; }
+  // Native code for the alpha memories' tests (runtime/jit), by alpha
+  // memory, null entries interpreted; the array must outlive the matcher.
+  using AlphaFn = bool (*)(const Val*);
+  void set_alpha_code(const AlphaFn* code) { alpha_code_ = code; }
+  // The same for join nodes' tests: 0 fails, 1 passes, 2 interpret.
+  using JoinFn = std::uint8_t (*)(const void*, const void*, std::uint32_t, std::uint32_t);
+  void set_join_code(const JoinFn* code) { join_code_ = code; }
 
  private:
   struct NodeState {
@@ -131,6 +138,8 @@ class Rete {
   const Network& net_;
   MatchListener* listener_;
   StringOrder order_ = nullptr;
+  const AlphaFn* alpha_code_ = nullptr;
+  const JoinFn* join_code_ = nullptr;
   const void* order_ctx_ = nullptr;
 
   std::vector<Wme> wmes_;

@@ -8,6 +8,7 @@ pkgs=(
   libyaml-dev                      # scenario files
   doctest-dev libbenchmark-dev     # tests and benchmarks
   clang-14 libclang-rt-14-dev      # the libFuzzer target
+  llvm-14-dev                      # the optional JIT (NORM_ENABLE_JIT: on when found)
   chromium                         # the report's test in a headless browser
 )
 # npm brings the report's plotting library (experiment/report/package.json);

@@ -45,6 +45,7 @@ struct AgentOptions {
   std::uint64_t seed = 1;                // selection among indifferent operators
   std::uint32_t max_elaborations = 100;  // rule waves per phase before "runaway rules"
   bool timing = true;                    // fill Decision::nanos (two clock reads a cycle)
+  bool jit = false;  // native code for the network's tests (when the build has the JIT)
 };
 
 using ObjectId = std::uint32_t;
@@ -140,6 +141,11 @@ class Agent {
   std::uint32_t live_elements() const;
   std::uint32_t live_tokens() const;
   std::uint64_t token_activity() const;  // partial matches made + deleted so far
+  // With AgentOptions::jit: "" when compiled, else why the agent interprets.
+  const std::string& jit_error() const;
+  std::size_t jit_compiled() const;        // alpha memories running native code
+  std::size_t jit_compiled_joins() const;  // join nodes running native code
+  double jit_compile_ms() const;
 
   struct Impl;
 

@@ -24,6 +24,7 @@
 #include "compiler/analysis/match.h"
 #include "compiler/rete/lower.h"
 #include "norm/agent.h"
+#include "runtime/jit/jit.h"
 #include "runtime/network.h"
 #include "tests/unit/rng.h"
 #include "tests/unit/test_util.h"
@@ -229,8 +230,11 @@ rt::Val to_rt(const Value& v) {
 
 class Driver {
  public:
-  Driver(const Program& p, rt::NetworkPtr net, std::uint64_t seed)
-      : p_(p), agent_(net, rt::AgentOptions{seed, 100}), m_{p, WorkingMemory::empty(p), {}, {}}, r_(seed) {
+  Driver(const Program& p, rt::NetworkPtr net, std::uint64_t seed, bool jit = false)
+      : p_(p),
+        agent_(net, rt::AgentOptions{seed, 100, true, jit}),
+        m_{p, WorkingMemory::empty(p), {}, {}},
+        r_(seed) {
     for (const Output& o : p.outputs) m_.outputs.push_back(o.default_value);
     const ObjectType& st = p.types[kStateType];
     for (std::size_t a = 0; a < st.attrs.size(); ++a)
@@ -238,6 +242,8 @@ class Driver {
     env_t_ = st.attrs[st.find("env")].type.id;
     agent_t_ = st.attrs[st.find("agent")].type.id;
   }
+
+  const std::string& jit_error() const { return agent_.jit_error(); }
 
   // One random change to both memories.
   void change() {
@@ -428,12 +434,15 @@ TEST_CASE("rete and decisions agree with the reference on random programs and ch
       if (refused <= 3) MESSAGE("refused program " << i << ":\n" << text << r.text);
       continue;
     }
-    for (int variant = 0; variant < 2; ++variant) {
+    // Variant 2: the first network again, its tests in native code (when
+    // the build has the JIT): it must agree with the same reference.
+    for (int variant = 0; variant < (rt::jit_available() ? 3 : 2); ++variant) {
       LowerOptions lo;
-      lo.reorder = lo.share = variant == 0;  // the plain network must agree too
+      lo.reorder = lo.share = variant != 1;  // the plain network must agree too
       auto net = std::make_shared<const rt::Network>(lower(*r.program, nullptr, lo));
       REQUIRE(net->validate() == "");
-      Driver dr(*r.program, net, s);
+      Driver dr(*r.program, net, s, variant == 2);
+      if (variant == 2) REQUIRE_MESSAGE(dr.jit_error().empty(), dr.jit_error());
       for (int step = 0; step < 16; ++step) {
         std::size_t changes = 1 + (s + static_cast<std::uint64_t>(step)) % 3;
         for (std::size_t c = 0; c < changes; ++c) dr.change();

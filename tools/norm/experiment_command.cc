@@ -16,6 +16,7 @@
 #include "experiment/sweep.h"
 #include "experiment/table.h"
 #include "norm/compile.h"
+#include "runtime/jit/jit.h"
 #include "sim/scenario.h"
 #include "tools/norm/json.h"
 
@@ -207,6 +208,12 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   if (!(a.noise >= 0 && a.noise <= 10) || !(a.miss >= 0 && a.miss <= 1))
     return fmt::print(stderr, "norm: error: --noise must be in [0, 10] m and --miss in [0, 1]\n"), 2;
   cfg.control_period = 1.0 / a.control_rate;
+  cfg.jit = a.jit;
+  if (a.jit && !rt::jit_available())
+    return fmt::print(
+               stderr,
+               "norm: error: --jit: this build has no JIT (configure with -DNORM_ENABLE_JIT=ON)\n"),
+           2;
   cfg.perception.distance_noise = a.noise;
   cfg.perception.miss_rate = a.miss;
   if (a.report) cfg.snapshot_every = 0.25;

@@ -24,6 +24,7 @@ struct ExperimentArgs {
   double control_rate = 20;     // Hz: MPPI and the base's commands (Nav2: 20-30)
   double noise = 0, miss = 0;  // perception: distance noise (m), miss rate
   bool quiet = false;
+  bool jit = false;  // the norms in native code (the same results)
   std::string stdlib_dir;
   std::string results_md;  // write docs/results.md-style Markdown here
 };

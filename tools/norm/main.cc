@@ -106,6 +106,8 @@ int main(int argc, char** argv) {
   cmd_run->add_option("--explain", run.explain, "Explain an operator each cycle: which conditions match, which fails");
   cmd_run->add_flag("--timing", run.timing, "jsonl: add each step's time in nanoseconds");
   cmd_run->add_option("--seed", run.seed, "Seed of the selection among indifferent operators");
+  cmd_run->add_flag("--jit", run.jit,
+                    "Compile the network's alpha tests to native code (LLVM) first");
   cmd_run->add_option("--stdlib", run.stdlib_dir, "Read std.* modules from this folder");
 
   norm::cli::TestArgs test;
@@ -164,6 +166,8 @@ int main(int argc, char** argv) {
   cmd_exp->add_option("--miss", experiment.miss,
                       "perception: chance a person is missed in a frame");
   cmd_exp->add_flag("-q,--quiet", experiment.quiet, "No progress");
+  cmd_exp->add_flag("--jit", experiment.jit,
+                    "The norms' network in native code (LLVM): the same results");
   cmd_exp->add_option("--results-md", experiment.results_md,
                       "Also write the tables as Markdown to this file");
   norm::cli::MergeArgs merge;

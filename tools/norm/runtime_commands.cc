@@ -147,7 +147,16 @@ int run_run(const RunArgs& args) {
   if (!b.network) return 1;
   rt::AgentOptions ao;
   ao.seed = args.seed;
+  ao.jit = args.jit;
   rt::Agent agent(b.network, ao);
+  if (args.jit && !agent.jit_error().empty())
+    fmt::print(stderr, "norm: warning: --jit: {}; the network is interpreted\n", agent.jit_error());
+  else if (args.jit)
+    fmt::print(stderr,
+               "norm: jit: {} of {} alpha memories and {} join nodes in native code, compiled in "
+               "{:.1f} ms\n",
+               agent.jit_compiled(), agent.network().alpha.size(), agent.jit_compiled_joins(),
+               agent.jit_compile_ms());
   for (const std::string& e : args.explain)
     if (agent.network().find_production(e) == rt::kNil) {
       fmt::print(stderr, "norm: error: --explain: no operator or rule named `{}`\n", e);

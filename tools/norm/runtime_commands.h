@@ -21,6 +21,7 @@ struct RunArgs {
   std::vector<std::string> explain;  // operators to explain each cycle
   std::uint64_t seed = 1;
   bool timing = false;  // jsonl: the time of each step (not reproducible, so off by default)
+  bool jit = false;     // the network's tests in native code (runtime/jit)
   std::string stdlib_dir;
 };
 int run_run(const RunArgs& args);
