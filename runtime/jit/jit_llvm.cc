@@ -43,6 +43,41 @@ std::size_t Jit::compiled_joins() const {
 
 namespace {
 
+// compare()'s relations as LLVM predicates: reals ordered (`<>` unordered,
+// as !(a == b)), integers signed. SameType is handled apart.
+llvm::CmpInst::Predicate fpred(Rel r) {
+  switch (r) {
+    case Rel::Eq:
+      return llvm::CmpInst::FCMP_OEQ;
+    case Rel::Ne:
+      return llvm::CmpInst::FCMP_UNE;
+    case Rel::Lt:
+      return llvm::CmpInst::FCMP_OLT;
+    case Rel::Le:
+      return llvm::CmpInst::FCMP_OLE;
+    case Rel::Gt:
+      return llvm::CmpInst::FCMP_OGT;
+    default:
+      return llvm::CmpInst::FCMP_OGE;
+  }
+}
+llvm::CmpInst::Predicate ipred(Rel r) {
+  switch (r) {
+    case Rel::Eq:
+      return llvm::CmpInst::ICMP_EQ;
+    case Rel::Ne:
+      return llvm::CmpInst::ICMP_NE;
+    case Rel::Lt:
+      return llvm::CmpInst::ICMP_SLT;
+    case Rel::Le:
+      return llvm::CmpInst::ICMP_SLE;
+    case Rel::Gt:
+      return llvm::CmpInst::ICMP_SGT;
+    default:
+      return llvm::CmpInst::ICMP_SGE;
+  }
+}
+
 class Codegen {
  public:
   Codegen(const Network& net, llvm::LLVMContext& ctx, llvm::Module& mod)
@@ -137,27 +172,9 @@ class Codegen {
       } else {
         llvm::Value *lr = b_.CreateBitCast(lhs.bits, b_.getDoubleTy()),
                     *rr = b_.CreateBitCast(rhs.bits, b_.getDoubleTy());
-        llvm::Value *realc, *intc, *eq = b_.CreateICmpEQ(lhs.bits, rhs.bits);
-        switch (jt.rel) {
-          case Rel::Eq:
-            realc = b_.CreateFCmpOEQ(lr, rr), intc = eq;
-            break;
-          case Rel::Ne:
-            realc = b_.CreateFCmpUNE(lr, rr), intc = b_.CreateNot(eq);
-            break;
-          case Rel::Lt:
-            realc = b_.CreateFCmpOLT(lr, rr), intc = b_.CreateICmpSLT(lhs.bits, rhs.bits);
-            break;
-          case Rel::Le:
-            realc = b_.CreateFCmpOLE(lr, rr), intc = b_.CreateICmpSLE(lhs.bits, rhs.bits);
-            break;
-          case Rel::Gt:
-            realc = b_.CreateFCmpOGT(lr, rr), intc = b_.CreateICmpSGT(lhs.bits, rhs.bits);
-            break;
-          default:
-            realc = b_.CreateFCmpOGE(lr, rr), intc = b_.CreateICmpSGE(lhs.bits, rhs.bits);
-            break;
-        }
+        llvm::Value* eq = b_.CreateICmpEQ(lhs.bits, rhs.bits);
+        llvm::Value* realc = b_.CreateFCmp(fpred(jt.rel), lr, rr);
+        llvm::Value* intc = b_.CreateICmp(ipred(jt.rel), lhs.bits, rhs.bits);
         bool ordered = jt.rel != Rel::Eq && jt.rel != Rel::Ne;
         llvm::Value* k = lhs.kind;
         llvm::Value* is_real =
@@ -241,53 +258,13 @@ class Codegen {
     if (rel == Rel::SameType) return same;
     llvm::Value* pc;
     if (c.kind == VKind::Real) {
-      llvm::Value* k = llvm::ConstantFP::get(b_.getDoubleTy(), c.real);
-      switch (rel) {
-        case Rel::Eq:
-          pc = b_.CreateFCmpOEQ(real_, k);
-          break;
-        case Rel::Ne:
-          pc = b_.CreateFCmpUNE(real_, k);
-          break;
-        case Rel::Lt:
-          pc = b_.CreateFCmpOLT(real_, k);
-          break;
-        case Rel::Le:
-          pc = b_.CreateFCmpOLE(real_, k);
-          break;
-        case Rel::Gt:
-          pc = b_.CreateFCmpOGT(real_, k);
-          break;
-        default:
-          pc = b_.CreateFCmpOGE(real_, k);
-          break;
-      }
+      pc = b_.CreateFCmp(fpred(rel), real_, llvm::ConstantFP::get(b_.getDoubleTy(), c.real));
     } else if (c.kind == VKind::String || c.kind == VKind::Object) {
       llvm::Value* eq = b_.CreateICmpEQ(bits_, b_.getInt64(static_cast<std::uint64_t>(c.integer)));
       // equality only (ordered strings are left to the interpreter; identifiers have no order)
       pc = rel == Rel::Eq ? eq : rel == Rel::Ne ? b_.CreateNot(eq) : b_.getFalse();
     } else {
-      llvm::Value* k = b_.getInt64(static_cast<std::uint64_t>(c.integer));
-      switch (rel) {
-        case Rel::Eq:
-          pc = b_.CreateICmpEQ(bits_, k);
-          break;
-        case Rel::Ne:
-          pc = b_.CreateICmpNE(bits_, k);
-          break;
-        case Rel::Lt:
-          pc = b_.CreateICmpSLT(bits_, k);
-          break;
-        case Rel::Le:
-          pc = b_.CreateICmpSLE(bits_, k);
-          break;
-        case Rel::Gt:
-          pc = b_.CreateICmpSGT(bits_, k);
-          break;
-        default:
-          pc = b_.CreateICmpSGE(bits_, k);
-          break;
-      }
+      pc = b_.CreateICmp(ipred(rel), bits_, b_.getInt64(static_cast<std::uint64_t>(c.integer)));
     }
     // Values of another kind: only `<>` holds.
     return b_.CreateSelect(same, pc, rel == Rel::Ne ? b_.getTrue() : b_.getFalse());
