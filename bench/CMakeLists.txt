@@ -25,6 +25,7 @@ norm_warnings(norm_runtime_bench)
 
 add_executable(norm_crowd_bench crowd_bench.cc)
 target_link_libraries(norm_crowd_bench PRIVATE norm_sim norm_bench_gen benchmark::benchmark)
+target_compile_definitions(norm_crowd_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 norm_warnings(norm_crowd_bench)
 
 add_executable(norm_nav_bench nav_bench.cc)

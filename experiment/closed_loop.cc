@@ -10,6 +10,7 @@
 #include "experiment/binding.h"
 #include "nav/mppi.h"
 #include "nav/planner.h"
+#include "nav/velocity_smoother.h"
 #include "nav/waypoint.h"
 #include "runtime/network.h"
 #include "sim/crowd.h"
@@ -68,12 +69,15 @@ RunResult run_closed_loop(const RunSpec& spec) {
   sim::PerceptionConfig pc = cfg.perception;
   pc.seed = sub_seed(spec.seed, 3);
   sim::Perception perception(pc);
-  sim::RobotLimits lim;
-  lim.radius = sc.robot.radius;
-  lim.max_speed = sc.robot.max_speed;
+  // The robot's geometry and limits, from the scenario, for the base, the
+  // controller, the smoother and the planner alike.
+  const sim::RobotLimits& lim = sc.robot.limits;
   sim::RobotPlant robot({sc.robot.start, sc.robot.heading, 0, 0}, lim);
-  nav::GlobalPlanner planner(sc.world);
+  nav::PlannerConfig plc;
+  plc.robot_radius = lim.radius;
+  nav::GlobalPlanner planner(sc.world, plc);
   nav::MppiConfig mc;
+  mc.robot = lim;
   mc.samples = cfg.samples;
   mc.steps = cfg.steps;
   mc.dt = cfg.control_period;
@@ -82,6 +86,13 @@ RunResult run_closed_loop(const RunSpec& spec) {
   nav::SpeedLimitConfig lc;
   lc.mode = spec.system == System::NormsSmooth ? nav::LimitMode::Smooth : nav::LimitMode::Immediate;
   nav::Mppi mppi(sc.world, mc, lc);
+  nav::SmootherConfig smc = cfg.smoother;
+  smc.dt = cfg.control_period;
+  smc.accel = std::min(smc.accel, lim.accel);
+  smc.decel = std::min(smc.decel, lim.decel);
+  smc.emergency_decel = lim.decel;
+  smc.omega_accel = std::min(smc.omega_accel, lim.alpha);
+  nav::VelocitySmoother smoother(smc);
 
   const double dt = sc.time_step;
   const long sub = std::max(1L, std::lround(cfg.control_period / dt));
@@ -167,13 +178,17 @@ RunResult run_closed_loop(const RunSpec& spec) {
       goal_heading = std::atan2(face.y, face.x);
     }
     nav::Command cmd = mppi.compute(rs, plan.path, goal, near, goal_heading);
+    // The same smoother after the controller in every system; a stop (an
+    // error, or a limit of 0) is an emergency stop.
+    nav::VelocitySmoother::Out out =
+        smoother.step(cmd.v, cmd.w, rs.v, rs.omega, !cmd.ok || limit <= 0);
     // The world moves for one control period under that command.
     for (long k = 0; k < sub; ++k) {
       others[0] = robot.body();
       crowd.step(dt, others);
       bodies.clear();
       for (const sim::Pedestrian& p : crowd.people()) bodies.push_back(p.body);
-      robot.step(cmd.v, cmd.w, dt, sc.world, bodies);
+      robot.step(out.v, out.w, dt, sc.world, bodies);
       t += dt;
     }
     const sim::RobotState& after = robot.state();
@@ -182,6 +197,8 @@ RunResult run_closed_loop(const RunSpec& spec) {
     q.x = after.pos.x, q.y = after.pos.y, q.heading = after.heading, q.v = after.v,
     q.w = after.omega;
     q.limit = limit;
+    q.cmd_v = cmd.v;
+    q.ess = mppi.last_stats().ess;
     q.admissible = mppi.admissible_speed();
     q.norm_limit = settings.max_speed;
     q.goal_x = goal.x, q.goal_y = goal.y;
@@ -223,6 +240,9 @@ RunResult run_closed_loop(const RunSpec& spec) {
   r.metrics = compute_metrics(
       r.trace, duration, r.settled,
       static_cast<double>(robot.wall_collisions() + robot.people_collisions()), cfg.metrics);
+  r.metrics.contacts_robot_moving = robot.people_collisions_robot_moving();
+  r.metrics.contacts_people_moving = robot.people_collisions() - robot.people_collisions_robot_moving();
+  r.metrics.wall_contacts = robot.wall_collisions();
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

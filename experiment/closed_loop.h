@@ -16,6 +16,7 @@
 #include "experiment/metrics.h"
 #include "experiment/system.h"
 #include "experiment/trace.h"
+#include "nav/velocity_smoother.h"
 #include "norm/agent.h"
 #include "sim/perception.h"
 #include "sim/scenario.h"
@@ -39,6 +40,7 @@ struct LoopConfig {
   double replan_distance = 0.25;  // m: ... or sooner, when the waypoint moved this far
   double people_range = 8.0;      // m: people farther away are not given to the navigator
   double snapshot_every = 0;      // s between the replay's snapshots (0: none)
+  nav::SmootherConfig smoother;  // the velocity smoother, the same in every system
   bool jit = false;  // the norms' network in native code (runtime/jit; the same decisions)
   sim::PerceptionConfig perception;  // its seed is drawn from the run's seed
   MetricParams metrics;

@@ -15,11 +15,12 @@ Metrics compute_metrics(const Trace& trace, double duration, bool settled, doubl
   if (s.empty()) return m;
   std::size_t n = s.size(), applies = 0, violates = 0, still = 0;
   std::size_t intimate = 0, personal = 0, social = 0;
-  double excess_sum = 0, dist_sum = 0, speed_sum = 0, a2 = 0, j2 = 0, prev_a = 0;
+  double excess_sum = 0, dist_sum = 0, speed_sum = 0, a2 = 0, j2 = 0, prev_a = 0, dv2 = 0, ess = 0;
   m.min_distance = 1e9;
   for (std::size_t k = 0; k < n; ++k) {
     const Sample& q = s[k];
     dist_sum += q.target_distance;
+    ess += q.ess;
     double speed = std::fabs(q.v);
     speed_sum += speed;
     if (speed < p.moving_speed) ++still;
@@ -42,6 +43,7 @@ Metrics compute_metrics(const Trace& trace, double duration, bool settled, doubl
       // Differences of the measured speed: acceleration from the second
       // sample on, jerk from the third (the first has no previous acceleration).
       double a = (q.v - s[k - 1].v) / dt;
+      dv2 += (q.v - s[k - 1].v) * (q.v - s[k - 1].v);
       a2 += a * a;
       if (k > 1) {
         double j = (a - prev_a) / dt;
@@ -63,6 +65,8 @@ Metrics compute_metrics(const Trace& trace, double duration, bool settled, doubl
   m.violation_share =
       applies ? 100.0 * static_cast<double>(violates) / static_cast<double>(applies) : 0;
   m.violation = violates ? excess_sum / static_cast<double>(violates) : 0;
+  m.ess = ess / dn;
+  if (n > 1) m.speed_change = std::sqrt(dv2 / (dn - 1));
   if (n > 1) m.accel_energy = a2 / (dn - 1), m.accel_integral = a2 * dt;
   if (n > 2) m.jerk_energy = j2 / (dn - 2), m.jerk_integral = j2 * dt;
   if (m.min_distance >= 1e9) m.min_distance = 0;  // nobody else in the scenario
@@ -91,6 +95,11 @@ const std::vector<MetricInfo>& metric_infos() {
       {"path_length", "path length", "m", &Metrics::path_length, 1},
       {"not_moving", "time not moving", "%", &Metrics::not_moving, 1},
       {"success", "success", "", &Metrics::success, 2},
+      {"speed_change", "speed change per cycle (RMS)", "m/s", &Metrics::speed_change, 4},
+      {"ess", "effective sample size", "", &Metrics::ess, 0},
+      {"contacts_robot_moving", "contacts, robot moving toward the person", "", &Metrics::contacts_robot_moving, 1},
+      {"contacts_people_moving", "contacts, person walking into the robot", "", &Metrics::contacts_people_moving, 1},
+      {"wall_contacts", "wall contacts", "", &Metrics::wall_contacts, 1},
   };
   return infos;
 }

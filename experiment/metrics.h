@@ -39,6 +39,11 @@ struct Metrics {
   double path_length = 0;                         // m
   double not_moving = 0;                          // %, of the run
   double success = 0;  // 1: the person arrived and the robot settled, without a collision
+  double speed_change = 0;  // m/s, RMS change of the measured speed from one control cycle to the next
+  double ess = 0;           // the controller's mean effective sample size (of its samples)
+  double contacts_robot_moving = 0;   // contacts with people the robot drove into (of `collisions`)
+  double contacts_people_moving = 0;  // contacts of people walking into the robot (of `collisions`)
+  double wall_contacts = 0;           // contacts with walls (of `collisions`)
 };
 
 Metrics compute_metrics(const Trace& trace, double duration, bool settled, double collisions,

@@ -18,6 +18,8 @@ struct Sample {
   double heading = 0;             // rad
   double v = 0, w = 0;            // m/s, rad/s: the base's measured speed
   double limit = 1;               // m/s: the speed limit the navigator was given
+  double cmd_v = 0;               // m/s: the controller's command (before the velocity smoother)
+  double ess = 0;                 // the controller's effective sample size this cycle (of MppiConfig::samples)
   double admissible = 1;          // m/s: where the navigator's (smooth) limit had got to
   double norm_limit = 1;          // m/s: the reference norms' ^max-speed for this situation
   double target_distance = 0;     // m, robot centre to the followed person's centre

@@ -15,7 +15,7 @@ void run(const norm::sim::Scenario& s) {
   if (s.pedestrians.size() > 2000) return;  // big but valid: not this target's business
   norm::sim::Crowd c(s);
   norm::sim::Perception p;
-  norm::sim::Body robot{s.robot.start, {}, s.robot.radius};
+  norm::sim::Body robot{s.robot.start, {}, s.robot.limits.radius};
   for (int i = 0; i < 5; ++i) {
     c.step(s.time_step, {robot});
     p.perceive(s.world, robot, c);

@@ -1,101 +1,341 @@
-// The MPPI critics, each a small scorer of one rolled-out trajectory step,
-// tested alone (nav/critics_test.cc). A cost is added per trajectory; the
-// controller sums them. Distances in metres, speeds in m/s.
+// The MPPI critics: each a small scorer that adds its cost to every sample
+// of a block of rolled-out trajectories. These are the functions the
+// controller runs (nav/mppi.cc calls each of them per block of samples);
+// nav/critics_test.cc tests each alone against costs computed by hand.
+//
+// They are plain loops over float arrays, one time step of all samples at
+// a time, so that the compiler vectorizes them for whatever instruction set
+// the controller's kernel is compiled for (nav/mppi.cc compiles it twice
+// and picks one at run time). Distances in metres, speeds in m/s, time in s.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <vector>
 
-#include "sim/forces.h"
 #include "sim/geometry.h"
+#include "sim/world.h"
+
+#if defined(__GNUC__)
+#define NORM_CRITIC inline __attribute__((always_inline))
+#else
+#define NORM_CRITIC inline
+#endif
 
 namespace norm::nav {
 
 using sim::Vec2;
 
+// The critics' weights and shapes. A cost is compared with the softmax
+// temperature (MppiConfig::temperature): two samples whose costs differ by
+// one temperature weigh e times apart.
 struct CriticParams {
-  // Weights are relative to the softmax temperature (0.3): a cost
-  // difference of 1 between two samples weighs them e^3.3 apart.
-  double goal = 20.0;         // per m from the target point (on the path, ahead) at the trajectory's end
+  // Goal: the target point ahead on the path (see carrot()).
+  double goal = 4.0;             // per m from the target at the trajectory's end
   double lookahead_speed = 1.0;  // m/s: the target is this speed times the horizon ahead on the path
-  double path = 20.0;         // per m from the path, averaged over the trajectory
-  double obstacle = 80.0;     // per m inside `obstacle_margin` of the robot's clearance
+  // Path: the distance to the global plan.
+  double path = 4.0;        // per m from the path, averaged over the trajectory
+  int path_stride = 8;      // scored every this many steps (the path bends slowly)
+  int path_points = 24;     // at most this many points of the plan near the robot
+  // Walls (through the distance field).
+  double obstacle = 16.0;        // per m inside `obstacle_margin`, averaged over the trajectory
   double obstacle_margin = 0.4;  // m beyond the robot's radius where walls start to cost
-  double collision = 1e5;     // a trajectory that touches a wall
-  double social = 40.0;       // at the centre of a person's personal space, per step (averaged)
-  double social_front = 1.2;  // m: personal space ahead of a standing person ...
+  int wall_stride = 2;           // scored every this many steps (0.1 s: 10 cm at 1 m/s)
+  double collision = 1e4;        // a trajectory that touches a wall or a person
+  // People: an asymmetric Gaussian of personal space around where each
+  // person will be (constant velocity), stretched ahead of a walking one.
+  double social = 8.0;        // at the centre of a person's personal space, averaged over the trajectory
+  double social_front = 1.2;  // m: sigma ahead of a standing person ...
   double social_front_per_speed = 0.8;  // ... plus this many m per m/s they walk
-  double social_rear = 0.5;   // m behind
-  double social_side = 0.5;   // m to the sides
-  double forward = 20.0;      // per m/s of reversing, per second
-  double speed_limit = 200.0; // per (m/s)^2 above the admissible speed, per second
-  double path_angle = 8.0;    // per rad between the final heading and the way to the target ...
+  double social_rear = 0.5;   // m: sigma behind
+  double social_side = 0.5;   // m: sigma to the sides
+  double social_cutoff = 12;  // exponents beyond this cost nothing (e^-12 of the weight)
+  int people_stride = 4;      // the Gaussian every this many steps (0.2 s: it is 0.5 m wide or more)
+  int contact_stride = 2;     // contacts every this many steps (0.1 s: 10 cm at 1 m/s)
+  double predict_for = 2.8;   // s: people are rolled forward this long at constant velocity, then held
+  double contact_margin = 0.05;  // m: nearer a person than the two radii plus this is a collision
+  // Motion.
+  double forward = 4.0;       // per m/s of reversing, per second
+  double speed_limit = 40.0;  // per (m/s)^2 above the admissible speed, per second
+  double path_angle = 1.6;    // per rad between the final heading and the way to the target ...
   double path_angle_from = 0.785;  // ... when the robot now faces more than this (rad) away from it
-  double goal_angle = 6.0;         // per rad between the final heading and the goal's heading ...
+  double goal_angle = 1.2;         // per rad between the final heading and the goal's heading ...
   double goal_angle_within = 1.0;  // ... when the robot is this close (m) to the goal
 };
 
-// Distance to the goal (m) times the weight.
-inline double goal_cost(Vec2 end, Vec2 goal, const CriticParams& p) { return p.goal * sim::length(end - goal); }
+// A block of rolled-out trajectories: `n` samples over `steps` steps, step
+// t of sample k at [t * stride + k] (the batches are column-major), each
+// point the pose after that step's control (time (t + 1) dt).
+struct Trajectories {
+  const float* x = nullptr;  // m
+  const float* y = nullptr;  // m
+  const float* v = nullptr;  // m/s, the speed the base reaches
+  const float* end_c = nullptr;  // cos of the final heading, [k]
+  const float* end_s = nullptr;  // sin of the final heading, [k]
+  int n = 0, steps = 0;
+  long stride = 0;   // of x and y
+  float dt = 0.05f;  // s per step
+  long vstride = 0;  // of v
+  const float* X(int t) const { return x + t * stride; }
+  const float* Y(int t) const { return y + t * stride; }
+  const float* V(int t) const { return v + t * vstride; }
+};
+
+// A person as the critics see them.
+struct PersonTrack {
+  Vec2 pos, vel;  // m, m/s
+  double radius = 0.25;  // m
+};
 
 // The distance from a point to a polyline (m).
 double distance_to_path(Vec2 q, const std::vector<Vec2>& path);
 
-// Walls: 0 beyond the margin, growing linearly inside it; a collision
-// (clearance below the robot's radius) costs `collision`.
-inline double obstacle_cost(double clearance, double radius, const CriticParams& p) {
-  if (clearance < radius) return p.collision;
-  double inside = p.obstacle_margin - (clearance - radius);
-  return inside > 0 ? p.obstacle * inside : 0;
+namespace detail {
+// e^-e for e in [0, 80] (and e^-80 beyond): 2^z = 2^k 2^f, k = z rounded
+// (by adding and taking away 1.5 * 2^23), f in [-0.5, 0.5], 2^f by its
+// Taylor polynomial of degree 6. Relative error under 1e-5 (the float
+// product e * log2(e)); exact at e = 0. Written so that it vectorizes, as
+// libm's expf does not; the cap keeps results clear of subnormal floats,
+// whose arithmetic is a hundred times slower.
+NORM_CRITIC float exp_neg(float e) {
+  float z = std::min(e, 80.0f) * -1.44269504f;  // log2 of the result, in [-115.5, 0]
+  float k = (z + 12582912.0f) - 12582912.0f;    // z rounded to an integer
+  float f = z - k;
+  float p = 1.5403530e-4f;
+  p = p * f + 1.3333558e-3f;
+  p = p * f + 9.6181291e-3f;
+  p = p * f + 5.5504109e-2f;
+  p = p * f + 2.4022651e-1f;
+  p = p * f + 6.9314718e-1f;
+  p = p * f + 1.0f;
+  std::int32_t bits = (static_cast<std::int32_t>(k) + 127) << 23;  // 2^k
+  float scale;
+  std::memcpy(&scale, &bits, sizeof scale);
+  return p * scale;
 }
 
-// The social (proxemic) cost of standing at q near a person: an asymmetric
-// Gaussian (the social costmap layers' formulation), stretched ahead of the
-// person in the direction they walk.
-inline double social_cost(Vec2 q, const sim::Body& person, const CriticParams& p) {
-  Vec2 d = q - person.pos;
-  double speed = sim::length(person.vel);
-  Vec2 ahead = speed > 0.05 ? person.vel * (1 / speed) : Vec2{1, 0};
-  double along = sim::dot(d, ahead), side = sim::cross(ahead, d);
-  double sa = along > 0 ? (speed > 0.05 ? p.social_front + p.social_front_per_speed * speed : p.social_rear) : p.social_rear;
-  double e = along * along / (2 * sa * sa) + side * side / (2 * p.social_side * p.social_side);
-  return e > 12 ? 0 : p.social * std::exp(-e);
+// The bounding box of n points: {x min, y min, x max, y max}, with eight
+// lanes of minima and maxima so that the loop vectorizes (a plain min
+// reduction does not, without -ffast-math).
+NORM_CRITIC void bounds(const float* X, const float* Y, int n, float* out) {
+  float lo_x[8], lo_y[8], hi_x[8], hi_y[8];
+  for (int j = 0; j < 8; ++j) lo_x[j] = hi_x[j] = X[0], lo_y[j] = hi_y[j] = Y[0];
+  int k = 0;
+  for (; k + 8 <= n; k += 8)
+    for (int j = 0; j < 8; ++j) {
+      lo_x[j] = std::min(lo_x[j], X[k + j]), hi_x[j] = std::max(hi_x[j], X[k + j]);
+      lo_y[j] = std::min(lo_y[j], Y[k + j]), hi_y[j] = std::max(hi_y[j], Y[k + j]);
+    }
+  for (; k < n; ++k)
+    lo_x[0] = std::min(lo_x[0], X[k]), hi_x[0] = std::max(hi_x[0], X[k]), lo_y[0] = std::min(lo_y[0], Y[k]),
+    hi_y[0] = std::max(hi_y[0], Y[k]);
+  out[0] = *std::min_element(lo_x, lo_x + 8), out[1] = *std::min_element(lo_y, lo_y + 8);
+  out[2] = *std::max_element(hi_x, hi_x + 8), out[3] = *std::max_element(hi_y, hi_y + 8);
+}
+}  // namespace detail
+
+// Goal: the distance from each trajectory's end to the target, times the weight.
+NORM_CRITIC void goal_critic(const Trajectories& r, Vec2 target, const CriticParams& p, float* cost) {
+  const float* X = r.X(r.steps - 1);
+  const float* Y = r.Y(r.steps - 1);
+  const float tx = static_cast<float>(target.x), ty = static_cast<float>(target.y), w = static_cast<float>(p.goal);
+  for (int k = 0; k < r.n; ++k) {
+    float dx = X[k] - tx, dy = Y[k] - ty;
+    cost[k] += w * std::sqrt(dx * dx + dy * dy);
+  }
 }
 
-// Reversing costs, per second of it.
-inline double forward_cost(double v, double dt, const CriticParams& p) { return v < 0 ? p.forward * -v * dt : 0; }
-
-// Going faster than the admissible speed, per second.
-inline double speed_limit_cost(double v, double limit, double dt, const CriticParams& p) {
-  double over = v - limit;
-  return over > 0 ? p.speed_limit * over * over * dt : 0;
+// Path: the mean distance to the plan's segments (`local`, a few points),
+// sampled every `path_stride` steps (each sample stands for that many).
+NORM_CRITIC void path_critic(const Trajectories& r, const std::vector<Vec2>& local, const CriticParams& p,
+                             float* cost, float* scratch) {
+  if (local.empty()) return;
+  const int stride = std::max(1, p.path_stride);
+  const float w = static_cast<float>(p.path) * static_cast<float>(stride) / static_cast<float>(r.steps);
+  for (int t = stride - 1; t < r.steps; t += stride) {
+    const float* X = r.X(t);
+    const float* Y = r.Y(t);
+    float* best = scratch;
+    for (int k = 0; k < r.n; ++k) best[k] = std::numeric_limits<float>::max();
+    if (local.size() == 1) {
+      float ax = static_cast<float>(local[0].x), ay = static_cast<float>(local[0].y);
+      for (int k = 0; k < r.n; ++k) best[k] = (X[k] - ax) * (X[k] - ax) + (Y[k] - ay) * (Y[k] - ay);
+    }
+    for (std::size_t j = 1; j < local.size(); ++j) {
+      float ax = static_cast<float>(local[j - 1].x), ay = static_cast<float>(local[j - 1].y);
+      float dx = static_cast<float>(local[j].x) - ax, dy = static_cast<float>(local[j].y) - ay;
+      float len2 = dx * dx + dy * dy, inv = len2 > 0 ? 1 / len2 : 0;
+      for (int k = 0; k < r.n; ++k) {
+        float rx = X[k] - ax, ry = Y[k] - ay;
+        float u = std::clamp((rx * dx + ry * dy) * inv, 0.0f, 1.0f);
+        float ex = rx - u * dx, ey = ry - u * dy;
+        best[k] = std::min(best[k], ex * ex + ey * ey);
+      }
+    }
+    for (int k = 0; k < r.n; ++k) cost[k] += w * std::sqrt(best[k]);
+  }
 }
 
-// Facing the way to go (Nav2's path-angle critic): while the robot faces
-// more than `path_angle_from` away from the target, each trajectory pays
-// for the angle between its final heading and the way from its end to the
+// The distance field at n points (bilinear, clearance_f's arithmetic).
+// When every point is on the grid (the usual case) the loop has no call
+// in it and vectorizes with gathers; otherwise the points off the grid
+// take the exact distance.
+NORM_CRITIC void clearance_at(const sim::DistanceField& field, const float* X, const float* Y, int n, float* out) {
+  const sim::DistanceField::Grid g = field.grid();
+  float b[4];
+  detail::bounds(X, Y, n, b);
+  bool inside = (b[0] - g.ox) * g.inv_res >= 0 && (b[1] - g.oy) * g.inv_res >= 0 &&
+                (b[2] - g.ox) * g.inv_res < g.max_fx && (b[3] - g.oy) * g.inv_res < g.max_fy;
+  const int nx = static_cast<int>(g.nx);
+  if (inside) {
+    for (int k = 0; k < n; ++k) {
+      float fx = (X[k] - g.ox) * g.inv_res, fy = (Y[k] - g.oy) * g.inv_res;
+      int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
+      float tx = fx - static_cast<float>(ix), ty = fy - static_cast<float>(iy);
+      int i = iy * nx + ix;
+      out[k] = (g.d[i] * (1 - tx) + g.d[i + 1] * tx) * (1 - ty) + (g.d[i + nx] * (1 - tx) + g.d[i + nx + 1] * tx) * ty;
+    }
+    return;
+  }
+  for (int k = 0; k < n; ++k) out[k] = field.clearance_f(X[k], Y[k]);
+}
+
+// Walls: every `wall_stride` steps, the depth inside the margin beyond the
+// robot's radius, times the weight, averaged over the trajectory (each
+// look stands for `wall_stride` steps); a clearance below the radius marks
+// the trajectory as colliding. Between two looks the clearance changes by
+// at most the distance moved (10 cm at 1 m/s), which the margin covers.
+NORM_CRITIC void obstacle_critic(const Trajectories& r, const sim::World& world, double radius,
+                                 const CriticParams& p, float* cost, float* collided, float* scratch) {
+  if (world.walls.empty()) return;
+  const int stride = std::max(1, p.wall_stride);
+  const float rad = static_cast<float>(radius), margin = static_cast<float>(p.obstacle_margin);
+  const float w = static_cast<float>(p.obstacle) * static_cast<float>(stride) / static_cast<float>(r.steps);
+  for (int t = stride - 1; t < r.steps; t += stride) {
+    clearance_at(world.field, r.X(t), r.Y(t), r.n, scratch);
+    for (int k = 0; k < r.n; ++k) {
+      cost[k] += w * std::max(0.0f, margin - (scratch[k] - rad));
+      collided[k] = std::max(collided[k], scratch[k] < rad ? 1.0f : 0.0f);
+    }
+  }
+}
+
+// People: every `people_stride` steps, each person's personal space where
+// they will be then (rolled forward at their velocity for at most
+// `predict_for` seconds): an asymmetric Gaussian, sigma `social_front` (+
+// `social_front_per_speed` per m/s) ahead of a walking person and
+// `social_rear` behind and to a standing one's front, `social_side` to the
+// sides; times the weight, averaged over the trajectory. Every
+// `contact_stride` steps, nearer than the two radii plus `contact_margin`
+// marks the trajectory as colliding. A look at a block of samples all of
+// whose points lie where the Gaussian is cut off and no contact is
+// possible (a bounding-box test in the person's frame) is skipped: it
+// would add exactly nothing.
+NORM_CRITIC void social_critic(const Trajectories& r, const std::vector<PersonTrack>& people, double radius,
+                               const CriticParams& p, float* cost, float* collided) {
+  const int stride = std::max(1, p.people_stride), cstride = std::max(1, p.contact_stride);
+  const float w = static_cast<float>(p.social) * static_cast<float>(stride) / static_cast<float>(r.steps);
+  const float cut = static_cast<float>(p.social_cutoff);
+  const float inv_side = static_cast<float>(1 / (2 * p.social_side * p.social_side));
+  const float inv_rear = static_cast<float>(1 / (2 * p.social_rear * p.social_rear));
+  // each look's bounding box of the block (the same for every person)
+  const int looks = std::min(stride, cstride);
+  std::vector<float> box(static_cast<std::size_t>(4 * (r.steps / looks + 1)));
+  for (int t = looks - 1, i = 0; t < r.steps; t += looks, i += 4) detail::bounds(r.X(t), r.Y(t), r.n, &box[static_cast<std::size_t>(i)]);
+  for (const PersonTrack& b : people) {
+    double speed = sim::length(b.vel);
+    bool walking = speed > 0.05;
+    float ax = walking ? static_cast<float>(b.vel.x / speed) : 1.0f, ay = walking ? static_cast<float>(b.vel.y / speed) : 0.0f;
+    double front = walking ? p.social_front + p.social_front_per_speed * speed : p.social_rear;
+    float inv_front = static_cast<float>(1 / (2 * front * front));
+    double reach = radius + b.radius + p.contact_margin;
+    float rr = static_cast<float>(reach * reach);
+    for (int t = looks - 1; t < r.steps; t += looks) {
+      bool gauss = (t + 1) % stride == 0, touch = (t + 1) % cstride == 0;
+      if (!gauss && !touch) continue;
+      double ahead = std::min((t + 1) * static_cast<double>(r.dt), p.predict_for);
+      float bx = static_cast<float>(b.pos.x + b.vel.x * ahead), by = static_cast<float>(b.pos.y + b.vel.y * ahead);
+      const float* X = r.X(t);
+      const float* Y = r.Y(t);
+      // the block's bounding box, in the person's frame
+      const float* bb = &box[static_cast<std::size_t>(4 * (t / looks))];
+      float x0 = bb[0], y0 = bb[1], x1 = bb[2], y1 = bb[3];
+      float a0 = 1e30f, a1 = -1e30f, s0 = 1e30f, s1 = -1e30f;
+      for (float cx : {x0, x1})
+        for (float cy : {y0, y1}) {
+          float along = (cx - bx) * ax + (cy - by) * ay, side = (cy - by) * ax - (cx - bx) * ay;
+          a0 = std::min(a0, along), a1 = std::max(a1, along), s0 = std::min(s0, side), s1 = std::max(s1, side);
+        }
+      float an = a0 > 0 ? a0 : (a1 < 0 ? a1 : 0.0f), sn = s0 > 0 ? s0 : (s1 < 0 ? s1 : 0.0f);
+      float e_low = (an > 0 ? an * an * inv_front : an * an * inv_rear) + sn * sn * inv_side;
+      float d_low = an * an + sn * sn;  // a lower bound of the squared distance
+      gauss = gauss && e_low <= cut;
+      touch = touch && d_low < rr;
+      if (gauss) {
+        for (int k = 0; k < r.n; ++k) {
+          float dx = X[k] - bx, dy = Y[k] - by;
+          float along = dx * ax + dy * ay, side = dy * ax - dx * ay;
+          float fa = std::max(along, 0.0f), ba = std::min(along, 0.0f);
+          float e = fa * fa * inv_front + ba * ba * inv_rear + side * side * inv_side;
+          cost[k] += e > cut ? 0.0f : w * detail::exp_neg(e);
+        }
+      }
+      if (touch)
+        for (int k = 0; k < r.n; ++k) {
+          float dx = X[k] - bx, dy = Y[k] - by;
+          collided[k] = std::max(collided[k], dx * dx + dy * dy < rr ? 1.0f : 0.0f);
+        }
+    }
+  }
+}
+
+// A colliding trajectory (walls or people) costs `collision`.
+NORM_CRITIC void collision_critic(int n, const float* collided, const CriticParams& p, float* cost) {
+  const float w = static_cast<float>(p.collision);
+  for (int k = 0; k < n; ++k) cost[k] += w * collided[k];
+}
+
+// Reversing costs `forward` per m/s, per second of it; going faster than
+// the admissible speed costs `speed_limit` per (m/s)^2, per second.
+NORM_CRITIC void motion_critic(const Trajectories& r, double admissible, const CriticParams& p, float* cost) {
+  const float back = static_cast<float>(p.forward) * r.dt, over = static_cast<float>(p.speed_limit) * r.dt;
+  const float adm = static_cast<float>(admissible);
+  for (int t = 0; t < r.steps; ++t) {
+    const float* V = r.V(t);
+    for (int k = 0; k < r.n; ++k) {
+      float excess = std::max(V[k] - adm, 0.0f);
+      cost[k] += std::max(-V[k], 0.0f) * back + excess * excess * over;
+    }
+  }
+}
+
+// Facing the way to go (Nav2's path-angle critic; the controller runs it
+// while the robot faces more than `path_angle_from` away from the target):
+// the angle between each final heading and the way from its end to the
 // target, so turning round beats creeping backwards.
-inline double path_angle_cost(double start_heading, Vec2 start, double end_heading, Vec2 end,
-                              Vec2 target, const CriticParams& p) {
-  auto off = [](double heading, Vec2 from, Vec2 to) {
-    Vec2 d = to - from;
-    double l = sim::length(d);
-    if (l < 1e-9) return 0.0;
-    double c = (std::cos(heading) * d.x + std::sin(heading) * d.y) / l;
-    return std::acos(std::clamp(c, -1.0, 1.0));
-  };
-  if (off(start_heading, start, target) <= p.path_angle_from) return 0;
-  return p.path_angle * off(end_heading, end, target);
+NORM_CRITIC void path_angle_critic(const Trajectories& r, Vec2 target, const CriticParams& p, float* cost) {
+  const float* X = r.X(r.steps - 1);
+  const float* Y = r.Y(r.steps - 1);
+  const float tx = static_cast<float>(target.x), ty = static_cast<float>(target.y), w = static_cast<float>(p.path_angle);
+  for (int k = 0; k < r.n; ++k) {
+    float gx = tx - X[k], gy = ty - Y[k], d = std::sqrt(gx * gx + gy * gy);
+    if (d < 1e-6f) continue;
+    float c = std::clamp((r.end_c[k] * gx + r.end_s[k] * gy) / d, -1.0f, 1.0f);
+    cost[k] += w * std::acos(c);
+  }
 }
 
-// Arriving facing the right way (Nav2's goal-angle critic): within
-// `goal_angle_within` of the goal, each trajectory pays for the angle
-// between its final heading and the goal's (none when that is NaN).
-inline double goal_angle_cost(double distance_to_goal, double end_heading, double goal_heading,
-                              const CriticParams& p) {
-  if (!(distance_to_goal <= p.goal_angle_within) || !std::isfinite(goal_heading)) return 0;
-  return p.goal_angle * std::acos(std::clamp(std::cos(end_heading - goal_heading), -1.0, 1.0));
+// Arriving facing the right way (Nav2's goal-angle critic; the controller
+// runs it within `goal_angle_within` of the goal when a heading is asked
+// for): the angle between each final heading and the goal's.
+NORM_CRITIC void goal_angle_critic(const Trajectories& r, double goal_heading, const CriticParams& p, float* cost) {
+  const float gc = static_cast<float>(std::cos(goal_heading)), gs = static_cast<float>(std::sin(goal_heading));
+  const float w = static_cast<float>(p.goal_angle);
+  for (int k = 0; k < r.n; ++k)
+    cost[k] += w * std::acos(std::clamp(r.end_c[k] * gc + r.end_s[k] * gs, -1.0f, 1.0f));
 }
 
 }  // namespace norm::nav

@@ -1,56 +1,174 @@
-// Each critic alone, against costs computed by hand.
+// Each critic alone, as the controller runs it, against costs computed by
+// hand on a few trajectories laid out by hand.
 #include "nav/critics.h"
 
 #include <doctest/doctest.h>
 
-#include <limits>
+#include <cmath>
+#include <vector>
 
 using namespace norm;
 using namespace norm::nav;
 
-TEST_CASE("critics: goal, path, obstacle, forward, speed limit") {
+namespace {
+
+// `n` trajectories over `steps` steps, each standing still at its own
+// point with its own speed and final heading.
+struct Layout {
+  int n, steps;
+  std::vector<float> x, y, v, c, s;
+  Layout(std::vector<Vec2> at, int steps_, std::vector<float> speed = {}, std::vector<float> heading = {})
+      : n(static_cast<int>(at.size())), steps(steps_) {
+    for (int t = 0; t < steps; ++t)
+      for (int k = 0; k < n; ++k) {
+        x.push_back(static_cast<float>(at[static_cast<std::size_t>(k)].x));
+        y.push_back(static_cast<float>(at[static_cast<std::size_t>(k)].y));
+        v.push_back(speed.empty() ? 0.0f : speed[static_cast<std::size_t>(k)]);
+      }
+    for (int k = 0; k < n; ++k) {
+      float h = heading.empty() ? 0.0f : heading[static_cast<std::size_t>(k)];
+      c.push_back(std::cos(h));
+      s.push_back(std::sin(h));
+    }
+  }
+  Trajectories view() const { return {x.data(), y.data(), v.data(), c.data(), s.data(), n, steps, n, 0.05f, n}; }
+  std::vector<float> zeros() const { return std::vector<float>(static_cast<std::size_t>(n), 0.0f); }
+};
+
+}  // namespace
+
+TEST_CASE("goal critic: the weight times the end's distance to the target") {
   CriticParams p;
-  CHECK(goal_cost({3, 4}, {0, 0}, p) == doctest::Approx(100.0));  // 20 per m, 5 m away
-  CHECK(distance_to_path({1, 1}, {{0, 0}, {2, 0}}) == doctest::Approx(1.0));
-  CHECK(distance_to_path({3, 0}, {{0, 0}, {2, 0}}) == doctest::Approx(1.0));  // beyond the end
-  CHECK(obstacle_cost(2.0, 0.27, p) == 0);                                  // beyond the 0.4 m margin
-  CHECK(obstacle_cost(0.47, 0.27, p) == doctest::Approx(80.0 * 0.2));       // 0.2 m inside the margin
-  CHECK(obstacle_cost(0.2, 0.27, p) == p.collision);                        // touching
-  CHECK(forward_cost(-0.5, 0.05, p) == doctest::Approx(20.0 * 0.5 * 0.05));
-  CHECK(forward_cost(0.5, 0.05, p) == 0);
-  CHECK(speed_limit_cost(0.6, 0.4, 0.05, p) == doctest::Approx(200.0 * 0.04 * 0.05));
-  CHECK(speed_limit_cost(0.3, 0.4, 0.05, p) == 0);
+  p.goal = 4;
+  Layout l({{3, 4}, {0, 0}}, 3);
+  std::vector<float> cost = l.zeros();
+  goal_critic(l.view(), {0, 0}, p, cost.data());
+  CHECK(cost[0] == doctest::Approx(20.0));  // 5 m away
+  CHECK(cost[1] == 0);
 }
 
-TEST_CASE("critics: the social cost is an asymmetric Gaussian, longer ahead of a walking person") {
+TEST_CASE("path critic: the mean distance to the plan's segments, every path_stride steps") {
   CriticParams p;
-  sim::Body standing{{0, 0}, {0, 0}, 0.25};
-  CHECK(social_cost({0, 0}, standing, p) == doctest::Approx(40.0));
-  CHECK(social_cost({0, 0.5}, standing, p) == doctest::Approx(40.0 * std::exp(-0.5)));  // one sigma to the side
-  sim::Body walking{{0, 0}, {1, 0}, 0.25};  // 1 m/s east: 2 m ahead
-  CHECK(social_cost({2, 0}, walking, p) == doctest::Approx(40.0 * std::exp(-0.5)));
-  CHECK(social_cost({-0.5, 0}, walking, p) == doctest::Approx(40.0 * std::exp(-0.5)));  // 0.5 m behind
-  CHECK(social_cost({2, 0}, walking, p) > social_cost({-2, 0}, walking, p));
-  CHECK(social_cost({10, 10}, walking, p) == 0);
+  p.path = 4, p.path_stride = 4;
+  // 8 steps: looks at steps 3 and 7, each standing for 4 of the 8 steps
+  Layout l({{1, 1}, {3, 0}, {1, 0}}, 8);
+  std::vector<float> cost = l.zeros(), scratch = l.zeros();
+  path_critic(l.view(), {{0, 0}, {2, 0}}, p, cost.data(), scratch.data());
+  CHECK(cost[0] == doctest::Approx(4.0));  // 1 m off the segment
+  CHECK(cost[1] == doctest::Approx(4.0));  // 1 m beyond its end
+  CHECK(cost[2] == doctest::Approx(0.0));  // on it
+  std::vector<float> single = l.zeros();
+  path_critic(l.view(), {{1, 0}}, p, single.data(), scratch.data());  // a plan of one point
+  CHECK(single[0] == doctest::Approx(4.0));
+  CHECK(single[1] == doctest::Approx(8.0));
 }
 
-TEST_CASE("path angle: off while the robot faces the target; the final heading's angle to it when it faces away") {
+TEST_CASE("obstacle critic: the depth inside the margin, and a collision below the radius") {
+  sim::World w;
+  w.walls = {{{-10, 0}, {10, 0}}};
+  w.finish();
   CriticParams p;
-  // Facing the target (0.3 rad off, under 0.785): no cost, whatever the end.
-  CHECK(path_angle_cost(0.3, {0, 0}, 3.0, {1, 0}, {5, 0}, p) == 0);
-  // Facing away (pi): the end at (1, 0) heading pi/2, target (5, 0): the
-  // angle from +y to +x is pi/2, so the cost is 8 * pi/2.
-  CHECK(path_angle_cost(3.14159265, {0, 0}, 1.5707963, {1, 0}, {5, 0}, p) == doctest::Approx(8 * 1.5707963));
-  // Turned round by the end: nothing to pay.
-  CHECK(path_angle_cost(3.14159265, {0, 0}, 0.0, {1, 0}, {5, 0}, p) == doctest::Approx(0).epsilon(1e-9));
+  p.obstacle = 16, p.obstacle_margin = 0.4, p.wall_stride = 2;
+  // 4 steps: looks at steps 1 and 3, each for 2 of the 4, so the mean depth is the depth
+  Layout l({{0, 0.5}, {0, 2.0}, {0, 0.2}}, 4);
+  std::vector<float> cost = l.zeros(), hit = l.zeros(), scratch = l.zeros();
+  obstacle_critic(l.view(), w, 0.3, p, cost.data(), hit.data(), scratch.data());
+  CHECK(cost[0] == doctest::Approx(16 * 0.2).epsilon(1e-4));  // 0.5 from the wall: 0.2 inside 0.3 + 0.4
+  CHECK(cost[1] == 0);                                       // beyond the margin
+  CHECK(cost[2] == doctest::Approx(16 * 0.5).epsilon(1e-4));
+  CHECK(hit[0] == 0);
+  CHECK(hit[1] == 0);
+  CHECK(hit[2] == 1);  // 0.2 m from the wall, radius 0.3
+  std::vector<float> none = l.zeros();
+  obstacle_critic(l.view(), sim::World{}, 0.3, p, none.data(), hit.data(), scratch.data());
+  CHECK(none[0] == 0);  // no walls, no cost
 }
 
-TEST_CASE("goal angle: only near the goal; the angle between the final heading and the goal's") {
+TEST_CASE("social critic: an asymmetric Gaussian around where each person will be") {
   CriticParams p;
-  CHECK(goal_angle_cost(1.5, 0.0, 1.0, p) == 0);  // farther than 1 m
-  CHECK(goal_angle_cost(0.5, 0.0, std::numeric_limits<double>::quiet_NaN(), p) ==
-        0);                                                          // no heading wanted
-  CHECK(goal_angle_cost(0.5, 0.0, 1.0, p) == doctest::Approx(6.0));  // 1 rad off: 6 per rad
-  CHECK(goal_angle_cost(0.5, 3.0, -3.0, p) ==
-        doctest::Approx(6.0 * (2 * 3.14159265358979 - 6.0)));  // the short way round
+  p.social = 8, p.people_stride = 2, p.social_front = 1.2, p.social_front_per_speed = 0.8;
+  p.social_rear = 0.5, p.social_side = 0.5, p.contact_margin = 0.05;
+  // 2 steps: one look, at step 1, 0.1 s ahead; it stands for both steps
+  const double e05 = std::exp(-0.5);
+  SUBCASE("standing: sigma 0.5 all round") {
+    Layout l({{0, 0}, {0, 0.5}, {-0.5, 0}, {0.5, 0}, {5, 5}}, 2);
+    std::vector<float> cost = l.zeros(), hit = l.zeros();
+    social_critic(l.view(), {{{0, 0}, {0, 0}, 0.25}}, 0.3, p, cost.data(), hit.data());
+    CHECK(cost[0] == doctest::Approx(8.0));
+    CHECK(cost[1] == doctest::Approx(8 * e05).epsilon(1e-5));  // one sigma to the side
+    CHECK(cost[2] == doctest::Approx(8 * e05).epsilon(1e-5));  // behind
+    CHECK(cost[3] == doctest::Approx(8 * e05).epsilon(1e-5));  // ahead: a standing person's front is short too
+    CHECK(cost[4] == 0);                                       // e = 100: cut off
+    CHECK(hit[0] == 1);  // on top of them
+    CHECK(hit[1] == 1);  // 0.5 m: under 0.3 + 0.25 + 0.05
+    CHECK(hit[4] == 0);
+  }
+  SUBCASE("walking at 1 m/s: 2 m ahead, 0.5 m behind, measured from 0.1 s on") {
+    Layout l({{2.1, 0}, {-0.4, 0}, {-1.9, 0}}, 2);
+    std::vector<float> cost = l.zeros(), hit = l.zeros();
+    social_critic(l.view(), {{{0, 0}, {1, 0}, 0.25}}, 0.3, p, cost.data(), hit.data());
+    CHECK(cost[0] == doctest::Approx(8 * e05).epsilon(1e-5));  // 2 m ahead of (0.1, 0)
+    CHECK(cost[1] == doctest::Approx(8 * e05).epsilon(1e-5));  // 0.5 m behind it
+    CHECK(cost[2] == doctest::Approx(8 * std::exp(-8.0)).epsilon(1e-4));  // 2 m behind: 4 sigma
+    CHECK(hit[0] == 0);
+    CHECK(hit[1] == 1);  // 0.5 m from where they will be: under 0.3 + 0.25 + 0.05
+    CHECK(hit[2] == 0);
+  }
+  SUBCASE("the prediction stops at predict_for") {
+    p.predict_for = 0.05;  // the look at 0.1 s sees them where they are at 0.05 s
+    Layout l({{2.05, 0}}, 2);
+    std::vector<float> cost = l.zeros(), hit = l.zeros();
+    social_critic(l.view(), {{{0, 0}, {1, 0}, 0.25}}, 0.3, p, cost.data(), hit.data());
+    CHECK(cost[0] == doctest::Approx(8 * e05).epsilon(1e-5));
+  }
+  SUBCASE("each person adds") {
+    Layout l({{0, 0}}, 2);
+    std::vector<float> cost = l.zeros(), hit = l.zeros();
+    social_critic(l.view(), {{{0, 0}, {0, 0}, 0.25}, {{0, 0.5}, {0, 0}, 0.25}}, 0.3, p, cost.data(), hit.data());
+    CHECK(cost[0] == doctest::Approx(8 + 8 * e05).epsilon(1e-5));
+  }
+}
+
+TEST_CASE("collision, motion and the angle critics") {
+  CriticParams p;
+  p.collision = 1e4, p.forward = 4, p.speed_limit = 40, p.path_angle = 1.6, p.goal_angle = 1.2;
+  std::vector<float> hit = {0, 1}, cost = {0, 0};
+  collision_critic(2, hit.data(), p, cost.data());
+  CHECK(cost[0] == 0);
+  CHECK(cost[1] == doctest::Approx(1e4));
+
+  // two steps of 0.05 s: reversing at 0.5 m/s; 0.2 m/s over a limit of 0.4; within it
+  Layout l({{0, 0}, {0, 0}, {0, 0}}, 2, {-0.5f, 0.6f, 0.3f});
+  std::vector<float> m = l.zeros();
+  motion_critic(l.view(), 0.4, p, m.data());
+  CHECK(m[0] == doctest::Approx(2 * 4 * 0.5 * 0.05));
+  CHECK(m[1] == doctest::Approx(2 * 40 * 0.04 * 0.05));
+  CHECK(m[2] == 0);
+
+  // ends at (1, 0): heading +y (pi/2 off the way to (5, 0)), +x (on it), -x (pi off)
+  Layout a({{1, 0}, {1, 0}, {1, 0}}, 1, {}, {1.5707963f, 0.0f, 3.14159265f});
+  std::vector<float> pa = a.zeros();
+  path_angle_critic(a.view(), {5, 0}, p, pa.data());
+  CHECK(pa[0] == doctest::Approx(1.6 * 1.5707963).epsilon(1e-5));
+  CHECK(pa[1] == doctest::Approx(0).epsilon(1e-3));
+  CHECK(pa[2] == doctest::Approx(1.6 * 3.14159265).epsilon(1e-3));
+  std::vector<float> ga = a.zeros();
+  goal_angle_critic(a.view(), 1.5707963, p, ga.data());  // the goal's heading: +y
+  CHECK(ga[0] == doctest::Approx(0).epsilon(1e-3));
+  CHECK(ga[1] == doctest::Approx(1.2 * 1.5707963).epsilon(1e-5));
+  CHECK(ga[2] == doctest::Approx(1.2 * 1.5707963).epsilon(1e-5));
+}
+
+TEST_CASE("the critics' exponential against libm's over its range") {
+  double worst = 0;
+  for (int i = 0; i <= 80000; ++i) {
+    float e = static_cast<float>(i) * 0.001f;
+    double want = std::exp(-static_cast<double>(e));
+    worst = std::max(worst, std::fabs(static_cast<double>(detail::exp_neg(e)) - want) / want);
+  }
+  MESSAGE("largest relative error " << worst);
+  CHECK(worst < 1e-5);
+  CHECK(detail::exp_neg(0) == 1.0f);
+  CHECK(detail::exp_neg(1e6f) == detail::exp_neg(80.0f));  // capped, never subnormal
+  CHECK(std::isnormal(detail::exp_neg(1e6f)));
 }

@@ -23,10 +23,164 @@ double distance_to_path(Vec2 q, const std::vector<Vec2>& path) {
 // samples x time, column-major: one time step of every sample is contiguous,
 // so each step is computed for all samples at once (vectorized).
 using Batch = Eigen::Array<float, Eigen::Dynamic, Eigen::Dynamic>;
-// The working vectors of one block of samples: on the stack (no allocation
-// in the loop, and none shared between threads).
-constexpr int kBlock = 256;
-using Vec = Eigen::Array<float, Eigen::Dynamic, 1, Eigen::ColMajor, kBlock, 1>;
+
+namespace {
+
+// The kernel works on blocks of this many samples: it samples, rolls out
+// and scores a block from start to end, with the block's noise and
+// positions in a scratch of its own (about 115 KB at 56 steps: it stays
+// in the core's cache, where batches of every sample
+// would not), allocated once per call, so nothing is shared between
+// threads. Only the reachable controls (for the weighted average) and the
+// costs are written out.
+constexpr int kBlock = 128;
+
+// The kernel is compiled three times, for AVX-512, AVX2 and the portable
+// baseline, and the loader picks one by the processor's features (GCC's
+// function multi-versioning; an "arch=" clone would match the processor's
+// model only). Floating-point contraction is off (ISO C++) and the loops
+// are elementwise, so every version gives the same numbers.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#define NORM_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define NORM_KERNEL
+#endif
+
+struct KernelArgs {
+  // 3. sampling: AR(1) noise from the table at each step's offsets
+  const float* noise = nullptr;
+  const std::uint32_t *off_v = nullptr, *off_w = nullptr;  // per step
+  float rho = 0, fresh = 1, sv = 0.2f, sw = 0.4f, vmin = 0, vmax = 1, wmax = 1;
+  const float *u_v = nullptr, *u_w = nullptr;  // the optimal sequence
+  // 4. the rollout
+  sim::RobotState s;
+  sim::RobotLimits robot;
+  float dt = 0.05f;
+  int steps = 0;
+  long K = 0;
+  float *v = nullptr, *w = nullptr;  // out: the reachable controls, samples x steps
+  // 5. scoring
+  const sim::World* world = nullptr;
+  const CriticParams* p = nullptr;
+  const std::vector<PersonTrack>* people = nullptr;
+  const std::vector<Vec2>* local = nullptr;
+  Vec2 target;
+  double radius = 0.3, admissible = 1, goal_heading = 0;
+  bool path_angle = false, goal_angle = false;
+  float iv = 1, iw = 1, gamma = 0;  // the control cost: gamma sum_t (u_v eps_v iv + u_w eps_w iw)
+  float* cost = nullptr;            // out
+};
+
+struct Scratch {
+  std::vector<float> mem;
+  float *eps_v, *eps_w, *x, *y, *end_c, *end_s;
+  explicit Scratch(int steps) : mem(static_cast<std::size_t>((4 * steps + 2) * kBlock)) {
+    float* m = mem.data();
+    std::size_t block = static_cast<std::size_t>(steps * kBlock);
+    eps_v = m, eps_w = m + block, x = m + 2 * block, y = m + 3 * block;
+    end_c = m + 4 * block, end_s = end_c + kBlock;
+  }
+};
+
+// 3. Step t's noise of samples [k0, k0 + n) (AR(1) from step t - 1's) and
+// their controls within the limits. Sample 0 is the optimum itself.
+NORM_CRITIC void sample_block(const KernelArgs& a, Scratch& b, int k0, int n) {
+  const float gv = a.sv * a.fresh, gw = a.sw * a.fresh;
+  for (int t = 0; t < a.steps; ++t) {
+    const float* nv = a.noise + a.off_v[t] + k0;
+    const float* nw = a.noise + a.off_w[t] + k0;
+    float* ev = b.eps_v + t * n;
+    float* ew = b.eps_w + t * n;
+    if (t == 0) {  // from the optimum itself: near steps vary least, as the base can follow
+      for (int k = 0; k < n; ++k) ev[k] = nv[k] * gv, ew[k] = nw[k] * gw;
+    } else {
+      const float* pv = ev - n;
+      const float* pw = ew - n;
+      for (int k = 0; k < n; ++k) ev[k] = pv[k] * a.rho + nv[k] * gv, ew[k] = pw[k] * a.rho + nw[k] * gw;
+    }
+    if (k0 == 0) ev[0] = ew[0] = 0;
+    float* vt = a.v + t * a.K + k0;
+    float* wt = a.w + t * a.K + k0;
+    const float uv = a.u_v[t], uw = a.u_w[t];
+    for (int k = 0; k < n; ++k) {
+      vt[k] = std::clamp(ev[k] + uv, a.vmin, a.vmax);
+      wt[k] = std::clamp(ew[k] + uw, -a.wmax, a.wmax);
+    }
+  }
+}
+
+// 4. Rolls the block through the differential drive with the base's
+// acceleration limits, one time step for all its samples at a time; the
+// sampled controls are replaced by the speeds the base would reach.
+NORM_CRITIC void rollout_block(const KernelArgs& a, Scratch& b, int k0, int n) {
+  const float dt = a.dt, up = static_cast<float>(a.robot.accel) * dt, down = static_cast<float>(a.robot.decel) * dt,
+              turn = static_cast<float>(a.robot.alpha) * dt;
+  float pv[kBlock], pw[kBlock], px[kBlock], py[kBlock], c[kBlock], sn[kBlock];
+  const float v0 = static_cast<float>(a.s.v), w0 = static_cast<float>(a.s.omega), x0 = static_cast<float>(a.s.pos.x),
+              y0 = static_cast<float>(a.s.pos.y), c0 = std::cos(static_cast<float>(a.s.heading)),
+              s0 = std::sin(static_cast<float>(a.s.heading));
+  for (int k = 0; k < n; ++k) pv[k] = v0, pw[k] = w0, px[k] = x0, py[k] = y0, c[k] = c0, sn[k] = s0;
+  for (int t = 0; t < a.steps; ++t) {
+    float* vt = a.v + t * a.K + k0;
+    float* wt = a.w + t * a.K + k0;
+    float* xt = b.x + t * n;
+    float* yt = b.y + t * n;
+    for (int k = 0; k < n; ++k) {
+      // speeding up (|vt| > |pv|) is bounded by `up`, slowing by `down`
+      float step = std::fabs(vt[k]) > std::fabs(pv[k]) ? up : down;
+      pv[k] += std::clamp(vt[k] - pv[k], -step, step);
+      pw[k] += std::clamp(wt[k] - pw[k], -turn, turn);
+      vt[k] = pv[k];
+      wt[k] = pw[k];
+      // the heading turns by pw dt (small angle: a short series)
+      float an = pw[k] * dt, a2 = an * an;
+      float ca = 1 - a2 * 0.5f, sa = an * (1 - a2 * (1.0f / 6));
+      float nc = c[k] * ca - sn[k] * sa;
+      sn[k] = sn[k] * ca + c[k] * sa;
+      c[k] = nc;
+      px[k] += pv[k] * c[k] * dt;
+      py[k] += pv[k] * sn[k] * dt;
+      xt[k] = px[k];
+      yt[k] = py[k];
+    }
+  }
+  for (int k = 0; k < n; ++k) b.end_c[k] = c[k], b.end_s[k] = sn[k];
+}
+
+// 5. Every critic, and the control cost, for the block.
+NORM_CRITIC void score_block(const KernelArgs& a, Scratch& b, int k0, int n) {
+  Trajectories r{b.x, b.y, a.v + k0, b.end_c, b.end_s, n, a.steps, n, a.dt, a.K};
+  float cost[kBlock] = {}, collided[kBlock] = {}, scratch[kBlock];
+  const CriticParams& p = *a.p;
+  goal_critic(r, a.target, p, cost);
+  path_critic(r, *a.local, p, cost, scratch);
+  obstacle_critic(r, *a.world, a.radius, p, cost, collided, scratch);
+  social_critic(r, *a.people, a.radius, p, cost, collided);
+  collision_critic(n, collided, p, cost);
+  motion_critic(r, a.admissible, p, cost);
+  if (a.path_angle) path_angle_critic(r, a.target, p, cost);
+  if (a.goal_angle) goal_angle_critic(r, a.goal_heading, p, cost);
+  for (int t = 0; t < a.steps; ++t) {
+    const float* ev = b.eps_v + t * n;
+    const float* ew = b.eps_w + t * n;
+    const float cv = a.gamma * a.u_v[t] * a.iv, cw = a.gamma * a.u_w[t] * a.iw;
+    for (int k = 0; k < n; ++k) cost[k] += ev[k] * cv + ew[k] * cw;
+  }
+  for (int k = 0; k < n; ++k) a.cost[k0 + k] = cost[k];
+}
+
+// Samples [k0, k1): 3. sample, 4. roll out, 5. score, a block at a time.
+NORM_KERNEL void run_samples(const KernelArgs& a, int k0, int k1) {
+  Scratch b(a.steps);
+  for (int k = k0; k < k1; k += kBlock) {
+    int n = std::min(kBlock, k1 - k);
+    sample_block(a, b, k, n);
+    rollout_block(a, b, k, n);
+    score_block(a, b, k, n);
+  }
+}
+
+}  // namespace
 
 struct Mppi::Impl {
   const sim::World& world;
@@ -34,25 +188,31 @@ struct Mppi::Impl {
   SpeedLimitConfig lim;
   double limit = 1.0, admissible = 1.0, admissible_rate = 0;  // m/s, m/s, m/s^2
   Eigen::ArrayXf u_v, u_w;       // the optimal sequence (time)
-  Batch v, w, x, y;              // sampled controls and rolled-out positions
-  Batch eps_v, eps_w;            // their noise
+  Batch v, w;                    // the sampled controls, then the speeds the base would reach
   Eigen::ArrayXf cost, weight;   // per sample
   std::vector<float> noise;      // a table of N(0, 1) draws, indexed at random each cycle
+  std::vector<std::uint32_t> off_v, off_w;  // this cycle's place in the table, per step
   sim::Random rng;
+  float hist_v[4] = {}, hist_w[4] = {};  // the last four commands, oldest first (the filter's past)
+  CycleStats stats;
 
   Impl(const sim::World& wld, MppiConfig c, SpeedLimitConfig l) : world(wld), cfg(c), lim(l), rng(c.seed) {
     int K = cfg.samples, T = cfg.steps;
     u_v = Eigen::ArrayXf::Zero(T);
     u_w = Eigen::ArrayXf::Zero(T);
-    for (Batch* b : {&v, &w, &x, &y, &eps_v, &eps_w}) b->resize(K, T);
+    for (Batch* b : {&v, &w}) b->resize(K, T);
     cost.resize(K);
     weight.resize(K);
+    off_v.resize(static_cast<std::size_t>(T));
+    off_w.resize(static_cast<std::size_t>(T));
     std::size_t table = 1 << 16;  // draws; at least four times the samples
     while (table < 4 * static_cast<std::size_t>(K)) table *= 2;
     noise.resize(table);
     for (float& n : noise) n = static_cast<float>(rng.gaussian());
   }
 
+  double v_min() const { return -cfg.robot.max_reverse; }
+  double w_max() const { return cfg.robot.max_omega; }
   // 1. The admissible speed moves toward the limit: at once (Immediate), or
   // on an S-curve (Smooth): its rate of change is bounded by `accel` going
   // up and `brake` going down, and that rate itself changes at most by
@@ -91,7 +251,7 @@ struct Mppi::Impl {
   double smooth_command(double v_want, double v_now) {
     double dt = cfg.dt, a = command_accel;
     double diff = v_want - v_now;
-    double dir = diff > 0 ? 1 : -1, amax = diff > 0 ? cfg.accel : std::min(cfg.decel, lim.brake);
+    double dir = diff > 0 ? 1 : -1, amax = diff > 0 ? cfg.robot.accel : std::min(cfg.robot.decel, lim.brake);
     // The brake's jerk only while a lower limit is being met: the sampling's
     // small ups and downs are smoothed with the gentler one.
     bool slowing = v_now > admissible + 1e-3 || admissible_rate < 0;
@@ -112,89 +272,58 @@ struct Mppi::Impl {
     for (int t = 0; t + 1 < T; ++t) u_v[t] = u_v[t + 1], u_w[t] = u_w[t + 1];
   }
 
-  // 3. Sample noisy controls around it, within the limits.
-  void sample() {
+  // 3. Sample noisy controls around it, within the limits: here the
+  // places in the noise table and the bounds; the kernel draws.
+  void sample(KernelArgs& a) {
     int K = cfg.samples, T = cfg.steps;
-    // a limit of 0 means stop: no reversing either
-    float vmax = static_cast<float>(admissible), vmin = limit > 0 ? static_cast<float>(std::min(cfg.v_min, 0.0)) : 0.0f;
-    float wmax = static_cast<float>(cfg.w_max);
-    float sv = static_cast<float>(cfg.v_std), sw = static_cast<float>(cfg.w_std);
     const std::uint64_t span = noise.size() - static_cast<std::size_t>(K) + 1;
-    for (int t = 0; t < T; ++t) {
-      // Each time step reads K consecutive draws of the table from a random
-      // place (a copy the compiler vectorizes, not a gather): sample k's
-      // noise over time comes from T independent places.
-      const float* nv = noise.data() + rng.next() % span;
-      const float* nw = noise.data() + rng.next() % span;
-      eps_v.col(t) = Eigen::Map<const Eigen::ArrayXf>(nv, K) * sv;
-      eps_w.col(t) = Eigen::Map<const Eigen::ArrayXf>(nw, K) * sw;
-      float* ev = &eps_v(0, t);
-      float* ew = &eps_w(0, t);
-      ev[0] = ew[0] = 0;  // one sample is the current optimum itself
-      v.col(t) = (eps_v.col(t) + u_v[t]).max(vmin).min(vmax);
-      w.col(t) = (eps_w.col(t) + u_w[t]).max(-wmax).min(wmax);
+    // Each time step reads K consecutive draws of the table from a random
+    // place (a copy, not a gather): sample k's draws over time come from
+    // T independent places.
+    for (std::size_t t = 0; t < static_cast<std::size_t>(T); ++t) {
+      off_v[t] = static_cast<std::uint32_t>(rng.next() % span);
+      off_w[t] = static_cast<std::uint32_t>(rng.next() % span);
     }
+    a.noise = noise.data();
+    a.off_v = off_v.data();
+    a.off_w = off_w.data();
+    // Each sample's noise is correlated in time (AR(1), `noise_correlation`
+    // per step, growing from sigma sqrt(1 - rho^2) at the first step to
+    // sigma): the base can follow it, where white noise of sigma 0.2 m/s
+    // against 0.05 m/s of acceleration per step makes every rolled-out
+    // speed a random walk pinned at the acceleration bounds, whose mean
+    // sits below the sampled one and jitters each cycle.
+    a.rho = static_cast<float>(std::clamp(cfg.noise_correlation, 0.0, 0.999));
+    a.fresh = std::sqrt(1 - a.rho * a.rho);
+    a.sv = static_cast<float>(cfg.v_std);
+    a.sw = static_cast<float>(cfg.w_std);
+    // Samples may pass the admissible speed by half a sigma (never the
+    // base's top speed): the speed-limit critic makes them pay for it, so
+    // the weighted mean can sit at the limit instead of below it, where
+    // clipping at the limit puts it. The command itself never passes it.
+    // A limit of 0 means stop: no reversing either.
+    a.vmax = static_cast<float>(admissible > 0 ? std::min(cfg.robot.max_speed, admissible + 0.5 * cfg.v_std) : 0.0);
+    a.vmin = limit > 0 ? static_cast<float>(std::min(v_min(), 0.0)) : 0.0f;
+    a.wmax = static_cast<float>(w_max());
+    a.u_v = u_v.data();
+    a.u_w = u_w.data();
   }
 
-  // 4. Roll out through the differential drive with acceleration limits,
-  // one time step at a time for samples [k0, k1).
-  void rollout(const sim::RobotState& s, int k0, int k1) {
-    for (int b = k0; b < k1; b += kBlock) rollout_block(s, b, std::min(k1, b + kBlock));
-  }
-  void rollout_block(const sim::RobotState& s, int k0, int k1) {
-    int T = cfg.steps, n = k1 - k0;
-    if (n <= 0) return;
-    float dt = static_cast<float>(cfg.dt), up = static_cast<float>(cfg.accel * cfg.dt),
-          down = static_cast<float>(cfg.decel * cfg.dt), turn = static_cast<float>(cfg.alpha * cfg.dt);
-    Vec pv = Vec::Constant(n, static_cast<float>(s.v));
-    Vec pw = Vec::Constant(n, static_cast<float>(s.omega));
-    Vec px = Vec::Constant(n, static_cast<float>(s.pos.x));
-    Vec py = Vec::Constant(n, static_cast<float>(s.pos.y));
-    Vec c = Vec::Constant(n, std::cos(static_cast<float>(s.heading)));
-    Vec sn = Vec::Constant(n, std::sin(static_cast<float>(s.heading)));
-    for (int t = 0; t < T; ++t) {
-      auto vt = v.col(t).segment(k0, n);
-      auto wt = w.col(t).segment(k0, n);
-      // speeding up (|vt| > |pv|) is bounded by `up`, slowing by `down`: a
-      // 0/1 step from max/min rather than a select, which Eigen does not vectorize
-      Vec faster = ((vt.abs() - pv.abs()) * 1e30f).max(0.0f).min(1.0f);
-      Vec step = down + (up - down) * faster;
-      pv += (vt - pv).max(-step).min(step);
-      pw += (wt - pw).max(-turn).min(turn);
-      vt = pv;  // the speeds the base would really reach
-      wt = pw;
-      // rotate the heading by pw dt (small angle: a short series)
-      Vec a = pw * dt, a2 = a.square();
-      Vec ca = 1 - a2 * 0.5f, sa = a * (1 - a2 * (1.0f / 6));
-      Vec nc = c * ca - sn * sa;
-      sn = sn * ca + c * sa;
-      c = nc;
-      px += pv * c * dt;
-      py += pv * sn * dt;
-      x.col(t).segment(k0, n) = px;
-      y.col(t).segment(k0, n) = py;
-    }
-    end_c.segment(k0, n) = c;
-    end_s.segment(k0, n) = sn;
-  }
-
-  // What every sample's scoring shares: the people and path near the start.
-  std::vector<const sim::Body*> near;
+  // 4. Roll out, 5. score: over the samples split among the threads. Each
+  // sample's work is its own, so the result does not depend on the split.
+  std::vector<PersonTrack> near;
   std::vector<Vec2> local;
-  Eigen::ArrayXf end_c, end_s;  // each sample's final heading (cos, sin)
-  bool facing_away = false;     // the robot faces away from the target: the path-angle critic is on
   std::unique_ptr<WorkerPool> pool;  // threads > 1: started at the first cycle
-  bool goal_angle_on = false;   // the robot is near the goal: the goal-angle critic is on ...
-  float goal_c = 1, goal_s = 0;  // ... with the goal's heading (cos, sin)
   void prepare(const std::vector<Vec2>& path, const std::vector<sim::Body>& people, Vec2 start) {
-    int T = cfg.steps;
-    double dt = cfg.dt;
-    // Only people within reach of a trajectory matter.
-    double reach = std::max(1.0, std::fabs(admissible) * dt * T) + 3.0;
+    // Only people within reach of a trajectory matter: the robot's reach
+    // over the horizon, theirs over the prediction, and 3 m of personal space.
+    double horizon = cfg.dt * cfg.steps;
+    double reach = std::max(1.0, std::fabs(admissible) * horizon) + 3.0;
     near.clear();
     local.clear();
     for (const sim::Body& b : people)
-      if (sim::length(b.pos - start) < reach) near.push_back(&b);
+      if (sim::length(b.pos - start) < reach + sim::length(b.vel) * std::min(horizon, cfg.critics.predict_for))
+        near.push_back({b.pos, b.vel, b.radius});
     // The path's segments that come within reach of the start (a plan is
     // a few corner points: its segments, not its points, are what to follow).
     for (std::size_t i = 0; i < path.size(); ++i) {
@@ -202,155 +331,74 @@ struct Mppi::Impl {
       bool near_prev = i > 0 && sim::distance(sim::Segment{path[i - 1], path[i]}, start) < reach + 1;
       if (near_seg || near_prev || path.size() == 1) local.push_back(path[i]);
     }
-    // A plan bends at every cell where it turns: keep at most 24 points of it.
-    if (local.size() > 24) {
+    // A plan bends at every cell where it turns: keep at most `path_points` of it.
+    std::size_t most = static_cast<std::size_t>(std::max(2, cfg.critics.path_points));
+    if (local.size() > most) {
       std::vector<Vec2> fewer;
-      for (std::size_t i = 0; i < local.size(); i += (local.size() + 23) / 24) fewer.push_back(local[i]);
+      for (std::size_t i = 0; i < local.size(); i += (local.size() + most - 1) / most) fewer.push_back(local[i]);
       if (!(fewer.back() == local.back())) fewer.push_back(local.back());
       local.swap(fewer);
     }
   }
 
-  // 5. Every critic adds to each sample's cost, one time step for all
-  // samples [k0, k1) at a time.
-  // The distance field at n points: the cell indices and weights as vectors,
-  // the four corner loads per point scalar (a gather); clearance_f's formula.
-  template <class XS, class YS>
-  void clearance(const XS& X, const YS& Y, Vec& out, int n) const {
-    sim::DistanceField::Grid g = world.field.grid();
-    Vec fx = (X - g.ox) * g.inv_res, fy = (Y - g.oy) * g.inv_res;
-    if (!(fx.minCoeff() >= 0 && fy.minCoeff() >= 0 && fx.maxCoeff() < g.max_fx &&
-          fy.maxCoeff() < g.max_fy)) {
-      for (int i = 0; i < n; ++i)
-        out[i] = world.field.clearance_f(X[i], Y[i]);  // some are off the grid
-      return;
-    }
-    Vec ix = fx.floor(), iy = fy.floor(), tx = fx - ix, ty = fy - iy;
-    Vec c00(n), c10(n), c01(n), c11(n);
-    for (int i = 0; i < n; ++i) {
-      const float* r = g.d + static_cast<long>(iy[i]) * g.nx + static_cast<long>(ix[i]);
-      c00[i] = r[0], c10[i] = r[1], c01[i] = r[g.nx], c11[i] = r[g.nx + 1];
-    }
-    out = (c00 * (1 - tx) + c10 * tx) * (1 - ty) + (c01 * (1 - tx) + c11 * tx) * ty;
+  void roll_and_score(const KernelArgs& a) {
+    int K = cfg.samples, n = std::clamp(cfg.threads, 1, 64);
+    if (n == 1) return run_samples(a, 0, K);
+    // Chunks start at multiples of 16 samples, so every sample goes through
+    // the same (vector or scalar) arithmetic as with one thread: the same
+    // result, bit for bit.
+    if (!pool || pool->parts() != n) pool = std::make_unique<WorkerPool>(n);
+    pool->run([&](int i) {
+      int k0 = (K * i / n) / 16 * 16, k1 = i + 1 == n ? K : (K * (i + 1) / n) / 16 * 16;
+      run_samples(a, k0, k1);
+    });
   }
 
-  void score(Vec2 goal, double radius, int k0, int k1) {
-    for (int b = k0; b < k1; b += kBlock) score_block(goal, radius, b, std::min(k1, b + kBlock));
-  }
-  void score_block(Vec2 goal, double radius, int k0, int k1) {
-    int T = cfg.steps, n = k1 - k0;
-    if (n <= 0) return;
-    const CriticParams& p = cfg.critics;
-    float dt = static_cast<float>(cfg.dt), inv_t = 1.0f / static_cast<float>(T);
-    Vec path_sum = Vec::Zero(n), obstacle = Vec::Zero(n), social = Vec::Zero(n),
-        other = Vec::Zero(n), control = Vec::Zero(n), collided = Vec::Zero(n),
-        contact = Vec::Constant(n, 1.0f), clear(n), min_clear = Vec::Constant(n, 1e9f);
-    const float rad = static_cast<float>(radius), margin = static_cast<float>(p.obstacle_margin);
-    float adm = static_cast<float>(admissible), fwd = static_cast<float>(p.forward) * dt,
-          over = static_cast<float>(p.speed_limit) * dt;
-    float iv = static_cast<float>(1 / (cfg.v_std * cfg.v_std)), iw = static_cast<float>(1 / (cfg.w_std * cfg.w_std));
-    float inv_ss = static_cast<float>(1 / (2 * p.social_side * p.social_side));
-    for (int t = 0; t < T; ++t) {
-      auto X = x.col(t).segment(k0, n);
-      auto Y = y.col(t).segment(k0, n);
-      auto V = v.col(t).segment(k0, n);
-      // Walls every second step too (double weight): 10 cm apart at 1 m/s,
-      // so a contact between two looks is at most 5 cm deep (the clearance
-      // changes by at most the distance moved), and the margin's cost keeps
-      // trajectories well away from that.
-      if (!world.walls.empty() && t % 2 == 1) {
-        clearance(X, Y, clear, n);
-        Vec inside = (margin - (clear - rad)).max(0.0f);
-        obstacle += inside * static_cast<float>(2 * p.obstacle);
-        min_clear = min_clear.min(clear);
-      }
-      // People every second step (0.1 s, under 10 cm apart): the personal
-      // space is a Gaussian of half a metre or more, so the cost is smooth
-      // at that spacing; the step counts double.
-      if (t % 2 == 1)
-        for (const sim::Body* b : near) {
-          float bx = static_cast<float>(b->pos.x), by = static_cast<float>(b->pos.y);
-          double speed = sim::length(b->vel);
-          float ax = speed > 0.05 ? static_cast<float>(b->vel.x / speed) : 1.0f,
-                ay = speed > 0.05 ? static_cast<float>(b->vel.y / speed) : 0.0f;
-          float front = static_cast<float>(
-              speed > 0.05 ? p.social_front + p.social_front_per_speed * speed : p.social_rear);
-          float rear = static_cast<float>(p.social_rear);
-          float inv_front = 1 / (2 * front * front), inv_rear = 1 / (2 * rear * rear);
-          Vec dx = X - bx, dy = Y - by;
-          Vec along = dx * ax + dy * ay, side = dy * ax - dx * ay;
-          // Ahead and behind as max/min, not a select, so that Eigen vectorizes
-          // it; e is capped at 30 (e^-30: nothing) instead of cut at 12.
-          Vec e = along.max(0.0f).square() * inv_front + along.min(0.0f).square() * inv_rear +
-                  side.square() * inv_ss;
-          social += (-(e.min(30.0f))).exp() * static_cast<float>(2 * p.social);
-          float rr = static_cast<float>((radius + b->radius) * (radius + b->radius));
-          contact = contact.min(dx.square() + dy.square() - rr);
-        }
-      other += (-V).max(0) * fwd + (V - adm).max(0).square() * over;
-      control += eps_v.col(t).segment(k0, n) * (u_v[t] * iv) + eps_w.col(t).segment(k0, n) * (u_w[t] * iw);
-      if (!local.empty() && t % 8 == 7) {
-        // distance to the path: the nearest of its segments, for all samples at once
-        Vec best = Vec::Constant(n, std::numeric_limits<float>::max());
-        if (local.size() == 1) {
-          best = ((X - static_cast<float>(local[0].x)).square() + (Y - static_cast<float>(local[0].y)).square());
-        }
-        for (std::size_t j = 1; j < local.size(); ++j) {
-          float ax = static_cast<float>(local[j - 1].x), ay = static_cast<float>(local[j - 1].y);
-          float dx = static_cast<float>(local[j].x) - ax, dy = static_cast<float>(local[j].y) - ay;
-          float len2 = dx * dx + dy * dy;
-          Vec rx = X - ax, ry = Y - ay;
-          Vec u = Vec::Zero(n);
-          if (len2 > 0) u = ((rx * dx + ry * dy) / len2).max(0.0f).min(1.0f);
-          best = best.min((rx - u * dx).square() + (ry - u * dy).square());
-        }
-        path_sum += best.sqrt() * 8;
-      }
-    }
-    collided = collided.max((contact < 0).cast<float>())
-                   .max((min_clear < rad).cast<float>());  // a person, a wall
-    Vec gx = x.col(T - 1).segment(k0, n) - static_cast<float>(goal.x);
-    Vec gy = y.col(T - 1).segment(k0, n) - static_cast<float>(goal.y);
-    Vec gd = (gx.square() + gy.square()).sqrt();
-    if (facing_away) {  // path_angle_cost, for all samples: the angle from the final heading to -g
-      Vec cosang = -(end_c.segment(k0, n) * gx + end_s.segment(k0, n) * gy) / gd.max(1e-6f);
-      other +=
-          (gd > 1e-6f)
-              .select(cosang.max(-1.0f).min(1.0f).acos() * static_cast<float>(p.path_angle), 0.0f);
-    }
-    if (goal_angle_on) {  // goal_angle_cost, for all samples
-      Vec cosg = end_c.segment(k0, n) * goal_c + end_s.segment(k0, n) * goal_s;
-      other += cosg.max(-1.0f).min(1.0f).acos() * static_cast<float>(p.goal_angle);
-    }
-    cost.segment(k0, n) = gd * static_cast<float>(p.goal) +
-                          (path_sum * static_cast<float>(p.path) + obstacle + social) * inv_t +
-                          other + collided * static_cast<float>(p.collision) +
-                          control * static_cast<float>(cfg.gamma);
-  }
-
-  // 6. Softmax weights, the weighted average, Savitzky-Golay smoothing.
+  // 6. Softmax weights (and their effective sample size), the weighted
+  // average, and Savitzky-Golay smoothing.
   void update() {
     int T = cfg.steps;
     float best = cost.minCoeff();
-    weight = (-(cost - best) / static_cast<float>(cfg.temperature)).exp();
+    // Weights below e^-80 are 0: they would be subnormal floats, whose
+    // arithmetic is a hundred times slower, for nothing.
+    Eigen::ArrayXf z = (-(cost - best) / static_cast<float>(cfg.temperature)).max(-80.0f);
+    weight = (z > -80.0f).select(z.exp(), 0.0f);
     weight /= weight.sum();
+    stats.ess = 1.0 / static_cast<double>(weight.square().sum());
     // The average of the sampled controls as the base would follow them.
     for (int t = 0; t < T; ++t) {
       u_v[t] = (weight * v.col(t)).sum();
       u_w[t] = (weight * w.col(t)).sum();
     }
-    static const float sg[9] = {-21, 14, 39, 54, 59, 54, 39, 14, -21};  // quadratic, window 9, / 231
-    Eigen::ArrayXf sv = u_v, sw = u_w;
+    savitzky_golay(u_v, hist_v);
+    savitzky_golay(u_w, hist_w);
+  }
+
+  // Quadratic, window 9 (Nav2's filter): the window reaches back over the
+  // last four commands given out, so the first command continues what the
+  // base was told, and at the end the sequence's last value repeats.
+  void savitzky_golay(Eigen::ArrayXf& u, const float (&past)[4]) const {
+    static const float c[9] = {-21, 14, 39, 54, 59, 54, 39, 14, -21};  // / 231
+    const int T = static_cast<int>(u.size());
+    const Eigen::ArrayXf raw = u;
+    auto at = [&](int i) { return i < 0 ? past[4 + i] : raw[std::min(i, T - 1)]; };
     for (int t = 0; t < T; ++t) {
-      float av = 0, aw = 0;
-      for (int j = -4; j <= 4; ++j) {
-        int i = std::clamp(t + j, 0, T - 1);
-        av += sg[j + 4] * sv[i];
-        aw += sg[j + 4] * sw[i];
-      }
-      u_v[t] = av / 231;
-      u_w[t] = aw / 231;
+      float sum = 0;
+      for (int j = -4; j <= 4; ++j) sum += c[j + 4] * at(t + j);
+      u[t] = sum / 231;
     }
+  }
+
+  void remember(const Command& c) {
+    for (int i = 0; i < 3; ++i) hist_v[i] = hist_v[i + 1], hist_w[i] = hist_w[i + 1];
+    hist_v[3] = static_cast<float>(c.v);
+    hist_w[3] = static_cast<float>(c.w);
+  }
+  void reset() {
+    u_v.setZero();
+    u_w.setZero();
+    std::fill(std::begin(hist_v), std::end(hist_v), 0.0f);
+    std::fill(std::begin(hist_w), std::end(hist_w), 0.0f);
   }
 };
 
@@ -398,17 +446,10 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
   Command cmd;
   auto finite = [](double a) { return std::isfinite(a); };
   if (!finite(s.pos.x) || !finite(s.pos.y) || !finite(s.heading) || !finite(s.v) || !finite(s.omega)) {
-    cmd.ok = false;
-    cmd.error = "the robot's state is not a number: stopping";
-    m.u_v.setZero();
-    m.u_w.setZero();
-    return cmd;
+    m.reset();
+    return Command{0, 0, false, "the robot's state is not a number: stopping"};
   }
-  if (!finite(goal.x) || !finite(goal.y)) {
-    cmd.ok = false;
-    cmd.error = "the goal is not a number: stopping";
-    return cmd;
-  }
+  if (!finite(goal.x) || !finite(goal.y)) return Command{0, 0, false, "the goal is not a number: stopping"};
   // A slowdown starts from the speed the robot has, not from an admissible
   // speed above it that it never reached: the S-curve then ends sooner.
   if (m.lim.mode == LimitMode::Smooth && m.limit < m.admissible && s.v < m.admissible &&
@@ -416,52 +457,65 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
     m.admissible = std::max(m.limit, s.v), m.admissible_rate = 0;
   m.update_admissible();
   m.shift();
-  if (m.end_c.size() != m.cfg.samples) m.end_c.resize(m.cfg.samples), m.end_s.resize(m.cfg.samples);
-  m.sample();
-  Vec2 target = carrot(path, s.pos, goal, std::max(1.0, m.cfg.steps * m.cfg.dt * m.cfg.critics.lookahead_speed));
-  // Roll out and score, over the samples split among the threads: each
-  // sample's work is its own, so the result does not depend on the split.
-  int K = m.cfg.samples, n = std::clamp(m.cfg.threads, 1, 64);
+  KernelArgs sa;
+  m.sample(sa);
+  const CriticParams& p = m.cfg.critics;
+  Vec2 target = carrot(path, s.pos, goal, std::max(1.0, m.cfg.steps * m.cfg.dt * p.lookahead_speed));
   m.prepare(path, people, s.pos);
-  {
-    Vec2 d = target - s.pos;
-    double l = sim::length(d);
-    m.facing_away = l > 1e-9 && std::acos(std::clamp(
-                                    (std::cos(s.heading) * d.x + std::sin(s.heading) * d.y) / l,
-                                    -1.0, 1.0)) > m.cfg.critics.path_angle_from;
-    // Near the goal, its heading matters and the way to it no longer does.
-    m.goal_angle_on =
-        std::isfinite(goal_heading) && sim::length(goal - s.pos) <= m.cfg.critics.goal_angle_within;
-    if (m.goal_angle_on) {
-      m.facing_away = false;
-      m.goal_c = static_cast<float>(std::cos(goal_heading));
-      m.goal_s = static_cast<float>(std::sin(goal_heading));
-    }
-  }
-  if (n == 1) {
-    m.rollout(s, 0, K);
-    m.score(target, 0.27, 0, K);
-  } else {
-    // Chunks start at multiples of 16 samples, so every sample goes through
-    // the same (vector or scalar) arithmetic as with one thread: the same
-    // result, bit for bit.
-    if (!m.pool || m.pool->parts() != n) m.pool = std::make_unique<WorkerPool>(n);
-    m.pool->run([&](int i) {
-      int k0 = (K * i / n) / 16 * 16, k1 = i + 1 == n ? K : (K * (i + 1) / n) / 16 * 16;
-      m.rollout(s, k0, k1);
-      m.score(target, 0.27, k0, k1);
-    });
-  }
+  sa.s = s;
+  sa.robot = m.cfg.robot;
+  sa.dt = static_cast<float>(m.cfg.dt);
+  sa.steps = m.cfg.steps;
+  sa.K = m.cfg.samples;
+  sa.v = m.v.data();
+  sa.w = m.w.data();
+  sa.world = &m.world;
+  sa.p = &p;
+  sa.people = &m.near;
+  sa.local = &m.local;
+  sa.target = target;
+  sa.radius = m.cfg.robot.radius;
+  sa.admissible = m.admissible;
+  // The path-angle critic while the robot faces away from the target; near
+  // the goal, the goal-angle critic instead (its heading matters, the way
+  // to it no longer does).
+  Vec2 d = target - s.pos;
+  double l = sim::length(d);
+  sa.goal_angle = std::isfinite(goal_heading) && sim::length(goal - s.pos) <= p.goal_angle_within;
+  sa.path_angle = !sa.goal_angle && l > 1e-9 &&
+                  std::acos(std::clamp((std::cos(s.heading) * d.x + std::sin(s.heading) * d.y) / l, -1.0, 1.0)) >
+                      p.path_angle_from;
+  sa.goal_heading = sa.goal_angle ? goal_heading : 0;
+  sa.iv = static_cast<float>(1 / (m.cfg.v_std * m.cfg.v_std));
+  sa.iw = static_cast<float>(1 / (m.cfg.w_std * m.cfg.w_std));
+  sa.gamma = static_cast<float>(m.cfg.gamma);
+  sa.cost = m.cost.data();
+  m.roll_and_score(sa);
   m.update();
-  cmd.v = std::clamp(static_cast<double>(m.u_v[0]), m.limit > 0 ? std::min(m.cfg.v_min, 0.0) : 0.0, m.admissible);
+  m.stats.people_scored = static_cast<int>(m.near.size());
+  m.stats.path_angle = sa.path_angle;
+  m.stats.goal_angle = sa.goal_angle;
+  m.stats.critics_active = 2 + (m.local.empty() ? 0 : 1) + (m.world.walls.empty() ? 0 : 1) +
+                           (m.near.empty() ? 0 : 1) + (sa.path_angle ? 1 : 0) + (sa.goal_angle ? 1 : 0);
+  cmd.v = std::clamp(static_cast<double>(m.u_v[0]), m.limit > 0 ? std::min(m.v_min(), 0.0) : 0.0, m.admissible);
   if (m.lim.mode == LimitMode::Smooth) cmd.v = m.smooth_command(cmd.v, s.v);
-  cmd.w = std::clamp(static_cast<double>(m.u_w[0]), -m.cfg.w_max, m.cfg.w_max);
+  cmd.w = std::clamp(static_cast<double>(m.u_w[0]), -m.w_max(), m.w_max());
   if (!std::isfinite(cmd.v) || !std::isfinite(cmd.w)) {  // never a NaN command
-    cmd = Command{0, 0, false, "the controller produced no finite command: stopping"};
-    m.u_v.setZero();
-    m.u_w.setZero();
+    m.reset();
+    return Command{0, 0, false, "the controller produced no finite command: stopping"};
   }
+  m.remember(cmd);
   return cmd;
+}
+
+const CycleStats& Mppi::last_stats() const { return impl_->stats; }
+
+const char* Mppi::kernel_isa() {
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+  return __builtin_cpu_supports("avx512f") ? "avx512f" : __builtin_cpu_supports("avx2") ? "avx2" : "sse2";
+#else
+  return "portable";
+#endif
 }
 
 }  // namespace norm::nav

@@ -4,7 +4,9 @@
 // the differential-drive model with acceleration limits, score them with
 // the critics (nav/critics.h), weight them by softmax of their cost
 // (temperature and Nav2's control-cost term gamma), average, smooth
-// (Savitzky-Golay), and command the first step.
+// (Savitzky-Golay over the last applied commands and the new sequence, as
+// Nav2 does), and command the first step. People are rolled forward at
+// their velocity over the horizon.
 //
 // The speed limit is reconfigured at run time (set_speed_limit, as Nav2's
 // speed-limit topic). Two modes: Immediate (the thesis's: the limit jumps,
@@ -23,6 +25,7 @@
 
 #include "nav/critics.h"
 #include "sim/robot.h"
+#include "sim/robot_limits.h"
 #include "sim/world.h"
 
 namespace norm::nav {
@@ -31,18 +34,23 @@ struct MppiConfig {
   int samples = 1000;        // K (Nav2 batch_size)
   int steps = 56;            // T (Nav2 time_steps)
   double dt = 0.05;          // s per step, and the control period (Nav2 model_dt)
-  double temperature = 0.3;  // lambda of the softmax (Nav2)
-  double gamma = 0.015;      // control cost weight (Nav2)
+  double temperature = 0.8;  // lambda of the softmax (Nav2: 0.3, with its own critic weights; see docs/navigation.md)
+  double gamma = 0.003;      // control cost weight (Nav2: 0.015)
   double v_std = 0.2;        // m/s, noise on v (Nav2 vx_std)
   double w_std = 0.4;        // rad/s, noise on omega (Nav2 wz_std)
-  double v_min = -0.2;       // m/s (reverse)
-  double w_max = 1.0;        // rad/s
-  double accel = 1.0;        // m/s^2 in the rollouts (as the base)
-  double decel = 2.0;        // m/s^2
-  double alpha = 2.0;        // rad/s^2
+  double noise_correlation = 0.99;  // of each sample's noise from one step to the next (Nav2: 0, white)
+  sim::RobotLimits robot;    // the base's radius, speeds and accelerations, for the rollouts and collisions
   std::uint64_t seed = 1;
   int threads = 1;           // rollouts and critics split over this many threads (same result)
   CriticParams critics;
+};
+
+// What the last cycle did, for traces and benchmarks.
+struct CycleStats {
+  double ess = 0;         // effective sample size of the softmax weights, 1 / sum w^2 (1 .. samples)
+  int people_scored = 0;  // people within reach of a trajectory, scored by the social critic
+  int critics_active = 0; // critics that ran (goal, path, walls, people, collisions, motion, the angles)
+  bool path_angle = false, goal_angle = false;  // whether the two conditional critics ran
 };
 
 enum class LimitMode : std::uint8_t { Immediate, Smooth };
@@ -84,6 +92,9 @@ class Mppi {
                   double goal_heading = std::numeric_limits<double>::quiet_NaN());
 
   const MppiConfig& config() const;
+  const CycleStats& last_stats() const;
+  // Which instruction set the kernel runs with ("avx512f", "avx2" or "sse2"), chosen at run time.
+  static const char* kernel_isa();
 
  private:
   struct Impl;

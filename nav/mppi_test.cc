@@ -92,8 +92,10 @@ TEST_CASE("a lower speed limit is met within the documented time; a higher one i
   CHECK(r.speeds[drop - 1] > 0.7);
   for (std::size_t i = met; i < rise; ++i) CHECK(r.speeds[i] <= 0.4 + 0.02);
   for (std::size_t i = rise; i < r.speeds.size(); ++i) CHECK(r.speeds[i] <= 0.7 + 0.02);
-  // and it does speed up again, well above the old 0.4
-  CHECK(*std::max_element(r.speeds.begin() + static_cast<long>(rise) + 40, r.speeds.end()) > 0.55);
+  // and it tracks the higher limit: at least 0.65 m/s within 1.5 s, and from then on
+  std::size_t tracked = rise + 30;
+  MESSAGE("1.5 s after the rise: " << r.speeds[tracked] << " m/s");
+  for (std::size_t i = tracked; i < r.speeds.size(); ++i) CHECK(r.speeds[i] >= 0.65);
 }
 
 TEST_CASE("the smooth reconfiguration removes the jerk spike of the immediate one") {

@@ -23,11 +23,11 @@ GlobalPlanner::GlobalPlanner(const sim::World& world, PlannerConfig cfg) : world
   cost_.resize(static_cast<std::size_t>(nx_ * ny_));
   for (long c = 0; c < nx_ * ny_; ++c) {
     double clear = world.walls.empty() ? 1e9 : world.field.clearance(center(c));
-    if (clear < cfg_.inflation) {
+    if (clear < cfg_.inflation()) {
       cost_[static_cast<std::size_t>(c)] = -1;
       continue;
     }
-    double near = std::clamp((cfg_.comfort - clear) / (cfg_.comfort - cfg_.inflation), 0.0, 1.0);
+    double near = std::clamp((cfg_.comfort - clear) / (cfg_.comfort - cfg_.inflation()), 0.0, 1.0);
     cost_[static_cast<std::size_t>(c)] = static_cast<float>(1 + cfg_.clearance_weight * near);
   }
   g_.resize(cost_.size());
@@ -119,12 +119,12 @@ Plan GlobalPlanner::plan(Vec2 from, Vec2 to, const std::vector<sim::Body>& peopl
         bool blocked = false;
         for (const sim::Body& b : people) {
           double d = sim::length(q - b.pos) - b.radius;
-          if (d < cfg_.person_clearance && sim::length(center(g) - b.pos) > b.radius + cfg_.person_clearance) {
+          if (d < cfg_.person_clearance() && sim::length(center(g) - b.pos) > b.radius + cfg_.person_clearance()) {
             blocked = true;  // (unless the goal itself is by the person: then it must be reachable)
             break;
           }
           if (d < cfg_.person_comfort)
-            cn += static_cast<float>(cfg_.person_weight * (cfg_.person_comfort - d) / (cfg_.person_comfort - cfg_.person_clearance));
+            cn += static_cast<float>(cfg_.person_weight * (cfg_.person_comfort - d) / (cfg_.person_comfort - cfg_.person_clearance()));
         }
         if (blocked) continue;
       }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/forces.h"
+#include "sim/robot_limits.h"
 #include "sim/world.h"
 
 namespace norm::nav {
@@ -18,13 +19,17 @@ using sim::Vec2;
 
 struct PlannerConfig {
   double resolution = 0.1;        // m per cell
-  double inflation = 0.35;        // m: cells closer to a wall are not entered (robot radius + margin)
+  double robot_radius = sim::RobotLimits{}.radius;  // m: from the scenario (sim::RobotLimits)
+  double wall_margin = 0.05;      // m: cells closer to a wall than radius + this are not entered
   double comfort = 1.0;           // m: closer than this to a wall costs extra
   double clearance_weight = 3.0;  // extra cost per cell at the inflation edge (falls to 0 at `comfort`)
   double snap = 1.0;              // m: a start or goal inside the inflation moves to free space this close
-  double person_clearance = 0.45; // m from a person's edge: not entered (robot radius + a margin)
+  double person_margin = 0.15;    // m: nearer a person's edge than radius + this is not entered
   double person_comfort = 1.2;    // m: closer than this to a person costs extra (personal space)
   double person_weight = 4.0;     // extra cost per cell at the clearance edge
+
+  double inflation() const { return robot_radius + wall_margin; }            // m from a wall
+  double person_clearance() const { return robot_radius + person_margin; }   // m from a person's edge
 };
 
 struct Plan {

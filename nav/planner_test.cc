@@ -31,7 +31,7 @@ TEST_CASE("a path around an L-shaped corner keeps off the walls") {
   for (std::size_t i = 1; i < plan.path.size(); ++i)
     for (double t = 0; t <= 1; t += 0.1) {
       Vec2 q = plan.path[i - 1] + (plan.path[i] - plan.path[i - 1]) * t;
-      CHECK(w.field.clearance(q) >= p.config().inflation - 0.08);
+      CHECK(w.field.clearance(q) >= p.config().inflation() - 0.08);
     }
 }
 
@@ -45,7 +45,7 @@ TEST_CASE("bad goals are reported, never a NaN path") {
   // a goal right at a wall moves to free space nearby
   Plan near = p.plan({1, 1}, {5, 0.1});
   REQUIRE(near.found);
-  CHECK(w.field.clearance(near.path.back()) >= p.config().inflation - 0.08);
+  CHECK(w.field.clearance(near.path.back()) >= p.config().inflation() - 0.08);
   // a closed-off room is unreachable
   sim::World closed = l_corridor();
   closed.walls.push_back({{4, 0}, {4, 2}});

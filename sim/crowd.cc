@@ -134,6 +134,8 @@ void Crowd::step(double dt, const std::vector<Body>& others) {
   }
   build_grid(others);
   double cs = grid_cell_;
+  // others[0], when given, is the robot (see step()'s comment in crowd.h)
+  const std::size_t robot = others.empty() ? all_.size() : people_.size();
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const Body& me = people_[i].body;
     Vec2 f = driving_force(desired_velocity(i, others), me.vel, p_);
@@ -149,6 +151,7 @@ void Crowd::step(double dt, const std::vector<Body>& others) {
           std::uint32_t j = cell_items_[k];
           if (j == i) continue;
           f = f + agent_force(me, all_[j], p_);
+          if (j == robot) f = f + robot_force(me, all_[j], p_);
         }
       }
     force_[i] = f;

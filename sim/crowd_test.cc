@@ -184,7 +184,7 @@ TEST_CASE("the whole trajectory of a short scenario hashes the same for the same
     REQUIRE(s.has_value());
     s->seed = seed;
     Crowd c(*s);
-    Body robot{s->robot.start, {}, s->robot.radius};
+    Body robot{s->robot.start, {}, s->robot.limits.radius};
     std::uint64_t h = 0;
     for (int i = 0; i < 400; ++i) {  // 20 s
       c.step(s->time_step, {robot});

@@ -24,6 +24,13 @@ struct SocialForceParams {
   double max_speed_factor = 1.3;      // speed is capped at this times the desired speed
   double arrival_slowdown = 0.8;      // m: slow down within this distance of a place to stand
   double speed_spread = 0.05;         // relative standard deviation of desired speeds (drawn from the seed)
+  // The robot: besides the interaction above (which measures centre to
+  // centre, as between people of one size), a repulsion from its body's
+  // edge, so that people keep clear of a base larger than a person and
+  // moving as it does (pedsim's robot agent is treated apart the same way).
+  double robot_strength = 3.0;        // m/s^2 at contact
+  double robot_range = 0.35;          // m: decay length, from the robot's edge
+  double robot_anticipation = 0.5;    // s: the robot's position is taken this far ahead
 };
 
 struct Body {
@@ -85,6 +92,23 @@ inline Vec2 agent_force(const Body& me, const Body& other, const SocialForcePara
   return f;
 }
 
+
+// Repulsion from the robot's body: A_r exp((r_me + r_robot - d) / B_r),
+// away from where the robot will be `robot_anticipation` seconds from now
+// (relative to where `me` will be), plus the contact force on overlap.
+inline Vec2 robot_force(const Body& me, const Body& robot, const SocialForceParams& p) {
+  Vec2 rel = robot.pos - me.pos;
+  Vec2 ahead = rel + (robot.vel - me.vel) * p.robot_anticipation;
+  // the nearer of now and then: a robot passing close counts
+  Vec2 diff = norm2(ahead) < norm2(rel) ? ahead : rel;
+  double d = length(diff), reach = me.radius + robot.radius;
+  if (d > reach + 8 * p.robot_range) return {};
+  Vec2 e = d < 1e-9 ? Vec2{1, 0} : diff * (1 / d);
+  Vec2 f = e * (-p.robot_strength * std::exp((reach - d) / p.robot_range));
+  double overlap = reach - length(rel);
+  if (overlap > 0 && length(rel) > 1e-9) f = f - rel * (p.contact_stiffness * overlap / length(rel));
+  return f;
+}
 
 // Repulsion from the nearest wall: A_w exp((r - c) / B_w) along the
 // direction away from it (c: clearance, g: the distance field's gradient).

@@ -48,3 +48,23 @@ TEST_CASE("agent force (Moussaid 2009): braking head-on, sideways when off-axis"
   Vec2 contact = agent_force(still, Body{{0.4, 0}, {0, 0}, 0.25}, p);
   CHECK(contact.x < -0.1 * p.contact_stiffness * 0.9);
 }
+
+TEST_CASE("robot force: from the robot's edge, toward where it is going, and contact") {
+  SocialForceParams p;  // 3 m/s^2 at contact, 0.35 m decay, 0.5 s ahead
+  Body me{{0, 0}, {0, 0}, 0.25};
+  Body standing{{1, 0}, {0, 0}, 0.3};
+  Vec2 f = robot_force(me, standing, p);
+  CHECK(f.x == doctest::Approx(-3 * std::exp((0.55 - 1.0) / 0.35)));  // pushed away along -x
+  CHECK(f.y == doctest::Approx(0));
+  // coming at 1 m/s: taken 0.5 m nearer
+  Body coming{{1, 0}, {-1, 0}, 0.3};
+  CHECK(robot_force(me, coming, p).x == doctest::Approx(-3 * std::exp((0.55 - 0.5) / 0.35)));
+  // going away at 1 m/s: it is nearer now than then, so now counts
+  Body going{{1, 0}, {1, 0}, 0.3};
+  CHECK(robot_force(me, going, p).x == doctest::Approx(f.x));
+  // far: nothing; overlapping: the contact force too
+  CHECK(robot_force(me, Body{{9, 0}, {0, 0}, 0.3}, p).x == 0);
+  Body touching{{0.45, 0}, {0, 0}, 0.3};
+  CHECK(robot_force(me, touching, p).x ==
+        doctest::Approx(-3 * std::exp(0.1 / 0.35) - p.contact_stiffness * 0.1));
+}

@@ -34,7 +34,7 @@ RunResult run(const Scenario& s) {
   Crowd crowd(s);
   Perception perception;
   RunResult r;
-  Body robot{s.robot.start, {}, s.robot.radius};
+  Body robot{s.robot.start, {}, s.robot.limits.radius};
   for (double t = 0; t < s.duration; t += s.time_step) {
     crowd.step(s.time_step, {});
     const Pedestrian& person = crowd.people()[crowd.followed()];

@@ -47,7 +47,13 @@ void RobotPlant::step(double v_cmd, double omega_cmd, double dt, const World& wo
   touching_.resize(people.size(), 0);
   for (std::size_t i = 0; i < people.size(); ++i) {
     bool touch = length(people[i].pos - s_.pos) < lim_.radius + people[i].radius;
-    if (touch && !touching_[i]) ++people_hits_;
+    if (touch && !touching_[i]) {
+      ++people_hits_;
+      Vec2 n = people[i].pos - s_.pos;
+      double d = length(n);
+      Vec2 vel{s_.v * std::cos(s_.heading), s_.v * std::sin(s_.heading)};
+      if (d > 1e-9 && dot(vel, n) / d > kApproach) ++people_hits_robot_;
+    }
     touching_[i] = touch;
   }
 }

@@ -8,19 +8,10 @@
 #include <vector>
 
 #include "sim/forces.h"
+#include "sim/robot_limits.h"
 #include "sim/world.h"
 
 namespace norm::sim {
-
-struct RobotLimits {
-  double radius = 0.27;      // m (Tiago's base)
-  double max_speed = 1.0;    // m/s forward
-  double max_reverse = 0.2;  // m/s backward
-  double max_omega = 1.0;    // rad/s
-  double accel = 1.0;        // m/s^2 speeding up
-  double decel = 2.0;        // m/s^2 slowing down
-  double alpha = 2.0;        // rad/s^2
-};
 
 struct RobotState {
   Vec2 pos;            // m
@@ -41,11 +32,16 @@ class RobotPlant {
   Body body() const;  // for the crowd: a body people avoid
   std::uint32_t wall_collisions() const { return wall_hits_; }    // contacts begun
   std::uint32_t people_collisions() const { return people_hits_; }
+  // Of those, contacts the robot drove into: at the contact's start it
+  // moved toward the person along the line between the centres faster
+  // than `kApproach`. The others are people walking into the robot.
+  std::uint32_t people_collisions_robot_moving() const { return people_hits_robot_; }
+  static constexpr double kApproach = 0.05;  // m/s
 
  private:
   RobotState s_;
   RobotLimits lim_;
-  std::uint32_t wall_hits_ = 0, people_hits_ = 0;
+  std::uint32_t wall_hits_ = 0, people_hits_ = 0, people_hits_robot_ = 0;
   bool touching_wall_ = false;
   std::vector<std::uint8_t> touching_;  // by person index
 };

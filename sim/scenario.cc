@@ -287,16 +287,26 @@ class ScenarioReader {
 
   void robot(const YamlNode& root) {
     const YamlNode* n = Reader::find(root, "robot");
-    if (!n || !r_.mapping(*n, "robot", {"start", "heading", "max_speed", "radius"}, {"start"})) return;
-    r_.number_into(*n, "robot", "max_speed", s_.robot.max_speed, 0.05, 3, " m/s");
-    r_.number_into(*n, "robot", "radius", s_.robot.radius, 0.05, 2, " m");
+    if (!n || !r_.mapping(*n, "robot",
+                          {"start", "heading", "max_speed", "radius", "max_reverse", "max_omega",
+                           "accel", "decel", "alpha"},
+                          {"start"}))
+      return;
+    RobotLimits& l = s_.robot.limits;
+    r_.number_into(*n, "robot", "max_speed", l.max_speed, 0.05, 3, " m/s");
+    r_.number_into(*n, "robot", "radius", l.radius, 0.05, 2, " m");
+    r_.number_into(*n, "robot", "max_reverse", l.max_reverse, 0, 3, " m/s");
+    r_.number_into(*n, "robot", "max_omega", l.max_omega, 0.1, 10, " rad/s");
+    r_.number_into(*n, "robot", "accel", l.accel, 0.05, 10, " m/s^2");
+    r_.number_into(*n, "robot", "decel", l.decel, 0.05, 20, " m/s^2");
+    r_.number_into(*n, "robot", "alpha", l.alpha, 0.1, 20, " rad/s^2");
     double deg = 0;
     r_.number_into(*n, "robot", "heading", deg, -360, 360, " deg");
     s_.robot.heading = deg * std::numbers::pi / 180;
     if (const YamlNode* v = Reader::find(*n, "start"))
       if (auto p = r_.point(*v, "robot.start")) {
         s_.robot.start = *p;
-        clear_of_walls(*v, "robot.start", *p, s_.robot.radius);
+        clear_of_walls(*v, "robot.start", *p, s_.robot.limits.radius);
       }
   }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/robot_limits.h"
 #include "sim/world.h"
 
 namespace norm::sim {
@@ -50,9 +51,8 @@ struct PersonSpec {  // the person the robot follows
 
 struct RobotSpec {
   Vec2 start;
-  double heading = 0;    // rad
-  double max_speed = 1;  // m/s
-  double radius = 0.3;   // m
+  double heading = 0;   // rad
+  RobotLimits limits;   // radius, speeds and accelerations (robot.radius, robot.max_speed, ...)
 };
 
 struct Scenario {

@@ -283,13 +283,13 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
           fmt::format("{}/traces/{}-{}-{}.csv", a.out_dir, r.scenario, r.system, r.seed);
       std::ofstream csv(path);
       if (!csv) return fmt::print(stderr, "norm: error: cannot write `{}`\n", path), 1;
-      csv << "t,x,y,heading,v,w,limit,admissible,norm_limit,target_distance,nearest,goal_x,goal_y,"
-             "operator,outcome\n";
+      csv << "t,x,y,heading,v,w,cmd_v,ess,limit,admissible,norm_limit,target_distance,nearest,"
+             "goal_x,goal_y,operator,outcome\n";
       for (const exp::Sample& q : r.trace.samples)
         csv << fmt::format(
-            "{:.2f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{:.4f},{:.3f},{:.4f},{:.4f},{:.3f},{:"
-            ".3f},{},{}\n",
-            q.t, q.x, q.y, q.heading, q.v, q.w, q.limit, q.admissible, q.norm_limit,
+            "{:.2f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.1f},{:.3f},{:.4f},{:.3f},{:.4f},"
+            "{:.4f},{:.3f},{:.3f},{},{}\n",
+            q.t, q.x, q.y, q.heading, q.v, q.w, q.cmd_v, q.ess, q.limit, q.admissible, q.norm_limit,
             q.target_distance, std::min(q.nearest, 99.0), q.goal_x, q.goal_y,
             q.op < 0 ? std::string() : r.trace.operators[static_cast<std::size_t>(q.op)],
             r.trace.outcomes[q.outcome]);

@@ -37,7 +37,7 @@ int run_sim(const SimArgs& args) {
   sim::PerceptionConfig pc;
   pc.seed = sc->seed;
   sim::Perception perception(pc);
-  sim::Body robot{sc->robot.start, {}, sc->robot.radius};
+  sim::Body robot{sc->robot.start, {}, sc->robot.limits.radius};
   std::vector<sim::Body> others;
   if (!args.no_robot) others.push_back(robot);  // it stands at its start: the navigator is to come
   double duration = args.duration > 0 ? args.duration : sc->duration, dt = sc->time_step;
