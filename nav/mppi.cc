@@ -245,26 +245,6 @@ struct Mppi::Impl {
     admissible_rate = r;
   }
 
-  // The command's speed in Smooth mode: it tracks the wanted speed on an
-  // S-curve too (acceleration bounded by the base's limits, its change by
-  // `jerk`, easing off so as not to overshoot what it tracks).
-  double smooth_command(double v_want, double v_now) {
-    double dt = cfg.dt, a = command_accel;
-    double diff = v_want - v_now;
-    double dir = diff > 0 ? 1 : -1, amax = diff > 0 ? cfg.robot.accel : std::min(cfg.robot.decel, lim.brake);
-    // The brake's jerk only while a lower limit is being met: the sampling's
-    // small ups and downs are smoothed with the gentler one.
-    bool slowing = v_now > admissible + 1e-3 || admissible_rate < 0;
-    double jz = slowing ? lim.brake_jerk : lim.jerk, J = jz * dt;
-    double ease = a * a / (2 * jz);
-    double target = std::fabs(diff) < 1e-6 ? 0 : (dir * a > 0 && std::fabs(diff) <= ease ? 0 : dir * amax);
-    a += std::clamp(target - a, -J, J);
-    double next = v_now + a * dt;
-    if (a > 0 && next > v_want && v_now <= v_want) next = v_want;  // rising: never past what is wanted
-    command_accel = (next - v_now) / dt;
-    return next;
-  }
-  double command_accel = 0;
 
   // 2. Shift the optimal sequence by one step.
   void shift() {
@@ -498,7 +478,6 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
   m.stats.critics_active = 2 + (m.local.empty() ? 0 : 1) + (m.world.walls.empty() ? 0 : 1) +
                            (m.near.empty() ? 0 : 1) + (sa.path_angle ? 1 : 0) + (sa.goal_angle ? 1 : 0);
   cmd.v = std::clamp(static_cast<double>(m.u_v[0]), m.limit > 0 ? std::min(m.v_min(), 0.0) : 0.0, m.admissible);
-  if (m.lim.mode == LimitMode::Smooth) cmd.v = m.smooth_command(cmd.v, s.v);
   cmd.w = std::clamp(static_cast<double>(m.u_w[0]), -m.w_max(), m.w_max());
   if (!std::isfinite(cmd.v) || !std::isfinite(cmd.w)) {  // never a NaN command
     m.reset();

@@ -12,9 +12,9 @@
 // speed-limit topic). Two modes: Immediate (the thesis's: the limit jumps,
 // and so does the robot's acceleration) and Smooth (the admissible speed
 // moves toward the new limit on an S-curve, under acceleration and jerk
-// bounds, and the commanded speed follows it on an S-curve too). A slowdown
-// is met within (v_old - v_new) / brake + 2 brake / brake_jerk seconds,
-// plus one cycle (0.75 s from 1.0 to 0.4 m/s with the defaults).
+// bounds; the command is clamped to it). A slowdown is met within
+// (v_old - v_new) / brake + 2 brake / brake_jerk seconds, plus one cycle
+// (2.0 s from 1.0 to 0.4 m/s with the defaults).
 #pragma once
 
 #include <cstdint>
@@ -55,12 +55,16 @@ struct CycleStats {
 
 enum class LimitMode : std::uint8_t { Immediate, Smooth };
 
+// The Smooth mode's S-curve is gentler than the velocity smoother's bounds
+// (nav/velocity_smoother.h), which every system's commands go through: a
+// limit change executed smoothly is what distinguishes it, at the price of
+// meeting a lower limit later.
 struct SpeedLimitConfig {
   LimitMode mode = LimitMode::Smooth;
-  double accel = 0.5;  // m/s^2: how fast the admissible speed may rise
-  double jerk = 4.0;    // m/s^3: how fast a rise may start and end (commands too)
-  double brake = 2.0;   // m/s^2: how fast it falls (a slowdown starts at once, from the robot's speed)
-  double brake_jerk = 10.0;  // m/s^3: how fast a fall may start and end
+  double accel = 0.4;       // m/s^2: how fast the admissible speed may rise
+  double jerk = 1.0;        // m/s^3: how fast a rise may start and end
+  double brake = 1.0;       // m/s^2: how fast it falls (a slowdown starts at once, from the robot's speed)
+  double brake_jerk = 1.5;  // m/s^3: how fast a fall may start and end
 };
 
 struct Command {

@@ -15,8 +15,8 @@ namespace norm::nav {
 struct SmootherConfig {
   bool enabled = true;
   double accel = 0.5;            // m/s^2: largest speed-up of the forward speed
-  double decel = 1.0;            // m/s^2: largest slow-down
-  double jerk = 1.0;             // m/s^3: largest change of acceleration (0: none; at most 1.25x on the period that ends a curve)
+  double decel = 1.5;            // m/s^2: largest slow-down
+  double jerk = 3.0;             // m/s^3: largest change of acceleration (0: none; at most 1.25x on the period that ends a curve)
   double omega_accel = 2.0;      // rad/s^2
   double omega_jerk = 12.0;      // rad/s^3 (0: none)
   double emergency_decel = 2.0;  // m/s^2: a stop brakes this hard, jerk unlimited
