@@ -90,9 +90,6 @@ struct PersonTrack {
   double radius = 0.25;  // m
 };
 
-// The distance from a point to a polyline (m).
-double distance_to_path(Vec2 q, const std::vector<Vec2>& path);
-
 namespace detail {
 // e^-e for e in [0, 80] (and e^-80 beyond): 2^z = 2^k 2^f, k = z rounded
 // (by adding and taking away 1.5 * 2^23), f in [-0.5, 0.5], 2^f by its

@@ -1,4 +1,6 @@
-// MPPI, as named steps over batches held as Eigen arrays (samples x time).
+// MPPI, as named steps (nav/mppi.h): the controls of every sample held as
+// Eigen arrays (samples x time), the sampling, rollout and critics as one
+// vectorized kernel over blocks of samples.
 #include "nav/mppi.h"
 
 #include <Eigen/Core>
@@ -11,14 +13,6 @@
 #include "sim/random.h"
 
 namespace norm::nav {
-
-double distance_to_path(Vec2 q, const std::vector<Vec2>& path) {
-  if (path.empty()) return 0;
-  if (path.size() == 1) return sim::length(q - path[0]);
-  double best = std::numeric_limits<double>::max();
-  for (std::size_t i = 1; i < path.size(); ++i) best = std::min(best, sim::distance(sim::Segment{path[i - 1], path[i]}, q));
-  return best;
-}
 
 // samples x time, column-major: one time step of every sample is contiguous,
 // so each step is computed for all samples at once (vectorized).
