@@ -46,6 +46,50 @@ bool Decider::tier_better(std::uint32_t a, std::uint32_t b) const {
   return ta != kNil && tb != kNil && ta < tb && !explicit_pair(a, b);
 }
 
+// Marks dominated_[i] for every remaining candidate rem_[i] that another
+// remaining candidate is better than (explicitly or by tiers); returns
+// whether any better/worse relation holds among them.
+bool Decider::mark_dominated() {
+  const std::size_t k = rem_.size();
+  dominated_.assign(k, 0);
+  for (std::size_t i = 0; i < k; ++i) pos_[rem_[i]] = static_cast<std::uint32_t>(i);
+  bool any = false;
+  for (std::size_t i = 0; i < k; ++i) {
+    for (std::uint32_t pi : binary_[rem_[i]]) {
+      const Preference& p = net_.preferences[pi];
+      if (p.kind != PrefKind::Better || p.left != rem_[i] || p.right == p.left || !on_[pi]) continue;
+      if (pos_[p.right] == kNil) continue;
+      dominated_[pos_[p.right]] = 1;
+      any = true;
+    }
+    for (std::size_t j = 0; j < k; ++j)
+      if (i != j && tier_better(rem_[i], rem_[j])) {
+        dominated_[j] = 1;
+        any = true;
+      }
+  }
+  for (std::uint32_t c : rem_) pos_[c] = kNil;
+  return any;
+}
+
+bool Decider::numeric(std::uint32_t op, double* sum) const {
+  bool any = false;
+  for (std::uint32_t i : unary_[op])
+    if (net_.preferences[i].kind == PrefKind::NumericIndifferent && on_[i]) {
+      any = true;
+      if (sum) *sum += net_.preferences[i].weight;
+    }
+  return any;
+}
+
+bool Decider::binary_indifferent(std::uint32_t a, std::uint32_t b) const {
+  for (std::uint32_t pi : binary_[a]) {
+    const Preference& p = net_.preferences[pi];
+    if (p.kind == PrefKind::Indifferent && on_[pi] && (p.left == b || p.right == b)) return true;
+  }
+  return false;
+}
+
 OutcomeKind Decider::run(const std::vector<std::uint32_t>& cands, std::vector<std::uint32_t>& set,
                          std::vector<double>& weights) {
   set.clear();
@@ -64,48 +108,23 @@ OutcomeKind Decider::run(const std::vector<std::uint32_t>& cands, std::vector<st
     if (!unary(c, PrefKind::Prohibit) && !unary(c, PrefKind::Reject)) rem_.push_back(c);
   if (rem_.empty()) return OutcomeKind::None;
 
-  // better/worse over the remaining ones, as bit rows
-  const std::size_t k = rem_.size(), words = (k + 63) / 64;
-  better_.assign(k * words, 0);
-  for (std::size_t i = 0; i < k; ++i) pos_[rem_[i]] = static_cast<std::uint32_t>(i);
-  auto set_bit = [&](std::vector<std::uint64_t>& m, std::size_t i, std::size_t j) {
-    m[i * words + j / 64] |= std::uint64_t(1) << (j % 64);
-  };
-  auto bit = [&](const std::vector<std::uint64_t>& m, std::size_t i, std::size_t j) {
-    return (m[i * words + j / 64] >> (j % 64)) & 1;
-  };
-  bool any_edge = false;
-  for (std::size_t i = 0; i < k; ++i) {
-    for (std::uint32_t pi : binary_[rem_[i]]) {
-      const Preference& p = net_.preferences[pi];
-      if (p.kind != PrefKind::Better || p.left != rem_[i] || !on_[pi]) continue;
-      if (pos_[p.right] == kNil) continue;
-      set_bit(better_, i, pos_[p.right]);
-      any_edge = true;
-    }
-    for (std::size_t j = 0; j < k; ++j)
-      if (i != j && tier_better(rem_[i], rem_[j])) {
-        set_bit(better_, i, j);
-        any_edge = true;
-      }
+  // Exit point 1 of Soar's run_preference_semantics: one candidate left wins.
+  if (rem_.size() == 1) {
+    set.push_back(rem_[0]);
+    return OutcomeKind::Selected;
   }
-  for (std::uint32_t c : rem_) pos_[c] = kNil;
 
-  if (any_edge) {
-    // Conflict: candidates on a better-cycle (A > B > A included).
-    reach_ = better_;
-    for (std::size_t m = 0; m < k; ++m)
-      for (std::size_t i = 0; i < k; ++i)
-        if (bit(reach_, i, m))
-          for (std::size_t w = 0; w < words; ++w) reach_[i * words + w] |= reach_[m * words + w];
-    for (std::size_t i = 0; i < k; ++i)
-      if (bit(reach_, i, i)) set.push_back(rem_[i]);
-    if (!set.empty()) return OutcomeKind::Conflict;
+  // better/worse: every candidate another candidate is better than is
+  // dominated (Soar's CONFLICTED flag). Only when none is left undominated is
+  // it a conflict impasse (over all of them); otherwise the dominated drop,
+  // so `a > b`, `b > a` and an unrelated `c` select `c`, as Soar does.
+  if (mark_dominated()) {
     tmp_.clear();
-    for (std::size_t j = 0; j < k; ++j) {
-      bool dominated = false;
-      for (std::size_t i = 0; i < k && !dominated; ++i) dominated = bit(better_, i, j);
-      if (!dominated) tmp_.push_back(rem_[j]);
+    for (std::size_t j = 0; j < rem_.size(); ++j)
+      if (!dominated_[j]) tmp_.push_back(rem_[j]);
+    if (tmp_.empty()) {
+      set.assign(rem_.begin(), rem_.end());
+      return OutcomeKind::Conflict;
     }
     rem_.swap(tmp_);
   }
@@ -124,26 +143,15 @@ OutcomeKind Decider::run(const std::vector<std::uint32_t>& cands, std::vector<st
     set.push_back(rem_[0]);
     return OutcomeKind::Selected;
   }
-  // Several: selected by chance only when all are mutually indifferent.
-  auto numeric = [&](std::uint32_t op, double* sum) {
-    bool any = false;
-    for (std::uint32_t i : unary_[op])
-      if (net_.preferences[i].kind == PrefKind::NumericIndifferent && on_[i]) {
-        any = true;
-        if (sum) *sum += net_.preferences[i].weight;
-      }
-    return any;
-  };
-  auto indifferent = [&](std::uint32_t a, std::uint32_t b) {
-    for (std::uint32_t pi : binary_[a]) {
-      const Preference& p = net_.preferences[pi];
-      if (p.kind == PrefKind::Indifferent && on_[pi] && (p.left == b || p.right == b)) return true;
-    }
-    return numeric(a, nullptr) && numeric(b, nullptr);
-  };
+  // Several: selected by policy only when each is indifferent, as Soar
+  // checks it: a candidate with a numeric (unary) indifference passes; any
+  // other needs a binary `=` with every other candidate.
   bool all = true;
-  for (std::size_t i = 0; i < rem_.size() && all; ++i)
-    for (std::size_t j = i + 1; j < rem_.size() && all; ++j) all = indifferent(rem_[i], rem_[j]);
+  for (std::size_t i = 0; i < rem_.size() && all; ++i) {
+    if (numeric(rem_[i], nullptr)) continue;
+    for (std::size_t j = 0; j < rem_.size() && all; ++j)
+      all = i == j || binary_indifferent(rem_[i], rem_[j]);
+  }
   set.assign(rem_.begin(), rem_.end());
   if (!all) return OutcomeKind::Tie;
   for (std::uint32_t c : set) {

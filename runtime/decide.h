@@ -18,10 +18,12 @@ class Decider {
  public:
   explicit Decider(const Network& net);
 
+  // Soar 9.6's run_preference_semantics, step for step (docs/runtime.md §3).
   // `cands`: operator numbers, sorted and distinct. `active(p)`: whether
   // preference-condition production p matches. On return `set` holds the
-  // winner (Selected), the mutually indifferent candidates (Indifferent), or
-  // the operators of the impasse; `weights` the summed numeric indifference
+  // winner (Selected), the indifferent candidates (Indifferent), or the
+  // operators of the impasse (Conflict: every remaining candidate, all
+  // dominated, as Soar reports it); `weights` the summed numeric indifference
   // of each in `set` (Indifferent only).
   template <class Active>
   OutcomeKind decide(const std::vector<std::uint32_t>& cands, Active&& active, std::vector<std::uint32_t>& set,
@@ -39,6 +41,10 @@ class Decider {
                   std::vector<double>& weights);
   bool unary(std::uint32_t op, PrefKind k) const;
   bool explicit_pair(std::uint32_t a, std::uint32_t b) const;
+  bool mark_dominated();
+  // Whether `op` has an active numeric indifference; adds the weights to *sum.
+  bool numeric(std::uint32_t op, double* sum) const;
+  bool binary_indifferent(std::uint32_t a, std::uint32_t b) const;
 
   const Network& net_;
   std::vector<std::vector<std::uint32_t>> unary_;   // by operator: preference indices
@@ -47,7 +53,7 @@ class Decider {
   std::vector<std::uint8_t> on_;
   std::vector<std::uint32_t> conditional_;  // preferences with a `when`
   std::vector<std::uint32_t> pos_;  // by operator: its position among the candidates, or kNil
-  std::vector<std::uint64_t> better_, reach_;
+  std::vector<std::uint8_t> dominated_;  // by position in rem_
   std::vector<std::uint32_t> rem_, tmp_;
 };
 

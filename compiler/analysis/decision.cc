@@ -2,6 +2,7 @@
 #include "compiler/analysis/decision.h"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 namespace norm {
@@ -44,111 +45,117 @@ PreferenceTable::PreferenceTable(const Program& p) {
     }
 }
 
+namespace {
+
+// The preferences that apply in one decision, asked the questions each step
+// of run_preference_semantics asks.
+struct Active {
+  const PreferenceTable& table;
+  const std::vector<bool>& active;
+
+  bool on(const PreferenceTable::Entry& e) const {
+    return e.source == kNone || e.source >= active.size() || active[e.source];
+  }
+  bool unary(Index op, Preference::Kind k) const {
+    for (const auto& e : table.entries())
+      if (e.kind == k && e.left == op && on(e)) return true;
+    return false;
+  }
+  bool better(Index a, Index b) const {
+    for (const auto& e : table.entries())
+      if (e.kind == Preference::Kind::Better && e.left == a && e.right == b && on(e)) return true;
+    return false;
+  }
+  bool binary_eq(Index a, Index b) const {
+    for (const auto& e : table.entries())
+      if (e.kind == Preference::Kind::Indifferent && on(e) &&
+          ((e.left == a && e.right == b) || (e.left == b && e.right == a)))
+        return true;
+    return false;
+  }
+};
+
+Outcome make(Outcome::Kind k, std::vector<Index> ops) {
+  Outcome out;
+  out.kind = k;
+  if (k == Outcome::Kind::Selected || k == Outcome::Kind::Indifferent) out.winners = std::move(ops);
+  else if (k != Outcome::Kind::None) out.involved = std::move(ops);
+  return out;
+}
+
+// Step 1, require: one required candidate is selected; several, or one that
+// is also prohibited, are a constraint failure.
+std::optional<Outcome> require_step(const Active& a, const std::vector<Index>& cands) {
+  std::vector<Index> required;
+  for (Index c : cands)
+    if (a.unary(c, Preference::Kind::Require)) required.push_back(c);
+  if (required.empty()) return std::nullopt;
+  bool fails = required.size() > 1 || a.unary(required[0], Preference::Kind::Prohibit);
+  return make(fails ? Outcome::Kind::ConstraintFailure : Outcome::Kind::Selected, required);
+}
+
+// Step 3, better/worse: every candidate another one is better than is
+// dominated; a conflict impasse (over all of them) only when none is left
+// undominated, otherwise the dominated ones drop. A better-cycle beside an
+// undominated candidate is no impasse (Soar selects that one); the findings
+// report the cycle anyway.
+std::optional<Outcome> better_step(const Active& a, std::vector<Index>& rem) {
+  std::vector<Index> undominated;
+  for (Index c : rem) {
+    bool dominated = false;
+    for (Index d : rem) dominated = dominated || (d != c && a.better(d, c));
+    if (!dominated) undominated.push_back(c);
+  }
+  if (undominated.empty()) return make(Outcome::Kind::Conflict, rem);
+  rem = std::move(undominated);
+  return std::nullopt;
+}
+
+// Steps 4 and 5: best keeps only the best ones, if any; worst removes the
+// worst ones, unless all are.
+void best_worst_step(const Active& a, std::vector<Index>& rem) {
+  std::vector<Index> best, not_worst;
+  for (Index c : rem)
+    if (a.unary(c, Preference::Kind::Best)) best.push_back(c);
+  if (!best.empty()) rem = best;
+  for (Index c : rem)
+    if (!a.unary(c, Preference::Kind::Worst)) not_worst.push_back(c);
+  if (!not_worst.empty()) rem = not_worst;
+}
+
+// Step 6, several left: each must be indifferent, by a numeric (unary)
+// indifference or by a binary `=` with every other candidate.
+Outcome indifferent_step(const Active& a, const std::vector<Index>& rem) {
+  bool all = true;
+  for (Index x : rem) {
+    if (a.unary(x, Preference::Kind::NumericIndifferent)) continue;
+    for (Index y : rem) all = all && (x == y || a.binary_eq(x, y));
+  }
+  return make(all ? Outcome::Kind::Indifferent : Outcome::Kind::Tie, rem);
+}
+
+}  // namespace
+
+// Soar 9.6's run_preference_semantics, step for step (docs/runtime.md §3).
 Outcome decide(const Program& p, const PreferenceTable& table, std::vector<Index> cands,
                const std::vector<bool>& active) {
   (void)p;
   std::sort(cands.begin(), cands.end());
   cands.erase(std::unique(cands.begin(), cands.end()), cands.end());
-  Outcome out;
-  auto on = [&](const PreferenceTable::Entry& e) {
-    return e.source == kNone || e.source >= active.size() || active[e.source];
-  };
-  auto has_unary = [&](Index op, Preference::Kind k) {
-    for (const auto& e : table.entries())
-      if (e.kind == k && e.left == op && on(e)) return true;
-    return false;
-  };
-  if (cands.empty()) return out;  // None
-
-  // 1. require
-  std::vector<Index> required;
-  for (Index c : cands)
-    if (has_unary(c, Preference::Kind::Require)) required.push_back(c);
-  if (required.size() > 1) {
-    out.kind = Outcome::Kind::ConstraintFailure;
-    out.involved = required;
-    return out;
-  }
-  if (required.size() == 1) {
-    if (has_unary(required[0], Preference::Kind::Prohibit)) {
-      out.kind = Outcome::Kind::ConstraintFailure;
-      out.involved = required;
-      return out;
-    }
-    out.kind = Outcome::Kind::Selected;
-    out.winners = required;
-    return out;
-  }
+  const Active a{table, active};
+  if (cands.empty()) return {};  // None
+  if (auto out = require_step(a, cands)) return *out;
   // 2. prohibit and reject remove
   std::vector<Index> rem;
   for (Index c : cands)
-    if (!has_unary(c, Preference::Kind::Prohibit) && !has_unary(c, Preference::Kind::Reject))
-      rem.push_back(c);
-  if (rem.empty()) return out;  // None: everything was removed
-
-  // 3. better / worse among the remaining candidates
-  auto better = [&](Index a, Index b) {
-    for (const auto& e : table.entries())
-      if (e.kind == Preference::Kind::Better && e.left == a && e.right == b && on(e)) return true;
-    return false;
-  };
-  // Candidates on a better-cycle (including A > B > A) conflict.
-  std::size_t n = rem.size();
-  std::vector<std::vector<bool>> reach(n, std::vector<bool>(n, false));
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j) reach[i][j] = i != j && better(rem[i], rem[j]);
-  for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t i = 0; i < n; ++i)
-      if (reach[i][k])
-        for (std::size_t j = 0; j < n; ++j)
-          if (reach[k][j]) reach[i][j] = true;
-  std::vector<Index> cyclic;
-  for (std::size_t i = 0; i < n; ++i)
-    if (reach[i][i]) cyclic.push_back(rem[i]);
-  if (!cyclic.empty()) {
-    out.kind = Outcome::Kind::Conflict;
-    out.involved = cyclic;
-    return out;
-  }
-  std::vector<Index> undominated;
-  for (Index c : rem) {
-    bool dominated = false;
-    for (Index d : rem) dominated = dominated || (d != c && better(d, c));
-    if (!dominated) undominated.push_back(c);
-  }
-  rem = undominated;
-
-  // 4. best keeps only the best ones, if any
-  std::vector<Index> best;
-  for (Index c : rem)
-    if (has_unary(c, Preference::Kind::Best)) best.push_back(c);
-  if (!best.empty()) rem = best;
-  // 5. worst removes the worst ones, unless all are
-  std::vector<Index> not_worst;
-  for (Index c : rem)
-    if (!has_unary(c, Preference::Kind::Worst)) not_worst.push_back(c);
-  if (!not_worst.empty()) rem = not_worst;
-
-  // 6. one left: selected; all mutually indifferent: selected by policy
-  if (rem.size() == 1) {
-    out.kind = Outcome::Kind::Selected;
-    out.winners = rem;
-    return out;
-  }
-  auto indifferent = [&](Index a, Index b) {
-    for (const auto& e : table.entries())
-      if (e.kind == Preference::Kind::Indifferent && on(e) &&
-          ((e.left == a && e.right == b) || (e.left == b && e.right == a)))
-        return true;
-    return has_unary(a, Preference::Kind::NumericIndifferent) &&
-           has_unary(b, Preference::Kind::NumericIndifferent);
-  };
-  bool all = true;
-  for (std::size_t i = 0; i < rem.size() && all; ++i)
-    for (std::size_t j = i + 1; j < rem.size() && all; ++j) all = indifferent(rem[i], rem[j]);
-  out.kind = all ? Outcome::Kind::Indifferent : Outcome::Kind::Tie;
-  (all ? out.winners : out.involved) = rem;
-  return out;
+    if (!a.unary(c, Preference::Kind::Prohibit) && !a.unary(c, Preference::Kind::Reject)) rem.push_back(c);
+  if (rem.empty()) return {};  // None: everything was removed
+  // Exit point 1: one left wins before any better/worse is looked at.
+  if (rem.size() == 1) return make(Outcome::Kind::Selected, rem);
+  if (auto out = better_step(a, rem)) return *out;
+  best_worst_step(a, rem);
+  if (rem.size() == 1) return make(Outcome::Kind::Selected, rem);
+  return indifferent_step(a, rem);
 }
 
 }  // namespace norm
