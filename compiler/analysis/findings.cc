@@ -56,6 +56,103 @@ std::string suggestion(const Program& p, Index a, Index b) {
   return fmt::format("prefer {} > {}    # or the other way round", na, nb);
 }
 
+// What the decision procedure does in a region, in words.
+std::string decision_text(const Program& p, const Outcome& o) {
+  switch (o.kind) {
+    case Outcome::Kind::Selected: return fmt::format("`{}` is selected", p.productions[o.winners[0]].name);
+    case Outcome::Kind::Indifferent: return fmt::format("{} are indifferent", names(p, o.winners));
+    case Outcome::Kind::Conflict: return "a conflict impasse";
+    case Outcome::Kind::Tie: return fmt::format("a tie impasse among {}", names(p, o.involved));
+    case Outcome::Kind::ConstraintFailure: return "a constraint failure";
+    case Outcome::Kind::None: return "nothing is selected";
+  }
+  return "?";
+}
+
+// A contradiction among operators proposed together: the operators, what
+// kind, the first region it shows in (one whose decision is a conflict
+// impasse when there is one: the worst case first).
+struct Contradiction {
+  std::vector<Index> ops;
+  bool cycle = true;  // a better-cycle; false: `=` together with `>`
+  const Region* region = nullptr;
+};
+
+// Every better-cycle (as the strongly connected sets of the active better
+// relation among a region's candidates, rejected ones included: the
+// preferences contradict each other whatever removes whom) and every pair
+// with both `=` and `>` active.
+std::vector<Contradiction> contradictions(const Analysis& a, const PreferenceTable& table) {
+  std::map<std::pair<bool, std::vector<Index>>, Contradiction> found;
+  auto add = [&](std::vector<Index> ops, bool cycle, const Region& r) {
+    auto [it, fresh] = found.try_emplace({cycle, ops}, Contradiction{ops, cycle, &r});
+    if (!fresh && it->second.region->outcome.kind != Outcome::Kind::Conflict &&
+        r.outcome.kind == Outcome::Kind::Conflict)
+      it->second.region = &r;
+  };
+  for (const Region& r : a.regions) {
+    const std::vector<Index>& c = r.candidates;
+    const std::size_t n = c.size();
+    auto on = [&](const PreferenceTable::Entry& e) {
+      return e.source == kNone || e.source >= r.active.size() || r.active[e.source];
+    };
+    auto pos = [&](Index op) {
+      return static_cast<std::size_t>(std::find(c.begin(), c.end(), op) - c.begin());
+    };
+    std::vector<std::vector<bool>> reach(n, std::vector<bool>(n, false)), eq = reach;
+    for (const auto& e : table.entries()) {
+      if (e.right == kNone || e.left == e.right || !on(e)) continue;
+      std::size_t i = pos(e.left), j = pos(e.right);
+      if (i == n || j == n) continue;
+      if (e.kind == Preference::Kind::Better) reach[i][j] = true;
+      if (e.kind == Preference::Kind::Indifferent) eq[i][j] = eq[j][i] = true;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        if (eq[i][j] && i < j && (reach[i][j] || reach[j][i])) add({c[i], c[j]}, false, r);
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t i = 0; i < n; ++i)
+        if (reach[i][k])
+          for (std::size_t j = 0; j < n; ++j) reach[i][j] = reach[i][j] || reach[k][j];
+    std::vector<bool> done(n, false);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (done[i] || !reach[i][i]) continue;
+      std::vector<Index> scc;
+      for (std::size_t j = 0; j < n; ++j)
+        if (j == i || (reach[i][j] && reach[j][i])) scc.push_back(c[j]), done[j] = true;
+      add(scc, true, r);
+    }
+  }
+  std::vector<Contradiction> out;
+  for (auto& [k, v] : found) out.push_back(v);
+  return out;
+}
+
+// Better-cycles and `=` with `>`: authoring errors whatever the decision
+// procedure then selects (LANGUAGE.md section 7), each with its witness.
+void report_contradictions(const Program& p, const Analysis& a, const PreferenceTable& table,
+                           DiagnosticBag& diags) {
+  for (const Contradiction& c : contradictions(a, table)) {
+    const Region& r = *c.region;
+    std::vector<Loc> prefs;
+    for (const auto& e : table.entries()) {
+      bool in = e.source != kNone && std::count(c.ops.begin(), c.ops.end(), e.left) &&
+                std::count(c.ops.begin(), c.ops.end(), e.right);
+      bool kind = e.kind == Preference::Kind::Better || (!c.cycle && e.kind == Preference::Kind::Indifferent);
+      if (in && kind && (e.source >= r.active.size() || r.active[e.source]))
+        prefs.push_back(p.preferences[e.source].loc);
+    }
+    Loc loc = prefs.empty() ? p.productions[c.ops[0]].loc : prefs[0];
+    std::string what = c.cycle ? fmt::format("form a better-cycle among {}", names(p, c.ops))
+                               : fmt::format("make {} both indifferent and ordered", names(p, c.ops));
+    Diagnostic& d = diags.warning(
+        "conflict", loc,
+        fmt::format("preferences contradict each other: they {} when proposed together (there {}): {}",
+                    what, decision_text(p, r.outcome), r.description));
+    for (std::size_t i = 1; i < prefs.size(); ++i) d.notes.push_back({prefs[i], "this preference takes part"});
+  }
+}
+
 }  // namespace
 
 void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) {
@@ -70,11 +167,10 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
     for (const std::string& u : a.unknowns)
       diags.warning("analysis-unknown", Loc{}, fmt::format("the preference analysis is not exact: {}", u));
 
-  // Conflicts and ties, once per set of operators involved; ties only for
+  // Constraint failures and ties, once per set of operators involved; ties only for
   // the smallest sets (a bigger set that contains a tying pair adds nothing).
-  std::set<std::vector<Index>> conflicts, ties, failures;
+  std::set<std::vector<Index>> ties, failures;
   for (const Region& r : a.regions) {
-    if (r.outcome.kind == Outcome::Kind::Conflict) conflicts.insert(r.outcome.involved);
     if (r.outcome.kind == Outcome::Kind::Tie) ties.insert(r.outcome.involved);
     if (r.outcome.kind == Outcome::Kind::ConstraintFailure) failures.insert(r.outcome.involved);
   }
@@ -91,24 +187,7 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
   for (const auto& e : table.entries())
     if (e.kind == Preference::Kind::Better || e.kind == Preference::Kind::Indifferent)
       related_pairs.insert({std::min(e.left, e.right), std::max(e.left, e.right)});
-  for (const auto& set : conflicts) {
-    Loc loc = op_loc(set[0]);
-    for (const auto& e : table.entries())
-      if (e.source != kNone && std::count(set.begin(), set.end(), e.left) &&
-          std::count(set.begin(), set.end(), e.right)) {
-        loc = p.preferences[e.source].loc;
-        break;
-      }
-    Diagnostic& d = diags.warning(
-        "conflict", loc,
-        fmt::format("preferences contradict each other when {} are proposed together (a conflict "
-                    "impasse): {}",
-                    names(p, set), witness_of(Outcome::Kind::Conflict, set)));
-    for (const auto& e : table.entries())
-      if (e.source != kNone && std::count(set.begin(), set.end(), e.left) &&
-          std::count(set.begin(), set.end(), e.right) && p.preferences[e.source].loc != loc)
-        d.notes.push_back({p.preferences[e.source].loc, "this preference takes part"});
-  }
+  report_contradictions(p, a, table, diags);
   for (const auto& set : failures) {
     Diagnostic& d = diags.warning(
         "conflict", op_loc(set[0]),

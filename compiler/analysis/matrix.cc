@@ -25,6 +25,40 @@ Matrix build_matrix(const Program& p, const Analysis& a) {
         best = &r;
     return best ? best->description : std::string{};
   };
+  // Whether some region proposes x and y with two of `>`, `<`, `=` between
+  // them active at once.
+  auto contradict = [&](Index x, Index y) {
+    for (const Region& r : a.regions) {
+      if (!std::count(r.candidates.begin(), r.candidates.end(), x) ||
+          !std::count(r.candidates.begin(), r.candidates.end(), y))
+        continue;
+      bool gt = false, lt = false, eq = false;
+      for (const auto& e : table.entries()) {
+        if (e.source != kNone && e.source < r.active.size() && !r.active[e.source]) continue;
+        gt |= e.kind == Preference::Kind::Better && e.left == x && e.right == y;
+        lt |= e.kind == Preference::Kind::Better && e.left == y && e.right == x;
+        eq |= e.kind == Preference::Kind::Indifferent &&
+              ((e.left == x && e.right == y) || (e.left == y && e.right == x));
+      }
+      if (gt + lt + eq > 1) return true;
+    }
+    return false;
+  };
+  // A pair no binary preference relates may still be decided by unary ones
+  // (best, worst, require, prohibit, reject): `>u` / `<u` when, wherever
+  // both are proposed, the procedure on the two alone selects the same one.
+  auto unary_cell = [&](Index x, Index y) -> std::string {
+    Index winner = kNone;
+    for (const Region& r : a.regions) {
+      if (!std::count(r.candidates.begin(), r.candidates.end(), x) ||
+          !std::count(r.candidates.begin(), r.candidates.end(), y))
+        continue;
+      Outcome o = decide(p, table, {x, y}, r.active);
+      if (o.kind != Outcome::Kind::Selected || (winner != kNone && winner != o.winners[0])) return "?";
+      winner = o.winners[0];
+    }
+    return winner == x ? ">u" : winner == y ? "<u" : "?";
+  };
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       Index x = a.operators[i], y = a.operators[j];
@@ -41,14 +75,18 @@ Matrix build_matrix(const Program& p, const Analysis& a) {
             ((e.left == x && e.right == y) || (e.left == y && e.right == x)))
           eq = true, conditional |= cond;
       }
-      std::string rel = (gt + lt + eq > 1) ? "!" : gt ? ">" : lt ? "<" : eq ? "=" : "?";
+      // `!` only where contradicting preferences apply together (the
+      // findings report exactly those as conflicts); declared ones that
+      // never apply together are conditional.
+      std::string rel = contradict(x, y) ? "!" : (gt + lt + eq > 1) ? "*" : gt ? ">" : lt ? "<" : eq ? "=" : "?";
+      if (rel == "?") rel = unary_cell(x, y);
       if (!a.co[i][j]) {
         m.cell[i][j] = "X";
         m.why[i][j] = rel == "?" ? "never proposed together"
                                  : fmt::format("never proposed together (a `{}` preference is declared)", rel);
         continue;
       }
-      if (conditional && rel != "?" && rel != "!") rel += "*";
+      if (conditional && (rel == ">" || rel == "<" || rel == "=")) rel += "*";
       m.cell[i][j] = rel;
       m.why[i][j] = "proposed together in: " + witness(x, y);
     }
@@ -67,9 +105,19 @@ std::string matrix_text(const Matrix& m) {
     out += fmt::format("   {}\n", i + 1);
   }
   out += "\n> < =: row is better, worse, indifferent; *: conditional; X: never proposed together;\n"
+         "u: decided by a unary preference (best, worst, require, prohibit, reject);\n"
          "?: proposed together, no preference; !: contradicting preferences; -: itself\n";
   return out;
 }
+
+namespace {
+// A cell for Markdown: `<` and `>` as entities (`>u` too).
+std::string md_cell(const std::string& c) {
+  std::string o;
+  for (char ch : c) o += ch == '<' ? "&lt;" : ch == '>' ? "&gt;" : std::string(1, ch);
+  return o;
+}
+}  // namespace
 
 std::string matrix_markdown(const Matrix& m) {
   std::string out = "| |";
@@ -80,10 +128,7 @@ std::string matrix_markdown(const Matrix& m) {
   for (std::size_t i = 0; i < m.names.size(); ++i) {
     out += "| " + m.names[i] + " |";
     for (std::size_t j = 0; j < m.names.size(); ++j) {
-      std::string c = m.cell[i][j];
-      if (c == "<") c = "&lt;";
-      if (c == ">") c = "&gt;";
-      out += " " + c + " |";
+      out += " " + md_cell(m.cell[i][j]) + " |";
     }
     out += "\n";
   }
@@ -174,9 +219,9 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   return out;
 }
 
-std::string mirror(const std::string& c) {
-  if (c == ">") return "<";
-  if (c == "<") return ">";
+std::string mirror(std::string c) {
+  if (!c.empty() && c[0] == '>') c[0] = '<';
+  else if (!c.empty() && c[0] == '<') c[0] = '>';
   return c;
 }
 
@@ -227,11 +272,7 @@ std::string matrix_compare_markdown(const Matrix& m, const std::string& csv, std
   out += "\n|---|";
   for (std::size_t j = 0; j < n; ++j) out += "---|";
   out += "\n";
-  auto md = [](std::string c) {
-    if (c == "<") return std::string("&lt;");
-    if (c == ">") return std::string("&gt;");
-    return c;
-  };
+  auto md = md_cell;
   std::vector<std::pair<std::size_t, std::size_t>> diffs;
   for (std::size_t i = 0; i < n; ++i) {
     out += fmt::format("| {}. {} | ", i + 1, m.names[i]);
