@@ -8,9 +8,12 @@
 // constants, so a few points per gap stand for all values.
 //
 // How many objects are enough: a formula whose existentials are not under a
-// universal (the ∃*∀* case) has a model with at most one object per
-// existential if it has one at all, so the search is complete up to that
-// number; past `max_objects`, or with ∀∃ alternation, it reports `capped`.
+// universal (the ∃*∀* case) has a model with only the witnesses of the
+// existentials one satisfying assignment uses, if it has one at all (the
+// universal parts stay true on the smaller memory): the existentials of a
+// conjunction add up, those of a disjunction's branches do not. So the
+// search is complete up to that number; past `max_objects`, or with ∀∃
+// alternation, it reports `capped`.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -95,19 +98,38 @@ class Ground {
       for (int k = 0; k < counts[i]; ++k) obj_type_.push_back(multi[i]);
   }
 
-  // Expands quantifiers over the current objects. Counts, per type, the
-  // existentials met outside any universal; notes any ∀∃ alternation.
-  NodeP expand(const NodeP& n, bool under_forall) {
+  // Objects of each multiple type a model may need (see `expand`).
+  using Need = std::map<Index, int>;
+  static void add_need(Need& to, const Need& from) {
+    for (const auto& [t, k] : from) to[t] += k;
+  }
+  static void max_need(Need& to, const Need& from) {
+    for (const auto& [t, k] : from) to[t] = std::max(to[t], k);
+  }
+
+  // Expands quantifiers over the current objects. Sets `need`, per type, to
+  // the existential witnesses the formula outside any universal can ask for
+  // at once: a conjunction needs its parts' together, a disjunction only its
+  // neediest branch's, an existential one more than its body (so negations
+  // over many agents, each an existential in its own branch, do not add
+  // up); notes any ∀∃ alternation.
+  NodeP expand(const NodeP& n, bool under_forall, Need& need) {
     --budget;
+    need.clear();
     switch (n->kind) {
       case Node::Kind::True:
       case Node::Kind::False:
       case Node::Kind::Atom: return n;
       case Node::Kind::And:
       case Node::Kind::Or: {
+        bool conj = n->kind == Node::Kind::And;
         std::vector<NodeP> kids;
-        for (const NodeP& k : n->kids) kids.push_back(expand(k, under_forall));
-        return n->kind == Node::Kind::And ? mk_and(std::move(kids)) : mk_or(std::move(kids));
+        Need sub;
+        for (const NodeP& k : n->kids) {
+          kids.push_back(expand(k, under_forall, sub));
+          conj ? add_need(need, sub) : max_need(need, sub);
+        }
+        return conj ? mk_and(std::move(kids)) : mk_or(std::move(kids));
       }
       case Node::Kind::Exists:
       case Node::Kind::Forall: {
@@ -119,11 +141,14 @@ class Ground {
           alternation = true;
           ++inner_existentials[n->type];
         }
-        if (ex && !single && !under_forall) ++existentials[n->type];
         std::vector<NodeP> kids;
+        Need sub;
         for (ObjId x = 0; x < obj_type_.size(); ++x)
-          if (obj_type_[x] == n->type)
-            kids.push_back(expand(n->body(x), under_forall || (!ex && !single)));
+          if (obj_type_[x] == n->type) {
+            kids.push_back(expand(n->body(x), under_forall || (!ex && !single), sub));
+            ex ? max_need(need, sub) : add_need(need, sub);
+          }
+        if (ex && !single && !under_forall) ++need[n->type];
         return ex ? mk_or(std::move(kids)) : mk_and(std::move(kids));
       }
     }
@@ -201,7 +226,7 @@ class Ground {
   }
 
   const std::vector<Index>& obj_type() const { return obj_type_; }
-  std::map<Index, int> existentials, inner_existentials;
+  std::map<Index, int> inner_existentials;
   bool alternation = false;
   // Branches the search may take before it gives up (reported as capped).
   long budget = 0;
@@ -646,10 +671,11 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
   // How many objects of each type the existentials can ask for (probe with
   // one object of each type).
   g.set_objects(multi, std::vector<int>(multi.size(), 1));
-  g.expand(all, false);
+  Ground::Need needs;
+  g.expand(all, false, needs);
   int need = 0, inner = 0;
   for (Index t : multi) {
-    need = std::max(need, g.existentials[t]);
+    need = std::max(need, needs[t]);
     inner = std::max(inner, g.inner_existentials[t]);
   }
   bool alternation = g.alternation;
@@ -668,7 +694,7 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
     counts_with_total(multi.size(), total, limit, cur, options);
     for (const auto& counts : options) {
       g.set_objects(multi, counts);
-      NodeP ground = mk_and({g.expand(all, false), g.uniqueness()});
+      NodeP ground = mk_and({g.expand(all, false, needs), g.uniqueness()});
       if (g.budget < 0) {  // the expansion alone spent the budget
         g.exhausted = true;
         break;
