@@ -1,8 +1,14 @@
 // Property test of the preference analysis: random small .norm programs,
 // each analysed symbolically (analyze()) and by brute force over a grid of
-// working memories (the concrete matcher and decide()). The two must find
-// the same regions: the same (candidates, active preferences, outcome kind)
-// keys. Every region's witness must really be a witness.
+// working memories (the concrete matcher, and a third implementation of
+// Soar's decision procedure written in this file: the analysis's decide()
+// is never its own judge). The two must find the same regions: the same
+// (candidates, active preferences, outcome kind) keys, and each region's
+// decision (kind and operators) must be the oracle's. Every region's
+// witness must really be a witness. `norm check`'s findings and the matrix
+// are checked against the brute force's contradicting pairs and each other.
+// The brute-force regions are counted by outcome kind, and each kind has a
+// floor: a generator that stops producing one fails the test.
 //
 // NORM_PROPERTY_PROGRAMS sets the number of random programs (default
 // 10000), NORM_PROPERTY_SEED the base seed (default fixed): runs are
@@ -44,7 +50,9 @@
 #include <vector>
 
 #include "compiler/analysis/analysis.h"
+#include "compiler/analysis/findings.h"
 #include "compiler/analysis/match.h"
+#include "compiler/analysis/matrix.h"
 #include "tests/unit/rng.h"
 #include "tests/unit/test_util.h"
 
@@ -73,6 +81,14 @@ class Generator {
     dpool_ = pool(r_.weighted({40, 48, 12}) + 1);
     lpool_ = pool(r_.weighted({70, 30}) + 1);
     nops_ = 2 + r_.weighted({40, 40, 20});
+    // Optional parts of the schema, each in some programs: an int input
+    // attribute (optional or not), an optional length, a memory attribute
+    // (written by operators, free for the analysis), derived attributes
+    // computed by rules (one from a variable's value).
+    ints_ = r_.chance(25);
+    memory_ = r_.chance(20);
+    derived_ = r_.chance(20);
+    const bool opt_count = r_.chance(50), opt_level = r_.chance(20);
 
     std::string out;
     out += "enum mode {";
@@ -80,10 +96,18 @@ class Generator {
     out += " }\nenum kind {";
     for (std::size_t i = 0; i < nkind_; ++i) out += " " + kind(i);
     out += " }\n";
-    out += "input env { ^mode mode ^level length }\n";
+    out += std::string("input env { ^mode mode ^level length") + (opt_level ? " optional" : "") +
+           (ints_ ? std::string(" ^count int") + (opt_count ? " optional" : "") : "") + " }\n";
     out += "input agent multiple { ^target bool unique ^kind kind ^d length }\n";
-    out += "output { ^max-speed speed = 1 m/s }\n";
-
+    out += "output { ^max-speed speed = 1 m/s ^gap length = 1 m }\n";
+    if (memory_) out += std::string("memory { ^m int") + (r_.chance(50) ? " = 0" : "") + " }\n";
+    if (derived_) {
+      out += "derived { ^near bool ^closest length }\n";
+      out += "rule r1 (state <s> ^agent <a>) (<a> ^d " + num_test(dpool_) + ") --> (<s> ^near true)\n";
+      if (r_.chance(50))
+        out += "rule r2 (state <s> ^env.mode " + enum_test(nmode_, mode) + ") --> (<s> ^near true)\n";
+      out += "rule r3 (state <s> ^agent <a>) (<a> ^target true ^d <x>) --> (<s> ^closest <x>)\n";
+    }
     std::size_t ntiers = r_.chance(20) ? 2 + r_.below(2) : 0;
     if (ntiers) {
       out += "tiers t1";
@@ -94,8 +118,14 @@ class Generator {
       out += "operator " + op(o);
       if (ntiers && r_.chance(75)) out += " in t" + std::to_string(r_.below(ntiers) + 1);
       out += "\n";
-      for (const std::string& c : conditions()) out += "  " + c + "\n";
-      out += "--> (^max-speed 0.4 m/s)\n";
+      bool dd = false, s_bound = false;
+      for (const std::string& c : conditions(dd, s_bound)) out += "  " + c + "\n";
+      out += "--> (^max-speed 0.4 m/s)";
+      // Variable-valued actions: an output set from a bound distance, a
+      // memory write (a constant, or the bound ^count).
+      if (dd && r_.chance(50)) out += " (^gap <dd>)";
+      if (memory_ && s_bound && r_.chance(60)) out += " (<s> ^m " + std::to_string(r_.below(3)) + ")";
+      out += "\n";
     }
     std::size_t nprefs = r_.weighted({15, 25, 25, 20, 15});
     for (std::size_t i = 0; i < nprefs; ++i) out += preference() + "\n";
@@ -106,11 +136,18 @@ class Generator {
   static std::string mode(std::size_t i) { return "m" + std::to_string(i + 1); }
   static std::string kind(std::size_t i) { return "k" + std::to_string(i + 1); }
   static std::string op(std::size_t i) { return "o" + std::to_string(i + 1); }
-  static std::string metres(int c) { return std::to_string(c) + " m"; }
+  // Constants in metres, some not integers (the grid's midpoints and the
+  // analysis's domains must not assume integer constants).
+  static std::string metres(double c) {
+    std::string t = std::to_string(c);
+    t.erase(t.find_last_not_of('0') + 1);
+    if (t.back() == '.') t.pop_back();
+    return t + " m";
+  }
 
-  // n distinct constants out of 1, 2, 3 (metres).
-  std::vector<int> pool(std::size_t n) {
-    std::vector<int> all = {1, 2, 3};
+  // n distinct constants out of 1, 1.5, 2, 2.25, 3 (metres).
+  std::vector<double> pool(std::size_t n) {
+    std::vector<double> all = {1, 1.5, 2, 2.25, 3};
     r_.shuffle(all);
     all.resize(n);
     std::sort(all.begin(), all.end());
@@ -134,9 +171,9 @@ class Generator {
     return rels[r_.weighted({10, 5, 10, 20, 15, 20, 15})];
   }
 
-  std::string num_test(const std::vector<int>& p) {
+  std::string num_test(const std::vector<double>& p) {
     if (r_.chance(75)) return rel() + metres(r_.pick(p));
-    int a = r_.pick(p), b = r_.pick(p);
+    double a = r_.pick(p), b = r_.pick(p);
     if (a > b) std::swap(a, b);
     std::string lo = r_.chance(50) ? "> " : ">= ", hi = r_.chance(50) ? "< " : "<= ";
     if (r_.chance(15)) return "{ " + rel() + metres(a) + " " + rel() + metres(b) + " }";
@@ -164,8 +201,23 @@ class Generator {
     return "^level " + num_test(lpool_);
   }
 
-  std::vector<std::string> conditions() {
+  // Conditions on the schema's optional parts: ints, memory, derived.
+  void extra_conditions(std::vector<std::string>& cs, bool& s_bound) {
+    static const std::vector<std::string> irels = {"", "< ", "<= ", "> ", ">= ", "<> "};
+    auto int_test = [&] { return r_.pick(irels) + std::to_string(r_.below(3)); };
+    if (ints_ && r_.chance(35)) cs.push_back("(state ^env.count " + int_test() + ")");
+    if (memory_ && r_.chance(50)) {
+      s_bound = true;
+      cs.push_back(std::string(r_.chance(25) ? "-" : "") + "(state <s> ^m " + int_test() + ")");
+      if (cs.back()[0] == '-') cs.insert(cs.end() - 1, "(state <s> ^env.mode <mm>)");
+    }
+    if (derived_ && r_.chance(40)) cs.push_back(std::string(r_.chance(35) ? "-" : "") + "(state ^near true)");
+    if (derived_ && r_.chance(25)) cs.push_back("(state ^closest " + num_test(dpool_) + ")");
+  }
+
+  std::vector<std::string> conditions(bool& dd_out, bool& s_bound) {
     std::vector<std::string> cs;
+    extra_conditions(cs, s_bound);
     std::size_t na = r_.weighted({25, 50, 25});
     bool e_bound = false;
     std::size_t nenv = na == 0 ? 1 + r_.below(2) : (r_.chance(40) ? 1 : 0);
@@ -234,6 +286,7 @@ class Generator {
       cs.push_back("-{ (state ^agent <x1>) (<x1> " + inner + ") }");
     }
     if (r_.chance(25)) r_.shuffle(cs);
+    dd_out = dd;
     return cs;
   }
 
@@ -267,7 +320,8 @@ class Generator {
 
   Rng r_;
   std::size_t nmode_ = 2, nkind_ = 2, nops_ = 2;
-  std::vector<int> dpool_, lpool_;
+  std::vector<double> dpool_, lpool_;
+  bool ints_ = false, memory_ = false, derived_ = false;
 };
 
 // ---------------------------------------------------------------------------
@@ -337,6 +391,9 @@ struct TypeGrid {
 
 struct Grid {
   std::vector<TypeGrid> types;  // the input types
+  // Memory attributes of the state: every combination of their grid values
+  // (derived ones are computed by elaborate(), built-ins are not tested).
+  std::vector<std::vector<std::optional<Value>>> states;
   std::string error;            // an attribute type the grid does not support
 };
 
@@ -359,7 +416,7 @@ Grid build_grid(const Program& p, std::size_t points) {
       std::pair<Index, Index> k{pat.type, ac.attr};
       referenced.insert(k);
       const Attribute& at = p.types[pat.type].attrs[ac.attr];
-      if (at.type.kind != TypeKind::Real) return;
+      if (at.type.kind != TypeKind::Real && at.type.kind != TypeKind::Int) return;
       find(k);
       for (const ValueTest& t : ac.tests) {
         if (t.is_var) {
@@ -369,14 +426,23 @@ Grid build_grid(const Program& p, std::size_t points) {
           else parent[find(k)] = find(it->second);
           continue;
         }
-        if (t.disjuncts.empty()) {
-          if (t.value.kind == TypeKind::Real) constants[k].insert(t.value.real);
-        } else {
-          for (const Value& d : t.disjuncts)
-            if (d.kind == TypeKind::Real) constants[k].insert(d.real);
-        }
+        auto add = [&](const Value& v) {
+          if (v.kind == TypeKind::Real) constants[k].insert(v.real);
+          if (v.kind == TypeKind::Int) constants[k].insert(static_cast<double>(v.integer));
+        };
+        if (t.disjuncts.empty()) add(t.value);
+        for (const Value& d : t.disjuncts) add(d);
       }
     });
+    // A rule that writes a variable's value into a derived attribute: the
+    // attribute's tests compare that value, so they share its constants.
+    for (const Action& a : pr.actions) {
+      if (a.kind != Action::Kind::WriteDerived) continue;
+      std::pair<Index, Index> d{kStateType, a.target};
+      referenced.insert(d);
+      if (a.is_var && var_attr.count(a.var)) parent[find(d)] = find(var_attr[a.var]);
+      else if (!a.is_var && a.value.kind == TypeKind::Real) constants[d].insert(a.value.real);
+    }
   }
   std::map<std::pair<Index, Index>, std::set<double>> class_constants;
   std::set<std::pair<Index, Index>> class_compared;
@@ -415,6 +481,25 @@ Grid build_grid(const Program& p, std::size_t points) {
     return out;
   };
 
+  // Integers: every one from `points` below the smallest constant to
+  // `points` above the largest (exact: no integer lies between two
+  // consecutive ones).
+  auto int_grid = [&](std::pair<Index, Index> k) {
+    std::pair<Index, Index> root = find(k);
+    const std::set<double>& c = class_constants[root];
+    const std::int64_t n = static_cast<std::int64_t>(class_compared.count(root) ? points : 1);
+    std::int64_t lo = c.empty() ? 0 : static_cast<std::int64_t>(*c.begin()) - n;
+    std::int64_t hi = c.empty() ? n - 1 : static_cast<std::int64_t>(*c.rbegin()) + n;
+    std::vector<std::optional<Value>> out;
+    for (std::int64_t x = lo; x <= hi; ++x) {
+      Value v;
+      v.kind = TypeKind::Int;
+      v.integer = x;
+      out.push_back(v);
+    }
+    return out;
+  };
+
   const ObjectType& st = p.types[kStateType];
   for (const Attribute& sa : st.attrs) {
     if (sa.type.kind != TypeKind::Object) continue;
@@ -448,6 +533,7 @@ Grid build_grid(const Program& p, std::size_t points) {
           }
           break;
         case TypeKind::Real: vs = real_grid(k, at.type.dim); break;
+        case TypeKind::Int: vs = int_grid(k); break;
         default:
           if (ref) g.error = "attribute " + ot.name + "." + at.name + " has a type the grid lacks";
           vs.push_back(std::nullopt);
@@ -469,11 +555,159 @@ Grid build_grid(const Program& p, std::size_t points) {
     }
     g.types.push_back(std::move(tg));
   }
-  for (const Attribute& sa : st.attrs)
-    if (sa.type.kind != TypeKind::Object && sa.origin != AttrOrigin::Builtin &&
-        referenced.count({kStateType, st.find(sa.name)}))
+  // Memory attributes: their grid values (absent too, without an initial
+  // value), every combination.
+  std::vector<std::vector<std::optional<Value>>> mem(st.attrs.size(), {std::nullopt});
+  for (std::size_t a = 0; a < st.attrs.size(); ++a) {
+    const Attribute& sa = st.attrs[a];
+    std::pair<Index, Index> k{kStateType, static_cast<Index>(a)};
+    if (sa.type.kind == TypeKind::Object || sa.origin == AttrOrigin::Derived) continue;
+    if (!referenced.count(k)) {
+      if (sa.initial) mem[a] = {sa.initial};
+      continue;
+    }
+    if (sa.origin != AttrOrigin::Memory) {
       g.error = "state attribute " + sa.name + " is not on the grid";
+      continue;
+    }
+    if (sa.type.kind == TypeKind::Int) mem[a] = int_grid(k);
+    else if (sa.type.kind == TypeKind::Real) mem[a] = real_grid(k, sa.type.dim);
+    else g.error = "memory attribute " + sa.name + " has a type the grid lacks";
+    if (sa.may_be_absent()) mem[a].push_back(std::nullopt);
+  }
+  std::vector<std::size_t> ix(mem.size(), 0);
+  for (;;) {
+    std::vector<std::optional<Value>> state;
+    for (std::size_t a = 0; a < mem.size(); ++a) state.push_back(mem[a][ix[a]]);
+    g.states.push_back(std::move(state));
+    std::size_t a = 0;
+    while (a < ix.size() && ++ix[a] == mem[a].size()) ix[a++] = 0;
+    if (a == ix.size()) break;
+  }
   return g;
+}
+
+// ---------------------------------------------------------------------------
+// The oracle's decisions: a third implementation of Soar 9.6's
+// run_preference_semantics (decide.cpp), written for this test from Soar's
+// code and nothing else of norm's: decider flags on the candidates and the
+// preferences of the decision as lists by kind, as Soar keeps them. The
+// analysis's decide() is the function under test and is never asked here.
+
+struct SoarPref {
+  Preference::Kind kind;
+  Index value, referent;  // referent: binary preferences only
+  double weight;
+};
+
+// The preferences in force: the active explicit ones, and `a > b` for
+// operators of a higher tier when no explicit binary preference relates
+// them (LANGUAGE.md: tiers).
+std::vector<SoarPref> soar_prefs(const Program& p, const std::vector<bool>& active) {
+  std::vector<SoarPref> out;
+  std::set<std::pair<Index, Index>> related;
+  for (std::size_t i = 0; i < p.preferences.size(); ++i) {
+    const Preference& pf = p.preferences[i];
+    if (pf.kind == Preference::Kind::Better || pf.kind == Preference::Kind::Indifferent) {
+      related.insert({pf.left, pf.right});
+      related.insert({pf.right, pf.left});
+    }
+    if (i < active.size() && active[i]) out.push_back({pf.kind, pf.left, pf.right, pf.weight});
+  }
+  for (Index a : p.operators())
+    for (Index b : p.operators()) {
+      Index ta = p.productions[a].tier, tb = p.productions[b].tier;
+      if (ta != kNone && tb != kNone && ta < tb && !related.count({a, b}))
+        out.push_back({Preference::Kind::Better, a, b, 0});
+    }
+  return out;
+}
+
+struct SoarResult {
+  Outcome::Kind kind = Outcome::Kind::None;
+  std::vector<Index> set;  // winners, or the impasse's operators (sorted)
+};
+
+SoarResult soar_decide(const Program& p, std::vector<Index> cands, const std::vector<bool>& active) {
+  using K = Preference::Kind;
+  enum Flag { Nothing, Candidate, Conflicted, Best, Worst, UnaryIndifferent };
+  const std::vector<SoarPref> prefs = soar_prefs(p, active);
+  std::map<Index, int> flag;
+  auto of = [&](K k) {
+    std::vector<SoarPref> v;
+    for (const SoarPref& x : prefs)
+      if (x.kind == k && std::count(cands.begin(), cands.end(), x.value)) v.push_back(x);
+    return v;
+  };
+  auto done = [](Outcome::Kind k, std::vector<Index> set) {
+    std::sort(set.begin(), set.end());
+    return SoarResult{k, set};
+  };
+  // Requires.
+  std::vector<Index> required;
+  for (const SoarPref& x : of(K::Require))
+    if (!std::count(required.begin(), required.end(), x.value)) required.push_back(x.value);
+  if (required.size() > 1) return done(Outcome::Kind::ConstraintFailure, required);
+  if (required.size() == 1) {
+    for (const SoarPref& x : of(K::Prohibit))
+      if (x.value == required[0]) return done(Outcome::Kind::ConstraintFailure, required);
+    return done(Outcome::Kind::Selected, required);
+  }
+  // Acceptables, prohibits, rejects.
+  for (Index c : cands) flag[c] = Candidate;
+  for (const SoarPref& x : of(K::Prohibit)) flag[x.value] = Nothing;
+  for (const SoarPref& x : of(K::Reject)) flag[x.value] = Nothing;
+  std::vector<Index> list;
+  for (Index c : cands)
+    if (flag[c] == Candidate) list.push_back(c);
+  if (list.size() <= 1) return done(list.empty() ? Outcome::Kind::None : Outcome::Kind::Selected, list);
+  // Better/worse: a referent worse than a flagged value is conflicted.
+  std::vector<SoarPref> better = of(K::Better);
+  if (!better.empty()) {
+    for (const SoarPref& x : better) flag[x.value] = flag[x.referent] = Nothing;
+    for (Index c : list) flag[c] = Candidate;
+    for (const SoarPref& x : better) {
+      if (x.value == x.referent || !flag[x.value] || !flag[x.referent]) continue;
+      if (flag[x.value] == Candidate || flag[x.referent] == Candidate) flag[x.referent] = Conflicted;
+    }
+    std::vector<Index> kept;
+    for (Index c : list)
+      if (flag[c] != Conflicted) kept.push_back(c);
+    if (kept.empty()) return done(Outcome::Kind::Conflict, list);
+    list = kept;
+  }
+  if (list.size() == 1) return done(Outcome::Kind::Selected, list);
+  // Bests, then worsts.
+  std::vector<Index> kept;
+  for (Index c : list) flag[c] = Nothing;
+  for (const SoarPref& x : of(K::Best)) flag[x.value] = Best;
+  for (Index c : list)
+    if (flag[c] == Best) kept.push_back(c);
+  if (!kept.empty()) list = kept;
+  if (list.size() == 1) return done(Outcome::Kind::Selected, list);
+  kept.clear();
+  for (Index c : list) flag[c] = Nothing;
+  for (const SoarPref& x : of(K::Worst)) flag[x.value] = Worst;
+  for (Index c : list)
+    if (flag[c] != Worst) kept.push_back(c);
+  if (!kept.empty()) list = kept;
+  if (list.size() == 1) return done(Outcome::Kind::Selected, list);
+  // Indifferents: numeric ones count as unary; any other candidate needs a
+  // binary indifference with every other one.
+  for (Index c : list) flag[c] = Nothing;
+  for (const SoarPref& x : of(K::NumericIndifferent)) flag[x.value] = UnaryIndifferent;
+  bool not_all = false;
+  for (Index c : list) {
+    if (flag[c] == UnaryIndifferent) continue;
+    for (Index d : list) {
+      if (d == c) continue;
+      bool match = false;
+      for (const SoarPref& x : of(K::Indifferent))
+        match = match || (x.value == c && x.referent == d) || (x.value == d && x.referent == c);
+      not_all = not_all || !match;
+    }
+  }
+  return done(not_all ? Outcome::Kind::Tie : Outcome::Kind::Indifferent, list);
 }
 
 // Whether `o` may join the objects already in `wm` (unique attributes).
@@ -491,21 +725,54 @@ bool unique_ok(const TypeGrid& tg, const WorkingMemory& wm, const WmObject& o) {
   return true;
 }
 
+// Pairs of operators whose preferences contradict each other when `cands`
+// are proposed with `active` preferences: on a common better-cycle, or
+// both `=` and `>` (LANGUAGE.md section 7), from the oracle's preferences.
+std::set<std::pair<Index, Index>> contradicting_pairs(const Program& p, const std::vector<Index>& cands,
+                                                      const std::vector<bool>& active) {
+  std::map<std::pair<Index, Index>, bool> better, eq;
+  for (const SoarPref& x : soar_prefs(p, active)) {
+    if (!std::count(cands.begin(), cands.end(), x.value) || !std::count(cands.begin(), cands.end(), x.referent) ||
+        x.value == x.referent)
+      continue;
+    if (x.kind == Preference::Kind::Better) better[{x.value, x.referent}] = true;
+    if (x.kind == Preference::Kind::Indifferent) eq[{x.value, x.referent}] = eq[{x.referent, x.value}] = true;
+  }
+  // reach: the transitive closure of `better` (Floyd-Warshall over cands)
+  auto reach = better;
+  for (Index k : cands)
+    for (Index i : cands)
+      for (Index j : cands)
+        if (reach[{i, k}] && reach[{k, j}]) reach[{i, j}] = true;
+  std::set<std::pair<Index, Index>> out;
+  for (Index i : cands)
+    for (Index j : cands)
+      if (i < j && ((reach[{i, j}] && reach[{j, i}]) || (eq[{i, j}] && (better[{i, j}] || better[{j, i}]))))
+        out.insert({i, j});
+  return out;
+}
+
 struct BruteForce {
   std::map<CA, std::pair<Outcome::Kind, std::string>> keys;  // with the first memory found
+  std::map<std::pair<Index, Index>, std::string> contradicting;  // with the first memory found
   std::size_t memories = 0;
 };
 
 class Enumerator {
  public:
   Enumerator(const Program& p, const Grid& g, std::size_t max_multiple)
-      : p_(p), g_(g), max_(max_multiple), table_(p), ops_(p.operators()) {}
+      : p_(p), g_(g), max_(max_multiple), ops_(p.operators()) {}
 
   // By the largest number of objects of one multiple input, so that the
   // first memory found for a key is a small one.
   BruteForce run() {
     WorkingMemory wm = WorkingMemory::empty(p_);
-    for (level_ = 0; level_ <= max_; ++level_) type(0, wm);
+    for (level_ = 0; level_ <= max_; ++level_)
+      for (const auto& state : g_.states) {
+        for (std::size_t a = 0; a < state.size(); ++a)
+          if (p_.types[kStateType].attrs[a].origin == AttrOrigin::Memory) wm.state[a] = state[a];
+        type(0, wm);
+      }
     return std::move(out_);
   }
 
@@ -555,15 +822,14 @@ class Enumerator {
     cand_mask(ops_, cands, cm);
     CA ca{cm, active_mask(active)};
     if (out_.keys.count(ca)) return;
-    Outcome oc = decide(p_, table_, cands, active);
-    out_.keys[ca] = {oc.kind, format_wm(p_, wm)};
+    out_.keys[ca] = {soar_decide(p_, cands, active).kind, format_wm(p_, wm)};
+    for (const auto& pair : contradicting_pairs(p_, cands, active)) out_.contradicting.emplace(pair, format_wm(p_, wm));
   }
 
   const Program& p_;
   const Grid& g_;
   std::size_t max_;
   std::size_t level_ = 0, at_level_ = 0;
-  PreferenceTable table_;
   std::vector<Index> ops_;
   BruteForce out_;
 };
@@ -575,7 +841,7 @@ constexpr std::size_t kCheapMemories = 6000;
 // The number of working memories on the grid with up to `k` objects of each
 // multiple input (an upper bound: unique attributes are ignored).
 double grid_memories(const Grid& g, std::size_t k) {
-  double total = 1;
+  double total = static_cast<double>(g.states.size());
   for (const TypeGrid& tg : g.types) {
     double n = static_cast<double>(tg.objects.size());
     if (!tg.multiple) {
@@ -615,6 +881,7 @@ struct Verdict {
   std::size_t beyond_grid = 0;   // regions whose witness needs more objects than the grid
   std::size_t agents = 0;        // objects of a multiple input on the grid
   std::size_t lost = 0;          // Inexact: brute-force regions the analysis lacks
+  std::size_t kinds[6] = {};     // brute-force regions by outcome kind (Outcome::Kind)
   double t_compile = 0, t_analyze = 0, t_brute = 0;  // seconds
 };
 
@@ -692,6 +959,55 @@ std::string check_witness(const Program& p, const Grid& g, const Region& r, std:
   return err;
 }
 
+// The backticked names in `text` before `stop` (or in all of it).
+std::set<std::string> quoted(const std::string& text, const std::string& stop = "") {
+  std::set<std::string> out;
+  std::size_t end = stop.empty() ? text.size() : std::min(text.find(stop), text.size());
+  for (std::size_t i = text.find('`'); i < end; i = text.find('`', i)) {
+    std::size_t j = text.find('`', i + 1);
+    if (j == std::string::npos || j > end) break;
+    out.insert(text.substr(i + 1, j - i - 1));
+    i = j + 1;
+  }
+  return out;
+}
+
+// `norm check`'s findings and `norm matrix` against the brute force and
+// each other: every contradicting pair brute force meets is reported as a
+// conflict; every `!` cell is such a reported pair; a pair reported as a
+// tie (missing) is a `?` cell (or a conditional one, `*`), never one a
+// unary or binary preference decides wherever they are proposed.
+template <class Fail>
+void check_findings(const Program& p, const Analysis& an, const BruteForce& bf, Fail&& fail) {
+  DiagnosticBag diags;
+  report_findings(p, an, diags);
+  Matrix m = build_matrix(p, an);
+  std::vector<std::set<std::string>> conflicts, ties;
+  for (const Diagnostic& d : diags.all()) {
+    if (d.code == "conflict" && d.message.find("contradict each other") != std::string::npos)
+      conflicts.push_back(quoted(d.message, "when proposed"));
+    if (d.code == "missing") ties.push_back(quoted(d.message, "(a tie"));
+  }
+  auto reported = [&](const std::string& x, const std::string& y) {
+    for (const auto& c : conflicts)
+      if (c.count(x) && c.count(y)) return true;
+    return false;
+  };
+  for (const auto& [pair, wm] : bf.contradicting) {
+    const std::string &x = p.productions[pair.first].name, &y = p.productions[pair.second].name;
+    if (!reported(x, y)) fail("preferences of " + x + " and " + y + " contradict each other in [" + wm + "]; check reports no conflict");
+  }
+  for (std::size_t i = 0; i < m.names.size(); ++i)
+    for (std::size_t j = 0; j < m.names.size(); ++j) {
+      if (m.cell[i][j] == "!" && !reported(m.names[i], m.names[j]))
+        fail("the matrix shows ! for " + m.names[i] + " / " + m.names[j] + "; check reports no conflict");
+      for (const auto& t : ties)
+        if (i != j && t.size() == 2 && t.count(m.names[i]) && t.count(m.names[j]) && m.cell[i][j] != "?" &&
+            m.cell[i][j].back() != '*')
+          fail("check reports a tie between " + m.names[i] + " and " + m.names[j] + "; the matrix shows " + m.cell[i][j]);
+    }
+}
+
 // `pairwise`: the analysis runs in its pairwise mode (for large bases),
 // which may miss regions but must not invent any, and whose X cells (pairs
 // never proposed together) must be exact.
@@ -743,7 +1059,6 @@ Verdict check_program(const std::string& text, bool pairwise = false) {
   v.regions = an.regions.size();
 
   // The witnesses, and the analysis's keys.
-  const PreferenceTable table(p);
   std::map<CA, std::pair<Outcome::Kind, std::size_t>> an_keys;  // region index
   for (std::size_t i = 0; i < an.regions.size(); ++i) {
     const Region& r = an.regions[i];
@@ -762,11 +1077,17 @@ Verdict check_program(const std::string& text, bool pairwise = false) {
     std::string key = key_text(p, ops, cm, ca.second, r.outcome.kind);
     if (std::string w = check_witness(p, g, r, static_cast<std::size_t>(opts.max_objects)); !w.empty())
       fail("region " + key + ": bad witness [" + format_wm(p, r.witness) + "]: " + w);
-    Outcome d = decide(p, table, r.candidates, r.active);
-    if (d.kind != r.outcome.kind || d.winners != r.outcome.winners || d.involved != r.outcome.involved)
-      fail("region " + key + ": decide() says " + outcome_kind_text(d.kind) + " " +
-           join_indices(p, d.winners) + " " + join_indices(p, d.involved) + ", the region " +
-           join_indices(p, r.outcome.winners) + " " + join_indices(p, r.outcome.involved));
+    // The region's decision, operators included, against the oracle's.
+    SoarResult d = soar_decide(p, r.candidates, r.active);
+    const std::vector<Index>& set = d.kind == Outcome::Kind::Selected || d.kind == Outcome::Kind::Indifferent
+                                        ? r.outcome.winners
+                                        : r.outcome.involved;
+    std::vector<Index> sorted = set;
+    std::sort(sorted.begin(), sorted.end());
+    if (d.kind != r.outcome.kind || d.set != sorted)
+      fail("region " + key + ": Soar's procedure says " + outcome_kind_text(d.kind) + " " +
+           join_indices(p, d.set) + ", the region " + join_indices(p, r.outcome.winners) + " " +
+           join_indices(p, r.outcome.involved));
     if (an_keys.count(ca)) fail("region " + key + " appears twice");
     an_keys[ca] = {r.outcome.kind, i};
   }
@@ -795,6 +1116,7 @@ Verdict check_program(const std::string& text, bool pairwise = false) {
   BruteForce bf = Enumerator(p, g, agents).run();
   v.t_brute = since(t0);
   v.memories = bf.memories;
+  for (const auto& [ca, kw] : bf.keys) ++v.kinds[static_cast<int>(kw.first)];
 
   for (const auto& [ca, kw] : bf.keys) {
     auto it = an_keys.find(ca);
@@ -844,6 +1166,7 @@ Verdict check_program(const std::string& text, bool pairwise = false) {
     fail("the analysis has " + key_text(p, ops, ca.first, ca.second, kr.first) + " (witness [" +
          format_wm(p, r.witness) + "]), brute force does not find it");
   }
+  if (an.exact && !pairwise) check_findings(p, an, bf, fail);
   if (v.kind != Verdict::Kind::Fail && !an.exact) {
     v.kind = Verdict::Kind::Inexact;
     for (const std::string& u : an.unknowns) v.report += u + "\n";
@@ -983,6 +1306,26 @@ prefer a = b
   }
 }
 
+// Prints the brute-force regions by outcome kind and fails when a kind falls
+// under its floor (per 10,000 programs, scaled to `n`).
+void check_outcome_floors(const std::size_t (&kinds)[6], std::size_t n) {
+  const std::pair<Outcome::Kind, std::size_t> floors[] = {
+      {Outcome::Kind::Selected, 10000}, {Outcome::Kind::Indifferent, 60}, {Outcome::Kind::Tie, 2500},
+      {Outcome::Kind::Conflict, 100},   {Outcome::Kind::ConstraintFailure, 50}, {Outcome::Kind::None, 5000},
+  };
+  std::string counts;
+  for (const auto& [k, f] : floors)
+    counts += std::string(counts.empty() ? "" : ", ") + outcome_kind_text(k) + " " +
+              std::to_string(kinds[static_cast<int>(k)]);
+  MESSAGE("brute-force regions by outcome: " << counts);
+  for (const auto& [k, f] : floors) {
+    const std::size_t floor = f * n / 10000;
+    CHECK_MESSAGE(kinds[static_cast<int>(k)] >= floor,
+                  std::string(outcome_kind_text(k)) << " regions: " << kinds[static_cast<int>(k)]
+                                                    << ", the floor is " << floor);
+  }
+}
+
 // Aborts the run, with the program, when one program takes longer than
 // `limit` seconds: a hung analysis fails loudly instead of hanging the suite.
 // One slot per worker thread.
@@ -1091,8 +1434,10 @@ TEST_CASE("analysis property: random programs against brute force") {
   std::size_t smallest_index = 0, slowest_index = 0, smallest_size = 0;
   std::string first_no_compile;
   std::map<std::string, std::pair<std::size_t, std::string>> unknowns;  // count, shortest program
+  std::size_t kinds[6] = {};
   for (std::size_t k = 0; k < n; ++k) {
     const Verdict& v = verdicts[k];
+    for (int o = 0; o < 6; ++o) kinds[o] += v.kinds[o];
     const std::size_t i = first + k;
     t_compile += v.t_compile;
     t_analyze += v.t_analyze;
@@ -1165,6 +1510,10 @@ TEST_CASE("analysis property: random programs against brute force") {
     MESSAGE("the slowest analysis (program " << slowest_index << ", " << t_slowest << " s):\n"
                                              << program(slowest_index));
   CHECK(compiled * 10 >= n * 9);
+  // Every outcome kind must keep showing up: a generator change that stops
+  // making conflicts (say) would otherwise pass on a weaker test. The floors
+  // are per 10,000 programs, about a third of what the default run finds.
+  check_outcome_floors(kinds, n);
   // The analysis says "not exact" (and is then skipped above) when a formula
   // has a universal over agents with an existential inside, such as "no
   // agent is farther than this one" under a negation: no bounded search can
