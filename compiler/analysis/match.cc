@@ -186,6 +186,18 @@ std::size_t count_instances(const Program& p, Index prod, const WorkingMemory& w
   return n;
 }
 
+std::vector<std::vector<std::optional<Value>>> instance_values(const Program& p, Index prod,
+                                                               const WorkingMemory& wm) {
+  std::vector<std::vector<std::optional<Value>>> out;
+  for_each_instance(p, p.productions[prod], wm, [&](Bindings& b) {
+    std::vector<std::optional<Value>> vals;
+    for (const Binding& x : b) vals.push_back(x.object == kUnbound ? x.value : std::nullopt);
+    out.push_back(std::move(vals));
+    return false;
+  });
+  return out;
+}
+
 std::vector<Index> proposed(const Program& p, const WorkingMemory& wm) {
   std::vector<Index> out;
   for (Index o : p.operators())

@@ -22,6 +22,12 @@ bool matches(const Program& p, Index prod, const WorkingMemory& wm);
 // The number of instances (distinct combinations of matched elements).
 std::size_t count_instances(const Program& p, Index prod, const WorkingMemory& wm);
 
+// The values bound to the value variables of every instance, one vector per
+// instance by variable index (nullopt for object variables and for
+// variables an instance leaves unbound): what an instance's actions write.
+std::vector<std::vector<std::optional<Value>>> instance_values(const Program& p, Index prod,
+                                                               const WorkingMemory& wm);
+
 // The operators proposed in `wm`, in index order.
 std::vector<Index> proposed(const Program& p, const WorkingMemory& wm);
 

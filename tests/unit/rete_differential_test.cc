@@ -6,7 +6,9 @@
 // from scratch) must agree on the number of instances of every production,
 // and the runtime's decision procedure (runtime/decide.h) must agree with
 // the analysis's (compiler/analysis/decision.h) on the outcome, the
-// candidates and the operators concerned; the outputs must agree too.
+// candidates and the operators concerned; the selected instance's bindings
+// must be those of an instance the reference finds, and the outputs and
+// memory it writes (constants, or values of its variables) must agree.
 //
 // NORM_DIFF_PROGRAMS (default 10000) and NORM_DIFF_SEED set the run;
 // program i is reproducible from (seed, i). NORM_DIFF_TRACE=1 prints each
@@ -50,8 +52,8 @@ class Gen {
         "input env { ^mode mode ^level length }\n"
         "input agent multiple { ^target bool unique ^kind kind ^d length ^tag int optional }\n"
         "derived { ^near bool ^close length }\n";
-    out += r_.chance(50) ? "memory { ^last mode = m1 }\n" : "memory { ^last mode }\n";
-    out += "output { ^max-speed speed = 1 m/s ^note mode = m1 }\n";
+    out += r_.chance(50) ? "memory { ^last mode = m1 ^seen length }\n" : "memory { ^last mode ^seen length }\n";
+    out += "output { ^max-speed speed = 1 m/s ^note mode = m1 ^gap length = 1 m }\n";
     bool tiers = r_.chance(20);
     if (tiers) out += "tiers t1 > t2\n";
     nrules_ = r_.below(4);
@@ -62,9 +64,15 @@ class Gen {
       if (tiers && r_.chance(70)) out += r_.chance(50) ? " in t1" : " in t2";
       out += "\n";
       for (const std::string& c : conditions(true)) out += "  " + c + "\n";
+      // The mode as a variable: its value goes to an output or to memory.
+      const bool mm = r_.chance(30);
+      if (mm) out += "  (state ^env.mode <mm>)\n";
       out += "--> (^max-speed " + std::to_string(1 + r_.below(3)) + " m/s)";
-      if (r_.chance(40)) out += " (^note m" + std::to_string(1 + r_.below(3)) + ")";
-      if (r_.chance(30)) out += " (state ^last m" + std::to_string(1 + r_.below(3)) + ")";
+      if (r_.chance(40)) out += mm && r_.chance(60) ? " (^note <mm>)" : " (^note m" + std::to_string(1 + r_.below(3)) + ")";
+      if (r_.chance(30)) out += mm && r_.chance(60) ? " (state ^last <mm>)" : " (state ^last m" + std::to_string(1 + r_.below(3)) + ")";
+      // A distance bound by the conditions: to the ^gap output, to memory.
+      if (!lengths_.empty() && r_.chance(50)) out += " (^gap <" + r_.pick(lengths_) + ">)";
+      if (!lengths_.empty() && r_.chance(30)) out += " (state ^seen <" + r_.pick(lengths_) + ">)";
       out += "\n";
     }
     std::size_t nprefs = r_.below(5);
@@ -109,6 +117,7 @@ class Gen {
 
   std::vector<std::string> conditions(bool allow_derived) {
     std::vector<std::string> cs;
+    lengths_.clear();
     std::size_t na = r_.weighted({25, 50, 25});
     if (na == 0 || r_.chance(40)) {
       if (r_.chance(50)) {
@@ -136,6 +145,7 @@ class Gen {
       static const std::vector<std::string> rels = {"", "< ", "<= ", "> ", ">= ", "<> "};
       cs.push_back("(<a> ^d <dd>)");
       cs.push_back("(<b> ^d " + r_.pick(rels) + "<dd>)");
+      lengths_.push_back("dd");
     }
     if (na == 2 && r_.chance(20)) {
       cs.push_back("(<a> ^kind <kk>)");
@@ -151,6 +161,7 @@ class Gen {
           if (na >= 1) {
             cs.push_back("(state ^close <c>)");
             cs.push_back("(<a> ^d " + rel() + "<c>)");
+            lengths_.push_back("c");
           } else {
             cs.push_back("-(state ^close 1 m)");
           }
@@ -158,6 +169,11 @@ class Gen {
     }
     if (r_.chance(20)) cs.push_back(r_.chance(50) ? "(state ^last m" + std::to_string(1 + r_.below(3)) + ")"
                                                   : "-(state ^last m2)");
+    if (r_.chance(15)) cs.push_back(std::string(r_.chance(30) ? "-" : "") + "(state ^seen " + rel() + metres() + ")");
+    if (na >= 1 && r_.chance(25)) {
+      cs.push_back("(<a> ^d <ad>)");
+      lengths_.push_back("ad");
+    }
     return cs;
   }
 
@@ -180,6 +196,7 @@ class Gen {
 
   Rng r_;
   std::size_t nops_ = 2, nrules_ = 0;
+  std::vector<std::string> lengths_;  // length variables the last conditions() bound
 };
 
 // The reference side: a WorkingMemory kept in step with the agent.
@@ -294,13 +311,19 @@ class Driver {
     if ((o.kind == Outcome::Kind::Tie || o.kind == Outcome::Kind::Conflict ||
          o.kind == Outcome::Kind::ConstraintFailure) && nums(o.involved) != inv)
       return "impasse sets differ";
-    // apply on the reference side, with the runtime's pick among indifferent ones
+    // apply on the reference side, with the runtime's pick among indifferent
+    // ones and the instance whose bindings the runtime reports
     if (d.selected != rt::kNoId) {
       const Production& pr = p_.productions[ops[d.selected]];
+      std::string why;
+      const std::vector<std::optional<Value>>* inst = instance_of(ops[d.selected], wm, d, why);
+      if (!inst) return why + "\n  memory: " + format_wm(p_, wm);
       for (std::size_t i = 0; i < m_.outputs.size(); ++i) m_.outputs[i] = p_.outputs[i].default_value;
       for (const Action& a : pr.actions) {
-        if (a.kind == Action::Kind::SetOutput) m_.outputs[a.target] = a.value;
-        if (a.kind == Action::Kind::WriteMemory) m_.wm.state[a.target] = a.value;
+        Value v = a.is_var ? (*inst)[a.var].value_or(Value{}) : a.value;
+        var_actions_ += a.is_var;
+        if (a.kind == Action::Kind::SetOutput) m_.outputs[a.target] = v;
+        if (a.kind == Action::Kind::WriteMemory) m_.wm.state[a.target] = v;
       }
     }
     for (std::size_t i = 0; i < m_.outputs.size(); ++i)
@@ -317,6 +340,38 @@ class Driver {
     }
     return "";
   }
+
+ private:
+  // The reference instance of `op` whose value bindings are the runtime's
+  // (every named value variable, by name); null, with `why`, when the
+  // runtime reports bindings no reference instance has.
+  const std::vector<std::optional<Value>>* instance_of(Index op, const WorkingMemory& wm, const rt::Decision& d,
+                                                        std::string& why) {
+    const Production& pr = p_.productions[op];
+    insts_ = instance_values(p_, op, wm);
+    std::string got;
+    for (const rt::Binding& b : d.bindings) got += " <" + std::string(b.name) + ">";
+    for (const auto& inst : insts_) {
+      bool same = true;
+      for (std::size_t v = 1; v < pr.vars.size() && same; ++v) {
+        if (pr.vars[v].name.empty() || pr.vars[v].type.kind == TypeKind::Object) continue;
+        auto it = std::find_if(d.bindings.begin(), d.bindings.end(),
+                               [&](const rt::Binding& b) { return b.name == pr.vars[v].name; });
+        same = it != d.bindings.end() && inst[v] && to_rt(*inst[v]).same(it->value);
+      }
+      if (same) {
+        ++checked_bindings_;
+        return &inst;
+      }
+    }
+    why = "the runtime applies " + pr.name + " with bindings" + got + " that no reference instance has (" +
+          std::to_string(insts_.size()) + " instances)";
+    return nullptr;
+  }
+
+ public:
+  std::size_t checked_bindings() const { return checked_bindings_; }
+  std::size_t var_actions() const { return var_actions_; }
 
  private:
   bool has_env() const {
@@ -414,6 +469,8 @@ class Driver {
   Rng r_;
   PreferenceTable table_{p_};
   Index env_t_ = 0, agent_t_ = 0;
+  std::vector<std::vector<std::optional<Value>>> insts_;
+  std::size_t checked_bindings_ = 0, var_actions_ = 0;
 };
 
 }  // namespace
@@ -422,7 +479,7 @@ TEST_CASE("rete and decisions agree with the reference on random programs and ch
   std::size_t programs = env_number("NORM_DIFF_PROGRAMS", 10000);
   std::uint64_t seed = env_number("NORM_DIFF_SEED", 20261212);
   bool trace = std::getenv("NORM_DIFF_TRACE") != nullptr;
-  std::size_t disagreements = 0, cycles = 0, refused = 0;
+  std::size_t disagreements = 0, cycles = 0, refused = 0, bindings = 0, var_actions = 0;
   std::size_t first = env_number("NORM_DIFF_FIRST", 0);
   for (std::size_t i = first; i < first + programs; ++i) {
     std::uint64_t s = seed * 1000003 + i;
@@ -455,10 +512,17 @@ TEST_CASE("rete and decisions agree with the reference on random programs and ch
           break;
         }
       }
+      bindings += dr.checked_bindings();
+      var_actions += dr.var_actions();
     }
   }
   MESSAGE(programs << " programs, " << cycles << " cycles, " << refused << " refused, " << disagreements
-                   << " disagreements");
+                   << " disagreements; " << bindings << " selected instances' bindings checked, "
+                   << var_actions << " variable-valued writes applied");
+  // Floors (about half of what the default run sees), so that a generator
+  // change cannot quietly stop exercising instances and variable actions.
+  CHECK(bindings * 5 > cycles);
+  CHECK(var_actions * 40 > cycles);
   CHECK(refused * 100 <= programs);  // the generator writes valid programs
   CHECK(disagreements == 0);
 }
