@@ -12,7 +12,21 @@ target_compile_definitions(norm_unit_tests PRIVATE
   NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NORM_BINARY="$<TARGET_FILE:norm>")
 norm_warnings(norm_unit_tests)
 add_dependencies(norm_unit_tests norm)
-add_test(NAME unit COMMAND norm_unit_tests)
+# Every doctest case is its own ctest test (unit/<case name>), listed by
+# `norm_unit_tests --list-test-cases` after each build of it
+# (tests/discover_unit_tests.cmake), so that a failure names its case and
+# `ctest -j` spreads the cases over the cores; each has a timeout.
+set(NORM_UNIT_CTEST ${CMAKE_CURRENT_BINARY_DIR}/norm_unit_tests_cases.cmake)
+add_custom_command(TARGET norm_unit_tests POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:norm_unit_tests> -DOUT=${NORM_UNIT_CTEST}
+          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/discover_unit_tests.cmake
+  BYPRODUCTS ${NORM_UNIT_CTEST}
+  COMMENT "Listing the unit test cases for ctest")
+# Before the first build there is no list yet: one test says so.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/norm_unit_tests_include.cmake
+     "if(EXISTS \"${NORM_UNIT_CTEST}\")\n  include(\"${NORM_UNIT_CTEST}\")\n"
+     "else()\n  add_test(unit/NOT_BUILT norm_unit_tests_not_built)\nendif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/norm_unit_tests_include.cmake)
 
 # Golden tests: one folder per case with the input, the command's arguments
 # (file `args`, default "check input.norm") and the expected output
@@ -36,12 +50,20 @@ foreach(f ${NORM_SHIPPED})
   add_test(NAME test/${rel} COMMAND norm test ${f})
 endforeach()
 
-# A short fuzz run of the front end, when clang's libFuzzer is available.
+# Short fuzz runs of all three targets, when clang's libFuzzer is available:
+# a fixed seed, a fresh corpus and no old artifacts each time, and a minimum
+# number of executed inputs (tools/fuzz.sh fails on a crash, on the
+# fuzzer's own failure, and on a run that executed fewer inputs). They share
+# one instrumented build, so they run one after another (RESOURCE_LOCK).
 find_program(NORM_CLANGXX clang++-14)
 if(NORM_CLANGXX AND EXISTS /usr/lib/llvm-14/lib/clang/14.0.6/lib/linux/libclang_rt.fuzzer-x86_64.a)
-  add_test(NAME fuzz/front-end-smoke
-           COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh 300 ${CMAKE_BINARY_DIR}/fuzz-build 40000)
-  set_tests_properties(fuzz/front-end-smoke PROPERTIES TIMEOUT 1200 LABELS fuzz)
+  foreach(target front_end normc scenario)
+    string(REPLACE "_" "-" name ${target})
+    add_test(NAME fuzz/${name}-smoke
+             COMMAND ${CMAKE_COMMAND} -E env TARGET=${target}
+                     ${PROJECT_SOURCE_DIR}/tools/fuzz.sh 120 ${CMAKE_BINARY_DIR}/fuzz-build 4000)
+    set_tests_properties(fuzz/${name}-smoke PROPERTIES TIMEOUT 1200 LABELS fuzz RESOURCE_LOCK fuzz-build)
+  endforeach()
 endif()
 
 # The embedding example runs and decides as the norms say.

@@ -2,12 +2,16 @@
 # Fuzzes the front end (and, through it, lowering and the runtime) with
 # libFuzzer for a bounded time; TARGET=normc fuzzes the .normc reader,
 # TARGET=scenario the scenario readers (YAML and pedsim XML) and the crowd.
-# Usage: [TARGET=front_end|normc|scenario] tools/fuzz.sh [SECONDS=60] [BUILD_DIR=build-fuzz] [RUNS]
+# Usage: [TARGET=front_end|normc|scenario] tools/fuzz.sh [SECONDS=60] [BUILD_DIR=build-fuzz] [RUNS] [MIN_RUNS]
 # With RUNS, the run is reproducible: a fixed seed and that many inputs (the
-# test suite does this, so CI does not depend on luck); the time is a bound.
-# Seeds: every golden test input, the shipped norms and the stdlib. New
-# interesting inputs accumulate in BUILD_DIR/corpus; crashes are written to
-# BUILD_DIR/artifacts and make this script fail.
+# test suite does this, so CI does not depend on luck); SECONDS is a bound,
+# and the run fails when it executed fewer than MIN_RUNS inputs (default:
+# RUNS, so a run the time bound cut short fails instead of passing quietly).
+# Seeds: every golden test input, the shipped norms and the stdlib. Each run
+# starts from a fresh corpus (BUILD_DIR/corpus-TARGET, emptied first; pass
+# KEEP_CORPUS=1 to let it grow across runs) and an emptied
+# BUILD_DIR/artifacts-TARGET. It fails when libFuzzer fails (a crash, leak,
+# timeout or out-of-memory, written to the artifacts) or exits non-zero.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -20,7 +24,9 @@ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DNORM_FUZZ=ON -DNORM_BUILD_TESTS=OFF -DNORM_BUILD_BENCH=OFF >/dev/null
 target=${TARGET:-front_end}
 cmake --build "$dir" --target "norm_${target}_fuzz"
-mkdir -p "$dir/corpus-$target" "$dir/seeds-$target" "$dir/artifacts"
+[ "${KEEP_CORPUS:-0}" = 1 ] || rm -rf "$dir/corpus-$target"
+rm -rf "$dir/seeds-$target" "$dir/artifacts-$target"
+mkdir -p "$dir/corpus-$target" "$dir/seeds-$target" "$dir/artifacts-$target"
 i=0
 if [ "$target" = normc ]; then
   # seeds: the shipped norms and golden inputs, compiled by a normal build
@@ -44,14 +50,32 @@ else
   done
 fi
 cd "$dir"
+log="fuzz-$target.log"
+status=0
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   "./fuzz/norm_${target}_fuzz" "corpus-$target" "seeds-$target" -max_total_time="$seconds" -timeout=10 \
-  -rss_limit_mb=2048 -max_len=65536 -artifact_prefix=artifacts/ -print_final_stats=1 "${extra[@]}" 2>&1 |
-  grep -E "^#[0-9]+ *(INITED|DONE)|stat::|ERROR|SUMMARY|Test unit written|deadly" || true
+  -rss_limit_mb=2048 -max_len=65536 -artifact_prefix="artifacts-$target/" -print_final_stats=1 "${extra[@]}" \
+  >"$log" 2>&1 || status=$?
+grep -E "^#[0-9]+ *(INITED|DONE)|stat::|ERROR|SUMMARY|Test unit written|deadly" "$log" || true
 # libFuzzer writes crash-*, leak-*, timeout-* or oom-* files for each failure.
-if ls artifacts/* >/dev/null 2>&1; then
-  echo "fuzz: failures found in $dir/artifacts:" >&2
-  ls artifacts >&2
+if ls "artifacts-$target"/* >/dev/null 2>&1; then
+  echo "fuzz: failures found in $dir/artifacts-$target:" >&2
+  ls "artifacts-$target" >&2
   exit 1
 fi
-echo "fuzz: no crash, leak or hang (${runs:-unbounded} runs, at most ${seconds}s)"
+if [ "$status" -ne 0 ]; then
+  echo "fuzz: the fuzzer exited with status $status (log: $dir/$log)" >&2
+  tail -20 "$log" >&2
+  exit 1
+fi
+executed=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+min=${4:-$runs}
+if [ -z "$executed" ]; then
+  echo "fuzz: no final statistics in $dir/$log" >&2
+  exit 1
+fi
+if [ -n "$min" ] && [ "$executed" -lt "$min" ]; then
+  echo "fuzz: only $executed inputs executed, fewer than the $min required (raise SECONDS?)" >&2
+  exit 1
+fi
+echo "fuzz: $target: no crash, leak or hang in $executed inputs (${runs:-unbounded} runs, at most ${seconds}s)"
