@@ -221,11 +221,19 @@ void Agent::Impl::apply(std::uint32_t op, TokenId instance) {
   const Network& nw = *net;
   const Production& p = nw.productions[nw.operators[op]];
   for (std::size_t i = 0; i < outputs.size(); ++i) outputs[i] = nw.outputs[i].value;
+  // Every value is read from the instance before anything is written: a
+  // memory write propagates at once and may retract this very instance
+  // (`(state ^last m1) --> (state ^last m2) (^gap <dd>)`), after which its
+  // token no longer holds <dd>.
+  action_values.clear();
   for (std::uint32_t a = p.first_action; a < p.first_action + p.n_actions; ++a) {
     const Action& ac = nw.actions[a];
-    Val v = ac.is_var ? rete.binding(instance, nw.vars[p.first_var + ac.var]) : ac.value;
-    if (ac.kind == ActionKind::SetOutput) outputs[ac.target] = v;
-    else if (ac.kind == ActionKind::WriteMemory) put(0, ac.target, v);
+    action_values.push_back(ac.is_var ? rete.binding(instance, nw.vars[p.first_var + ac.var]) : ac.value);
+  }
+  for (std::uint32_t i = 0; i < p.n_actions; ++i) {
+    const Action& ac = nw.actions[p.first_action + i];
+    if (ac.kind == ActionKind::SetOutput) outputs[ac.target] = action_values[i];
+    else if (ac.kind == ActionKind::WriteMemory) put(0, ac.target, action_values[i]);
   }
 }
 

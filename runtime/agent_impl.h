@@ -64,6 +64,7 @@ struct Agent::Impl final : MatchListener {
   std::vector<std::uint32_t> strings;      // runtime-interned string symbols beyond the network's
   std::vector<std::string> extra_symbols;
   std::vector<Val> outputs;
+  std::vector<Val> action_values;  // apply(): scratch, by action of the applied operator
   Decision d;
   std::vector<double> weights;
   std::uint32_t time_slot = kNil, cycle_slot = kNil;

@@ -371,3 +371,33 @@ TEST_CASE("agents on different threads share one network and decide as alone") {
   CHECK(t1 == alone);
   CHECK(t2 == alone);
 }
+
+TEST_CASE("an operator's variables are read before its memory writes retract its instance") {
+  // Writing ^last m2 retracts the instance (it needs ^last m1) at once, and
+  // `p` then matches, so the freed token is reused; the output must still
+  // get the instance's <dd>. (Found by the differential test, on the plain
+  // network: no reordering, no sharing.)
+  test::Result r = test::compile(R"(
+enum mode { m1 m2 }
+input agent multiple { ^d length }
+memory { ^last mode = m1 }
+output { ^gap length = 1 m }
+operator o (state ^agent <a> ^last m1) (<a> ^d <dd>) --> (state ^last m2) (^gap <dd>)
+operator p (state ^agent <a> ^last m2) (<a> ^d <e>) --> (^gap <e>)
+)");
+  REQUIRE_MESSAGE(r.program.has_value(), r.text);
+  for (bool plain : {true, false}) {
+    CAPTURE(plain);
+    LowerOptions lo;
+    lo.reorder = lo.share = !plain;
+    rt::Agent ag(std::make_shared<const rt::Network>(lower(*r.program, nullptr, lo)));
+    rt::Frame f;
+    f.objects.push_back({"agent", {{"d", rt::Val::real_(2.5)}}, {}});
+    f.objects.push_back({"agent", {{"d", rt::Val::real_(3.5)}}, {}});
+    REQUIRE(ag.set_frame(f).ok());
+    const rt::Decision& d = ag.step();
+    REQUIRE(d.outcome == rt::OutcomeKind::Selected);
+    REQUIRE(ag.operator_name(d.selected) == "o");
+    CHECK(ag.format_output(ag.output("gap")) == "2.5 m");
+  }
+}

@@ -327,7 +327,14 @@ class Driver {
       }
     }
     for (std::size_t i = 0; i < m_.outputs.size(); ++i)
-      if (!to_rt(m_.outputs[i]).same(d.outputs[i])) return "output " + p_.outputs[i].name + " differs";
+      if (!to_rt(m_.outputs[i]).same(d.outputs[i])) {
+        std::string b;
+        for (const rt::Binding& x : d.bindings)
+          b += " <" + std::string(x.name) + ">=" + std::to_string(x.value.real) + "/" + std::to_string(x.value.integer);
+        return "output " + p_.outputs[i].name + " differs: reference " + p_.format(m_.outputs[i]) + ", runtime " +
+               agent_.format_output(static_cast<std::uint32_t>(i)) + " (selected " + std::string(agent_.operator_name(d.selected)) +
+               ", bindings" + b + ")\n  memory: " + format_wm(p_, wm);
+      }
     // Instances after apply: the memory writes of this cycle are in.
     WorkingMemory after = m_.wm;
     elaborate(p_, after);
