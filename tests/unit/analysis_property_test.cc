@@ -85,9 +85,11 @@ class Generator {
     // attribute (optional or not), an optional length, a memory attribute
     // (written by operators, free for the analysis), derived attributes
     // computed by rules (one from a variable's value).
-    ints_ = r_.chance(25);
+    // (Derived attributes and ints make the analysis several times slower
+    // per program: rarer, to keep the full run within the suite's time.)
+    ints_ = r_.chance(15);
     memory_ = r_.chance(20);
-    derived_ = r_.chance(20);
+    derived_ = r_.chance(8);
     const bool opt_count = r_.chance(50), opt_level = r_.chance(20);
 
     std::string out;

@@ -482,12 +482,18 @@ class Driver {
 
 }  // namespace
 
-TEST_CASE("rete and decisions agree with the reference on random programs and change sequences") {
-  std::size_t programs = env_number("NORM_DIFF_PROGRAMS", 10000);
+namespace {
+
+// Programs [first, first + programs) of the run; `part` names the quarter.
+void differential(std::size_t part) {
+  const std::size_t total = env_number("NORM_DIFF_PROGRAMS", 10000);
+  const std::size_t quarter = (total + 3) / 4;
+  const std::size_t first = env_number("NORM_DIFF_FIRST", 0) + part * quarter;
+  const std::size_t programs = std::min(quarter, total - std::min(total, part * quarter));
+  if (programs == 0) return;  // a small NORM_DIFF_PROGRAMS: nothing left for this part
   std::uint64_t seed = env_number("NORM_DIFF_SEED", 20261212);
   bool trace = std::getenv("NORM_DIFF_TRACE") != nullptr;
   std::size_t disagreements = 0, cycles = 0, refused = 0, bindings = 0, var_actions = 0;
-  std::size_t first = env_number("NORM_DIFF_FIRST", 0);
   for (std::size_t i = first; i < first + programs; ++i) {
     std::uint64_t s = seed * 1000003 + i;
     std::string text = Gen(s).program();
@@ -523,7 +529,7 @@ TEST_CASE("rete and decisions agree with the reference on random programs and ch
       var_actions += dr.var_actions();
     }
   }
-  MESSAGE(programs << " programs, " << cycles << " cycles, " << refused << " refused, " << disagreements
+  MESSAGE("programs " << first << " to " << first + programs - 1 << ": " << programs << " programs, " << cycles << " cycles, " << refused << " refused, " << disagreements
                    << " disagreements; " << bindings << " selected instances' bindings checked, "
                    << var_actions << " variable-valued writes applied");
   // Floors (about half of what the default run sees), so that a generator
@@ -532,4 +538,21 @@ TEST_CASE("rete and decisions agree with the reference on random programs and ch
   CHECK(var_actions * 40 > cycles);
   CHECK(refused * 100 <= programs);  // the generator writes valid programs
   CHECK(disagreements == 0);
+}
+
+}  // namespace
+
+// The run in four parts (the same programs, seeds and checks as one run of
+// NORM_DIFF_PROGRAMS), so that ctest spreads them over the cores.
+TEST_CASE("rete and decisions agree with the reference on random programs and change sequences, part 1") {
+  differential(0);
+}
+TEST_CASE("rete and decisions agree with the reference on random programs and change sequences, part 2") {
+  differential(1);
+}
+TEST_CASE("rete and decisions agree with the reference on random programs and change sequences, part 3") {
+  differential(2);
+}
+TEST_CASE("rete and decisions agree with the reference on random programs and change sequences, part 4") {
+  differential(3);
 }
