@@ -86,7 +86,9 @@ Matrix build_matrix(const Program& p, const Analysis& a) {
                                  : fmt::format("never proposed together (a `{}` preference is declared)", rel);
         continue;
       }
-      if (conditional && (rel == ">" || rel == "<" || rel == "=")) rel += "*";
+      // `*`: what the cell says holds only while conditions hold (a `!`
+      // from conditional preferences too: elsewhere the pair may tie).
+      if (conditional && (rel == ">" || rel == "<" || rel == "=" || rel == "!")) rel += "*";
       m.cell[i][j] = rel;
       m.why[i][j] = "proposed together in: " + witness(x, y);
     }
@@ -195,7 +197,7 @@ X never proposed together (computed), ? proposed together without a preference,
     out += "<tr><th class=\"row\">" + esc(m.names[i]) + "</th>";
     for (std::size_t j = 0; j < m.names.size(); ++j) {
       const std::string& c = m.cell[i][j];
-      std::string cls = c == "X" ? "X" : c == "?" ? "q" : c == "!" ? "bang" : c == "-" ? "" : "rel";
+      std::string cls = c == "X" ? "X" : c == "?" ? "q" : c[0] == '!' ? "bang" : c == "-" ? "" : "rel";
       out += fmt::format("<td class=\"{}\" title=\"{}\">{}</td>", cls, esc(m.why[i][j]), esc(c));
     }
     out += "</tr>\n";

@@ -1001,7 +1001,7 @@ void check_findings(const Program& p, const Analysis& an, const BruteForce& bf, 
   }
   for (std::size_t i = 0; i < m.names.size(); ++i)
     for (std::size_t j = 0; j < m.names.size(); ++j) {
-      if (m.cell[i][j] == "!" && !reported(m.names[i], m.names[j]))
+      if (m.cell[i][j][0] == '!' && !reported(m.names[i], m.names[j]))
         fail("the matrix shows ! for " + m.names[i] + " / " + m.names[j] + "; check reports no conflict");
       for (const auto& t : ties)
         if (i != j && t.size() == 2 && t.count(m.names[i]) && t.count(m.names[j]) && m.cell[i][j] != "?" &&
