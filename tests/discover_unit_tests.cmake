@@ -29,11 +29,12 @@ foreach(line IN LISTS lines)
   string(REPLACE "," "\\," filter "${name}")
   string(REPLACE ";" "," test "unit/${name}")
   # The long randomized suites (full length, as the README's command runs
-  # them) get a longer timeout and a high cost, so that `ctest -j` starts
+  # them) and the closed-loop contact sweeps (40 runs of a scenario each)
+  # get a longer timeout and a high cost, so that `ctest -j` starts
   # them first; everything else gets 300 s.
   set(timeout 300)
   set(cost 1)
-  if(name MATCHES "random programs|pairwise mode|differential|the JIT gives")
+  if(name MATCHES "random programs|pairwise mode|differential|the JIT gives|^contacts: ")
     set(timeout 1800)
     set(cost 1000)
   endif()
