@@ -49,7 +49,7 @@ struct MppiConfig {
 struct CycleStats {
   double ess = 0;         // effective sample size of the softmax weights, 1 / sum w^2 (1 .. samples)
   int people_scored = 0;  // people within reach of a trajectory, scored by the social critic
-  int critics_active = 0; // critics that ran (goal, path, walls, people, collisions, motion, the angles)
+  int critics_active = 0; // critics that ran: goal, motion, and path, walls, people, the angles when on (collisions come with walls and people)
   bool path_angle = false, goal_angle = false;  // whether the two conditional critics ran
 };
 
