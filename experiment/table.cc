@@ -251,7 +251,13 @@ std::string run_json(const RunRecord& r) {
     out += fmt::format("{}\"{}\":{}", first ? "" : ",", m.name, number(r.metrics.*m.field, 9));
     first = false;
   }
-  return out + "}}";
+  out += "}";
+  if (const Provenance& p = r.from; p.known())
+    out += fmt::format(
+        ",\"sweep\":{{\"run\":{},\"runs\":{},\"shard\":{},\"shards\":{},\"digest\":{}}},"
+        "\"digests\":{{\"build\":{},\"norms\":{},\"scenario\":{}}}",
+        p.run, p.runs, p.shard, p.shards, quote(p.sweep), quote(p.build), quote(p.norms), quote(p.scenario));
+  return out + "}";
 }
 
 }  // namespace norm::exp

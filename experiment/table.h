@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "experiment/metrics.h"
+#include "experiment/provenance.h"
 
 namespace norm::exp {
 
@@ -17,6 +18,8 @@ struct RunRecord {
   std::uint64_t seed = 0;
   Metrics metrics;
   double simulated = 0, wall = 0;  // s
+  Provenance from;    // digests and place in the sweep (unknown in records of older builds)
+  std::string where;  // "file:line" it was read from (not written)
 };
 
 struct TableRow {
@@ -45,7 +48,9 @@ const std::vector<std::string>& social_columns();
 // both, or worse).
 std::string render_summary(const std::vector<TableRow>& rows, TableFormat format);
 
-// One run as a JSON object on one line; the inverse is in the CLI (merge).
+// One run as a JSON object on one line, its provenance (when known) as
+// "sweep":{"run","runs","shard","shards","digest"} and
+// "digests":{"build","norms","scenario"}; the inverse is in the CLI (merge).
 std::string run_json(const RunRecord& r);
 
 }  // namespace norm::exp

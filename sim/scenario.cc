@@ -152,7 +152,8 @@ class ScenarioReader {
       if (auto f = r_.text(*occ, "occupancy")) {
         std::vector<Segment> ws;
         std::string error;
-        if (load_ros_map((std::filesystem::path(dir) / *f).string(), ws, error))
+        s_.sources.push_back((std::filesystem::path(dir) / *f).string());
+        if (load_ros_map(s_.sources.back(), ws, error))
           s_.world.walls.insert(s_.world.walls.end(), ws.begin(), ws.end());
         else
           r_.error(*occ, "occupancy", error);
@@ -168,7 +169,7 @@ class ScenarioReader {
         else if (!parse_yaml(text, map_root, error))
           r_.errors().push_back(path + ":" + std::to_string(error.line) + ":" + std::to_string(error.col) +
                                 ": error: " + error.message);
-        else map_reader.emplace(path, r_.errors());
+        else map_reader.emplace(path, r_.errors()), s_.sources.push_back(path);
       }
     }
     std::optional<ScenarioReader> mr;
@@ -415,7 +416,9 @@ std::optional<Scenario> load_scenario(const std::string& path, std::vector<std::
     errors.push_back(path + ": error: cannot open the scenario");
     return std::nullopt;
   }
-  return parse_scenario(path, text, errors);
+  std::optional<Scenario> s = parse_scenario(path, text, errors);
+  if (s) s->sources.insert(s->sources.begin(), path);
+  return s;
 }
 
 }  // namespace norm::sim

@@ -66,6 +66,9 @@ struct Scenario {
   RobotSpec robot;
   PersonSpec person;
   std::vector<PedestrianSpec> pedestrians;
+  // The files it was read from: the scenario, then its `map:` file and its
+  // `occupancy:` map's YAML (run records digest them; see experiment/provenance.h).
+  std::vector<std::string> sources;
 };
 
 // Reads a scenario; nullopt when anything is wrong, every problem in

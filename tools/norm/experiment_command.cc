@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +14,8 @@
 #include <thread>
 
 #include "experiment/closed_loop.h"
+#include "experiment/merge.h"
+#include "experiment/provenance.h"
 #include "experiment/report.h"
 #include "experiment/sweep.h"
 #include "experiment/table.h"
@@ -85,6 +89,123 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+// A whole decimal number, nothing else.
+bool whole(const char* s, long long& out) {
+  if (!s || !*s) return false;
+  const char* end = s + std::strlen(s);
+  auto [p, ec] = std::from_chars(s, end, out);
+  return ec == std::errc() && p == end;
+}
+
+// K/N of a Slurm job array task: SLURM_ARRAY_TASK_ID runs over
+// MIN, MIN + STEP, ..., MAX (COUNT tasks), as `sbatch --array=MIN-MAX:STEP` makes it.
+bool shard_from_slurm(std::size_t& k, std::size_t& n, std::string& error) {
+  long long id, count, min, max, step = 1;
+  const char* s_step = std::getenv("SLURM_ARRAY_TASK_STEP");
+  if (!whole(std::getenv("SLURM_ARRAY_TASK_ID"), id) || !whole(std::getenv("SLURM_ARRAY_TASK_COUNT"), count) ||
+      !whole(std::getenv("SLURM_ARRAY_TASK_MIN"), min) || !whole(std::getenv("SLURM_ARRAY_TASK_MAX"), max) ||
+      (s_step && !whole(s_step, step))) {
+    error = "the Slurm job array's SLURM_ARRAY_TASK_ID, _COUNT, _MIN, _MAX (and _STEP) are not all whole numbers";
+    return false;
+  }
+  if (step < 1 || count < 1 || id < min || id > max || (id - min) % step != 0 || (max - min) / step + 1 != count) {
+    error = fmt::format(
+        "the Slurm job array's task ids are not a range MIN-MAX:STEP (id {}, min {}, max {}, step {}, count {}): "
+        "submit with --array=1-N, or give --shard K/N",
+        id, min, max, step, count);
+    return false;
+  }
+  k = static_cast<std::size_t>((id - min) / step + 1);
+  n = static_cast<std::size_t>(count);
+  return true;
+}
+
+// --shard K/N; `auto` or nothing: the Slurm job array task's, if any.
+bool parse_shard(const std::string& flag, std::size_t& k, std::size_t& n, std::string& error) {
+  k = n = 1;
+  if (flag.empty() || flag == "auto") {
+    if (std::getenv("SLURM_ARRAY_TASK_ID")) {
+      if (!shard_from_slurm(k, n, error)) return false;
+      fmt::print(stderr, "norm: shard {}/{} from the Slurm job array (SLURM_ARRAY_TASK_ID={})\n", k, n,
+                 std::getenv("SLURM_ARRAY_TASK_ID"));
+      return true;
+    }
+    if (flag == "auto")
+      return error = "--shard auto: SLURM_ARRAY_TASK_ID is not set (this is not a Slurm job array task); "
+                     "give --shard K/N",
+             false;
+    return true;
+  }
+  char slash = 0;
+  std::istringstream in(flag);
+  if (!(in >> k >> slash >> n) || slash != '/' || !in.eof() || n < 1 || k < 1 || k > n)
+    return error = fmt::format("--shard must be K/N with 1 <= K <= N, or auto, not `{}`", flag), false;
+  return true;
+}
+
+// The results file of a sweep or shard. Records go to PATH.partial as runs
+// finish, each a whole line, flushed, so a killed sweep keeps what it
+// finished; PATH itself appears only when the sweep ends, with every record
+// in the sweep's order, renamed over the old one in one step. So a reader
+// (merge) never sees half a shard under the shard's name, and a rerun
+// replaces only its own file.
+class RecordFile {
+ public:
+  bool open(const std::string& path, std::string& error) {
+    path_ = path;
+    partial_.open(path + ".partial", std::ios::trunc);
+    if (!partial_) return error = fmt::format("cannot write `{}.partial`", path), false;
+    return true;
+  }
+  void add(const std::string& line) {
+    partial_ << line << '\n';
+    partial_.flush();
+  }
+  bool finish(const std::vector<std::string>& lines, std::string& error) {
+    std::string tmp = path_ + ".tmp";
+    {
+      std::ofstream out(tmp, std::ios::trunc);
+      for (const std::string& l : lines) out << l << '\n';
+      out.flush();
+      if (!out) return error = fmt::format("cannot write `{}`", tmp), false;
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path_, ec);
+    if (ec) return error = fmt::format("cannot rename `{}` to `{}`: {}", tmp, path_, ec.message()), false;
+    partial_.close();
+    std::filesystem::remove(path_ + ".partial", ec);
+    return true;
+  }
+
+ private:
+  std::string path_;
+  std::ofstream partial_;
+};
+
+bool read_provenance(const Json& v, exp::Provenance& p) {
+  auto num = [&](const Json& o, const char* key, std::size_t& out) {
+    for (const auto& [k, x] : o.members)
+      if (k == key && x.kind == Json::Kind::Number && x.number >= 0 && x.number < 1e15)
+        return out = static_cast<std::size_t>(x.number), true;
+    return false;
+  };
+  auto str = [&](const Json& o, const char* key, std::string& out) {
+    for (const auto& [k, x] : o.members)
+      if (k == key && x.kind == Json::Kind::String) return out = x.text, true;
+    return false;
+  };
+  if (v.kind != Json::Kind::Object) return false;
+  for (const auto& [k, x] : v.members) {
+    if (x.kind != Json::Kind::Object) continue;
+    if (k == "sweep" && !(num(x, "run", p.run) && num(x, "runs", p.runs) && num(x, "shard", p.shard) &&
+                          num(x, "shards", p.shards) && str(x, "digest", p.sweep)))
+      return false;
+    if (k == "digests" && !(str(x, "build", p.build) && str(x, "norms", p.norms) && str(x, "scenario", p.scenario)))
+      return false;
+  }
+  return p.sweep.empty() == p.build.empty();
+}
+
 bool read_records(const std::string& path, std::vector<exp::RunRecord>& out) {
   std::ifstream in(path);
   if (!in) return fmt::print(stderr, "norm: error: cannot read `{}`\n", path), false;
@@ -127,6 +248,9 @@ bool read_records(const std::string& path, std::vector<exp::RunRecord>& out) {
     }
     if (r.scenario.empty() || r.system.empty() || !metrics)
       return fail("a run record needs `scenario`, `system` and `metrics`");
+    if (!read_provenance(j, r.from))
+      return fail("`sweep` needs run, runs, shard, shards and digest, and `digests` build, norms and scenario");
+    r.where = fmt::format("{}:{}", path, n);
     out.push_back(std::move(r));
   }
   return true;
@@ -152,15 +276,8 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   if (systems.empty()) return fmt::print(stderr, "norm: error: --systems names no system\n"), 2;
   if (a.seeds < 1) return fmt::print(stderr, "norm: error: --seeds must be at least 1\n"), 2;
   std::size_t shard_k = 1, shard_n = 1;
-  if (!a.shard.empty()) {
-    char slash = 0;
-    std::istringstream in(a.shard);
-    if (!(in >> shard_k >> slash >> shard_n) || slash != '/' || !in.eof() || shard_n < 1 ||
-        shard_k < 1 || shard_k > shard_n)
-      return fmt::print(stderr, "norm: error: --shard must be K/N with 1 <= K <= N, not `{}`\n",
-                        a.shard),
-             2;
-  }
+  if (std::string e; !parse_shard(a.shard, shard_k, shard_n, e))
+    return fmt::print(stderr, "norm: error: {}\n", e), 2;
   std::vector<std::string> files = a.scenarios;
   if (files.empty())
     for (int k = 0; k <= 5; ++k)
@@ -223,12 +340,36 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
                "norm: error: this build has no report (uPlot was not installed when it was built: "
                "tools/install-deps.sh installs it); run with --no-report\n"),
            1;
+  // Where every record comes from (experiment/provenance.h).
+  exp::Provenance from;
+  from.build = exp::build_digest();
+  from.norms = exp::norms_digest(*net);
+  from.runs = scenarios.size() * systems.size() * static_cast<std::size_t>(a.seeds);
+  from.shard = shard_k, from.shards = shard_n;
+  std::vector<std::string> scenario_digests;
+  exp::Digest sweep;
+  sweep.add(from.norms).add(static_cast<std::uint64_t>(a.seeds)).add(static_cast<std::uint64_t>(a.samples));
+  sweep.add(static_cast<std::uint64_t>(a.decision_every)).add(cfg.control_period).add(a.noise).add(a.miss);
+  sweep.add(static_cast<std::uint64_t>(a.jit));
+  for (exp::System s : systems) sweep.add(exp::system_name(s));
+  for (const auto& sc : scenarios) {
+    std::string e, d = exp::scenario_digest(*sc, e);
+    if (!e.empty()) return fmt::print(stderr, "norm: error: {}\n", e), 1;
+    scenario_digests.push_back(d);
+    sweep.add(sc->name).add(d);
+  }
+  from.sweep = sweep.hex();
   std::vector<exp::RunSpec> specs;
+  std::vector<exp::Provenance> origins;
   std::size_t index = 0;
-  for (const auto& sc : scenarios)
+  for (std::size_t n = 0; n < scenarios.size(); ++n)
     for (exp::System s : systems)
       for (int seed = 1; seed <= a.seeds; ++seed, ++index) {
         if (index % shard_n != shard_k - 1) continue;
+        const auto& sc = scenarios[n];
+        origins.push_back(from);
+        origins.back().run = index;
+        origins.back().scenario = scenario_digests[n];
         exp::RunSpec spec;
         spec.scenario = sc.get();
         spec.system = s;
@@ -245,8 +386,12 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   std::string results_path =
       a.out_dir + "/" +
       (shard_n > 1 ? fmt::format("results-{}-of-{}.jsonl", shard_k, shard_n) : "results.jsonl");
-  std::ofstream out(results_path);
-  if (!out) return fmt::print(stderr, "norm: error: cannot write `{}`\n", results_path), 1;
+  RecordFile out;
+  if (std::string e; !out.open(results_path, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
+  auto record_of = [&](std::size_t i, const exp::RunResult& r) {
+    exp::RunRecord rec{r.scenario, r.system, r.norms, r.seed, r.metrics, r.simulated, r.wall, origins[i], {}};
+    return rec;
+  };
 
   auto t0 = std::chrono::steady_clock::now();
   std::vector<exp::RunResult> results(specs.size());
@@ -255,6 +400,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   exp::run_sweep(specs, jobs, [&](std::size_t i, exp::RunResult&& r) {
     progress.done(r);
     if (!r.error.empty() && run_error.empty()) run_error = r.error;
+    if (r.error.empty()) out.add(exp::run_json(record_of(i, r)));
     if (!a.traces && !a.report)
       r.trace = {};  // the CSV files and the report are their only readers
     results[i] = std::move(r);
@@ -263,19 +409,21 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   if (!run_error.empty()) return fmt::print(stderr, "{}", run_error), 1;
 
   std::vector<exp::RunRecord> records;
+  std::vector<std::string> lines;
   double simulated = 0, computing = 0;
-  for (const exp::RunResult& r : results) {
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const exp::RunResult& r = results[i];
     if (r.decision_errors)
       fmt::print(stderr,
                  "norm: warning: {} {} seed {}: {} decision{} reported an error; the first {}\n",
                  r.scenario, r.system, r.seed, r.decision_errors, r.decision_errors == 1 ? "" : "s",
                  r.first_decision_error);
-    records.push_back({r.scenario, r.system, r.norms, r.seed, r.metrics, r.simulated, r.wall});
-    out << exp::run_json(records.back()) << "\n";
+    records.push_back(record_of(i, r));
+    lines.push_back(exp::run_json(records.back()));
     simulated += r.simulated;
     computing += r.wall;
   }
-  out.close();
+  if (std::string e; !out.finish(lines, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
   if (a.traces) {
     std::filesystem::create_directories(a.out_dir + "/traces", ec);
     for (const exp::RunResult& r : results) {
@@ -329,17 +477,22 @@ int run_merge(const MergeArgs& a) {
   if (!exp::parse_table_format(a.format, format))
     return fmt::print(stderr, "norm: error: --format must be text, markdown, csv or json\n"), 2;
   std::vector<exp::RunRecord> records;
-  for (const std::string& f : a.files)
-    if (!read_records(f, records)) return 1;
-  if (records.empty()) return fmt::print(stderr, "norm: error: no run records in the files\n"), 1;
-  // A run given twice (the same shard merged twice) would weigh double.
-  for (std::size_t i = 0; i < records.size(); ++i)
+  for (std::size_t i = 0; i < a.files.size(); ++i) {
+    std::error_code ec;
     for (std::size_t j = 0; j < i; ++j)
-      if (records[i].scenario == records[j].scenario && records[i].system == records[j].system &&
-          records[i].seed == records[j].seed)
-        return fmt::print(stderr, "norm: error: run {} {} seed {} appears twice\n",
-                          records[i].scenario, records[i].system, records[i].seed),
-               1;
+      if (a.files[i] == a.files[j] || std::filesystem::equivalent(a.files[i], a.files[j], ec))
+        return fmt::print(stderr, "norm: error: `{}` is given twice\n", a.files[i]), 1;
+    if (!read_records(a.files[i], records)) return 1;
+  }
+  // One sweep's shards, each whole and once (a run given twice would weigh double).
+  if (std::string e = exp::join_shards(records); !e.empty()) return fmt::print(stderr, "{}", e), 1;
+  if (!a.output.empty()) {
+    std::vector<std::string> lines;
+    for (const exp::RunRecord& r : records) lines.push_back(exp::run_json(r));
+    RecordFile file;
+    std::string e;
+    if (!file.open(a.output, e) || !file.finish(lines, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
+  }
   fmt::print("{}", print_tables(records, format));
   return 0;
 }

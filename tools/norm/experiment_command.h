@@ -14,7 +14,7 @@ struct ExperimentArgs {
   int seeds = 3;
   std::string norms = "norms/social-speed.norm";
   int jobs = 0;                          // 0: one per core
-  std::string shard;                     // "K/N": only runs K, K+N, ... (1-based)
+  std::string shard;                     // "K/N": only runs K, K+N, ... (1-based); "auto" or "": Slurm's array task, if any
   std::string out_dir = "norm-results";  // results.jsonl, report.html (and traces/)
   std::string format = "text";           // text, markdown, csv, json
   bool report = true;           // write DIR/report.html
@@ -33,6 +33,7 @@ int run_experiment(const ExperimentArgs& args, const std::string& command_line);
 struct MergeArgs {
   std::vector<std::string> files;
   std::string format = "text";
+  std::string output;  // the joined records, in sweep order ("": none)
 };
 int run_merge(const MergeArgs& args);
 

@@ -146,7 +146,8 @@ int main(int argc, char** argv) {
                       "(default norms/social-speed.norm)");
   cmd_exp->add_option("-j,--jobs", experiment.jobs, "runs at once (default: one per core)");
   cmd_exp->add_option("--shard", experiment.shard,
-                      "K/N: run only the K-th of N interleaved parts of the sweep");
+                      "K/N: run only the K-th of N interleaved parts of the sweep; `auto` (the default inside a "
+                      "Slurm job array): K and N from SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT");
   cmd_exp->add_option("-o,--out-dir", experiment.out_dir,
                       "folder of results.jsonl, report.html and traces/ (default norm-results)");
   cmd_exp->add_option("--format", experiment.format, "tables as text, markdown, csv or json")
@@ -176,6 +177,8 @@ int main(int argc, char** argv) {
   cmd_merge->add_option("files", merge.files, "JSON Lines files of `norm experiment`")->required();
   cmd_merge->add_option("--format", merge.format, "text, markdown, csv or json")
       ->check(CLI::IsMember({"text", "markdown", "csv", "json"}));
+  cmd_merge->add_option("-o,--output", merge.output,
+                        "Also write the joined records, in the sweep's order, to this JSON Lines file");
 
   std::vector<const char*> cargv = {argv[0]};
   for (const std::string& a : args) cargv.push_back(a.c_str());
