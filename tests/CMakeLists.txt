@@ -76,3 +76,15 @@ add_test(NAME report/chromium
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh $<TARGET_FILE:norm> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/report-test)
 set_tests_properties(report/chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Sweeps on a cluster engine: a one-node Slurm cluster brought up on this
+# machine (job array + dependent merge), and GNU parallel on the local
+# cores; both must equal the unsharded sweep record for record. Skipped
+# (77) only where the packages are missing outside CI (.ci/run sets
+# NORM_REQUIRE_SLURM=1, so there a missing package fails).
+foreach(engine slurm parallel)
+  add_test(NAME cluster/${engine}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${engine}_test.sh $<TARGET_FILE:norm> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/${engine}-test)
+  set_tests_properties(cluster/${engine} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2 LABELS cluster)
+endforeach()

@@ -120,14 +120,35 @@ bool shard_from_slurm(std::size_t& k, std::size_t& n, std::string& error) {
   return true;
 }
 
-// --shard K/N; `auto` or nothing: the Slurm job array task's, if any.
+// --shard K/N; `auto` or nothing: the Slurm job array task's, if any;
+// `auto/N`: K is the array task's id, N given (a rerun of some tasks of a
+// sweep, in an array whose own count is not the sweep's).
 bool parse_shard(const std::string& flag, std::size_t& k, std::size_t& n, std::string& error) {
   k = n = 1;
+  const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+  if (flag.rfind("auto/", 0) == 0) {
+    long long nn, kk;
+    if (!whole(flag.c_str() + 5, nn) || nn < 1)
+      return error = fmt::format("--shard auto/N needs a whole N >= 1, not `{}`", flag), false;
+    if (!whole(id, kk) || kk < 1 || kk > nn)
+      return error = fmt::format("--shard {}: SLURM_ARRAY_TASK_ID must be a shard number from 1 to {}, not `{}`",
+                                 flag, nn, id ? id : "(unset)"),
+             false;
+    k = static_cast<std::size_t>(kk), n = static_cast<std::size_t>(nn);
+    fmt::print(stderr, "norm: shard {}/{} from the Slurm job array (SLURM_ARRAY_TASK_ID={})\n", k, n, id);
+    return true;
+  }
   if (flag.empty() || flag == "auto") {
-    if (std::getenv("SLURM_ARRAY_TASK_ID")) {
+    if (id) {
       if (!shard_from_slurm(k, n, error)) return false;
-      fmt::print(stderr, "norm: shard {}/{} from the Slurm job array (SLURM_ARRAY_TASK_ID={})\n", k, n,
-                 std::getenv("SLURM_ARRAY_TASK_ID"));
+      if (n == 1)  // `sbatch --array=4`: most likely a rerun of task 4, whose sweep had more
+        return error = fmt::format(
+                   "this job array has one task (SLURM_ARRAY_TASK_ID={}): to rerun shard {} of a sweep of N "
+                   "shards give --shard auto/N (tools/slurm/sweep.sbatch: SHARDS=N), or --shard 1/1 for the "
+                   "whole sweep",
+                   id, id),
+               false;
+      fmt::print(stderr, "norm: shard {}/{} from the Slurm job array (SLURM_ARRAY_TASK_ID={})\n", k, n, id);
       return true;
     }
     if (flag == "auto")
@@ -139,7 +160,7 @@ bool parse_shard(const std::string& flag, std::size_t& k, std::size_t& n, std::s
   char slash = 0;
   std::istringstream in(flag);
   if (!(in >> k >> slash >> n) || slash != '/' || !in.eof() || n < 1 || k < 1 || k > n)
-    return error = fmt::format("--shard must be K/N with 1 <= K <= N, or auto, not `{}`", flag), false;
+    return error = fmt::format("--shard must be K/N with 1 <= K <= N, auto or auto/N, not `{}`", flag), false;
   return true;
 }
 

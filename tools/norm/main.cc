@@ -147,7 +147,8 @@ int main(int argc, char** argv) {
   cmd_exp->add_option("-j,--jobs", experiment.jobs, "runs at once (default: one per core)");
   cmd_exp->add_option("--shard", experiment.shard,
                       "K/N: run only the K-th of N interleaved parts of the sweep; `auto` (the default inside a "
-                      "Slurm job array): K and N from SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT");
+                      "Slurm job array): K and N from SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT; "
+                      "`auto/N`: K from SLURM_ARRAY_TASK_ID (to rerun some tasks of an N-shard sweep)");
   cmd_exp->add_option("-o,--out-dir", experiment.out_dir,
                       "folder of results.jsonl, report.html and traces/ (default norm-results)");
   cmd_exp->add_option("--format", experiment.format, "tables as text, markdown, csv or json")
