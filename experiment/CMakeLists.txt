@@ -1,7 +1,7 @@
 # Experiments: the closed loop of runtime, simulator and navigator; the
 # metrics; the tables; the HTML report.
 add_library(norm_experiment system.cc binding.cc metrics.cc closed_loop.cc table.cc sweep.cc report.cc
-                            provenance.cc merge.cc
+                            provenance.cc merge.cc thesis.cc
                             ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cc)
 target_link_libraries(norm_experiment PUBLIC norm_runtime norm_nav norm_sim)
 norm_warnings(norm_experiment)

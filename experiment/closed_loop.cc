@@ -237,9 +237,12 @@ RunResult run_closed_loop(const RunSpec& spec) {
   }
   r.simulated = t;
   double duration = r.settled ? still_since : t;
+  MetricParams mp = cfg.metrics;
+  mp.robot_radius = lim.radius;
+  mp.person_radius = sc.body_radius;
   r.metrics = compute_metrics(
       r.trace, duration, r.settled,
-      static_cast<double>(robot.wall_collisions() + robot.people_collisions()), cfg.metrics);
+      static_cast<double>(robot.wall_collisions() + robot.people_collisions()), mp);
   r.metrics.contacts_robot_moving = robot.people_collisions_robot_moving();
   r.metrics.contacts_people_moving = robot.people_collisions() - robot.people_collisions_robot_moving();
   r.metrics.wall_contacts = robot.wall_collisions();

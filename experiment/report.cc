@@ -197,6 +197,7 @@ std::string write_report(const std::string& path, const std::vector<RunResult>& 
   out << "<h2>Table III, mean ± standard deviation over seeds</h2>\n"
       << html_table(rows, table3_columns()) << "\n";
   out << "<h2>Social navigation metrics</h2>\n" << html_table(rows, social_columns()) << "\n";
+  out << "<h2>Decisions and reconfiguration</h2>\n" << html_table(rows, decision_columns()) << "\n";
   out << "<h2>Runs</h2>\n<div id=\"runs\"></div>\n<pre id=\"selftest\"></pre>\n";
   out << "<script id=\"data\" type=\"application/json\">{\"scenarios\":{";
   for (std::size_t i = 0; i < scenarios.size(); ++i)

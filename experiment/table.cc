@@ -45,6 +45,13 @@ const std::vector<std::string>& social_columns() {
   return c;
 }
 
+const std::vector<std::string>& decision_columns() {
+  static const std::vector<std::string> c = {
+      "tie_share",   "conflict_share",     "none_share",        "constraint_share", "switches",
+      "window_jerk", "window_jerk_energy", "accel_mean_square", "jerk_mean_square", "speed_change"};
+  return c;
+}
+
 bool parse_table_format(const std::string& s, TableFormat& out) {
   if (s == "text")
     out = TableFormat::Text;
@@ -217,13 +224,19 @@ std::string render_summary(const std::vector<TableRow>& rows, TableFormat format
     const TableRow *n = find(sc, "norms"), *s = find(sc, "norms-smooth"),
                    *slow = find(sc, "baseline-slow"), *fast = find(sc, "baseline-fast");
     if (!n || !s) continue;
+    double ratio = n->mean.window_jerk / std::max(s->mean.window_jerk, 1e-12);
+    double points = s->mean.violation_share - n->mean.violation_share;
+    bool jerk_ok = ratio >= 2, violation_ok = points <= 1;
     std::string line = fmt::format(
-        "{}: norms-smooth against norms: violation {:.1f} % against {:.1f} % ({:+.1f} points), "
-        "jerk energy {:.2f} "
-        "against {:.2f} ({:.1f}x lower)",
-        sc, s->mean.violation_share, n->mean.violation_share,
-        s->mean.violation_share - n->mean.violation_share, s->mean.jerk_energy, n->mean.jerk_energy,
-        n->mean.jerk_energy / std::max(s->mean.jerk_energy, 1e-12));
+        "{}: norms-smooth against norms (the same smoother; only how a limit change is executed differs): "
+        "jerk around limit switches {:.2f} against {:.2f} (m/s³)² ({:.1f}x lower; target ≥ 2x), "
+        "{:.1f} and {:.1f} switches a minute, violation {:.1f} % against {:.1f} % ({:+.1f} points; target ≤ +1): {}",
+        sc, s->mean.window_jerk, n->mean.window_jerk, ratio, s->mean.switches, n->mean.switches,
+        s->mean.violation_share, n->mean.violation_share, points,
+        jerk_ok && violation_ok ? "meets both targets"
+        : jerk_ok               ? "does NOT meet the violation target"
+        : violation_ok          ? "does NOT meet the jerk target"
+                                : "meets NEITHER target");
     if (slow && fast)
       line += fmt::format(
           "; distance {:.2f} m ({}: {:.2f}-{:.2f}), duration {:.1f} s ({}: {:.1f}-{:.1f})",
@@ -242,8 +255,8 @@ std::string render_summary(const std::vector<TableRow>& rows, TableFormat format
 
 std::string run_json(const RunRecord& r) {
   std::string out = fmt::format(
-      "{{\"scenario\":{},\"system\":{},\"seed\":{},\"norms\":{},\"simulated\":{},\"wall\":{}",
-      quote(r.scenario), quote(r.system), r.seed, quote(r.norms), number(r.simulated, 3),
+      "{{\"scenario\":{},\"system\":{},\"seed\":{},\"norms\":{},\"calibration\":{},\"simulated\":{},\"wall\":{}",
+      quote(r.scenario), quote(r.system), r.seed, quote(r.norms), quote(r.calibration), number(r.simulated, 3),
       number(r.wall, 4));
   out += ",\"metrics\":{";
   bool first = true;

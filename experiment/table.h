@@ -15,6 +15,7 @@ namespace norm::exp {
 // One run's result as the tables need it (also what a JSON Lines record holds).
 struct RunRecord {
   std::string scenario, system, norms;
+  std::string calibration = "brisk";  // of the followed person (see `norm experiment --calibration`)
   std::uint64_t seed = 0;
   Metrics metrics;
   double simulated = 0, wall = 0;  // s
@@ -41,11 +42,15 @@ std::string render_table(const std::vector<TableRow>& rows, const std::vector<st
 // The thesis's Table III columns, and the social-navigation ones.
 const std::vector<std::string>& table3_columns();
 const std::vector<std::string>& social_columns();
+// The reference norms' impasses, the limit switches and the jerk around
+// them, the mean squares of acceleration and jerk, the speed's change per cycle.
+const std::vector<std::string>& decision_columns();
 
 // The go-beyond comparison, one line per scenario that has the systems it
-// needs: norms-smooth against norms (violation share, jerk energy) and
-// against the two baselines (distance, duration: between them, better than
-// both, or worse).
+// needs: norms-smooth against norms (the jerk around limit switches, the
+// switches a minute, the violation share, against the targets ≥ 2x and
+// ≤ +1 point, said plainly when missed) and against the two baselines
+// (distance, duration: between them, better than both, or worse).
 std::string render_summary(const std::vector<TableRow>& rows, TableFormat format);
 
 // One run as a JSON object on one line, its provenance (when known) as

@@ -81,7 +81,12 @@ Vec2 Crowd::desired_velocity(std::size_t i, const std::vector<Body>& others) con
   if (p.queue >= 0 && !p.done_queue) {
     const auto& members = queues_[static_cast<std::size_t>(p.queue)];
     std::size_t k = position_in(members, i);
-    if (k < members.size()) return toward(p.body.pos, queue_slot(static_cast<std::size_t>(p.queue), k), p.speed, p_.arrival_slowdown);
+    // Moving up in a queue is a step or two at a normal pace, however slowly
+    // the person strolls otherwise (a 0.3 m/s walker would be held off its
+    // place by its neighbours and never be served).
+    if (k < members.size())
+      return toward(p.body.pos, queue_slot(static_cast<std::size_t>(p.queue), k), std::max(p.speed, p_.queue_step_speed),
+                    p_.arrival_slowdown);
   }
   if (p.arrived) return toward(p.body.pos, s.waypoints.back().at, p.speed, p_.arrival_slowdown);
   if (!s.waypoints.empty()) return toward(p.body.pos, s.waypoints[p.next].at, p.speed, 0);

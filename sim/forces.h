@@ -24,6 +24,7 @@ struct SocialForceParams {
   double max_speed_factor = 1.3;      // speed is capped at this times the desired speed
   double arrival_slowdown = 0.8;      // m: slow down within this distance of a place to stand
   double speed_spread = 0.05;         // relative standard deviation of desired speeds (drawn from the seed)
+  double queue_step_speed = 0.6;      // m/s: at least this pace when moving up to a place in a queue
   // The robot: besides the interaction above (which measures centre to
   // centre, as between people of one size), a repulsion from its body's
   // edge, so that people keep clear of a base larger than a person and

@@ -47,7 +47,7 @@ def main():
         m = dict(m, jitter=jitter(v), at_bound=at_bound(v, 0.05, bound))
         rows[(r["scenario"], r["system"])].append(m)
     cols = [("speed_change", "speed change (m/s)", 4), ("jitter", "of it jitter (m/s)", 4),
-            ("jerk_energy", "jerk energy ((m/s3)2)", 3), ("accel_energy", "accel. energy ((m/s2)2)", 4),
+            ("jerk_mean_square", "mean squared jerk ((m/s³)²)", 3), ("accel_mean_square", "mean squared accel. ((m/s²)²)", 4),
             ("peak_jerk", "peak jerk (m/s3)", 2), ("ess", "ESS (of 1,000)", 0),
             ("at_bound", "at the jerk bound (%)", 1), ("contacts_robot_moving", "contacts: robot moving", 0),
             ("contacts_people_moving", "contacts: person walking in", 0), ("wall_contacts", "wall contacts", 0)]
@@ -62,7 +62,7 @@ def main():
     for sc in sorted({k[0] for k in rows}):
         f = rows.get((sc, "baseline-fast")); s = rows.get((sc, "baseline-slow"))
         if f and s:
-            ratio = (sum(m["accel_energy"] for m in s) / len(s)) / (sum(m["accel_energy"] for m in f) / len(f))
+            ratio = (sum(m["accel_mean_square"] for m in s) / len(s)) / (sum(m["accel_mean_square"] for m in f) / len(f))
             print(f"| {sc} | {ratio:.2f} |")
 
 

@@ -179,8 +179,8 @@ function showRun(index, host) {
   const m = run.metrics;
   host.append(el("p", {class: "metrics"},
     `distance ${m.distance.toFixed(2)} m · duration ${m.duration.toFixed(1)} s · violation ${m.violation.toFixed(3)} m/s ` +
-    `(${m.violation_share.toFixed(1)} % of the time the norm applies) · acceleration energy ${m.accel_energy.toFixed(4)} · ` +
-    `jerk energy ${m.jerk_energy.toFixed(3)} · ${run.settled ? "settled" : "did not settle"}`));
+    `(${m.violation_share.toFixed(1)} % of the time the norm applies) · acceleration energy ${m.accel_energy.toFixed(3)} (m/s²)² s · ` +
+    `jerk energy ${m.jerk_energy.toFixed(2)} (m/s³)² s · ${m.switches.toFixed(1)} limit switches/min · ${run.settled ? "settled" : "did not settle"}`));
   const legend = el("div", {class: "legend-ops"});
   run.operators.forEach((name, i) => legend.append(el("span", {}, el("i", {style: `background:${PALETTE[i % PALETTE.length]};opacity:.5`}), name)));
   host.append(legend);

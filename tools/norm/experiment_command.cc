@@ -16,6 +16,7 @@
 #include "experiment/closed_loop.h"
 #include "experiment/merge.h"
 #include "experiment/provenance.h"
+#include "experiment/thesis.h"
 #include "experiment/report.h"
 #include "experiment/sweep.h"
 #include "experiment/table.h"
@@ -35,16 +36,26 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-std::string print_tables(const std::vector<exp::RunRecord>& records, exp::TableFormat f) {
+std::string calibration_note(const std::vector<exp::RunRecord>& records) {
+  if (records.empty()) return "";
+  return records[0].calibration == "thesis"
+             ? "; calibration `thesis`: the followed person at 0.3 m/s, not waiting, as the thesis states"
+             : "; calibration `brisk`: the followed person at 0.8 m/s, waiting while the robot is over 6 m "
+               "behind (the thesis: 0.3 m/s, never waiting)";
+}
+
+std::string print_tables(const std::vector<exp::RunRecord>& records, exp::TableFormat f,
+                         const std::vector<exp::ThesisRow>& thesis) {
   std::vector<exp::TableRow> rows = exp::aggregate(records);
   std::size_t seeds = rows.empty() ? 0 : rows[0].runs;
   std::string out;
   if (f == exp::TableFormat::Json) {
     out += "{\"table3\":" + exp::render_table(rows, exp::table3_columns(), f, true, "");
-    out += ",\"social\":" + exp::render_table(rows, exp::social_columns(), f, true, "") + "}\n";
+    out += ",\"social\":" + exp::render_table(rows, exp::social_columns(), f, true, "");
+    out += ",\"decisions\":" + exp::render_table(rows, exp::decision_columns(), f, true, "") + "}\n";
     return out;
   }
-  std::string of = fmt::format(" (mean over {} seed{})", seeds, seeds == 1 ? "" : "s");
+  std::string of = fmt::format(" (mean over {} seed{}{})", seeds, seeds == 1 ? "" : "s", calibration_note(records));
   out += exp::render_table(rows, exp::table3_columns(), f, false,
                            "Table III: performance results" + of);
   out += "\n";
@@ -53,8 +64,17 @@ std::string print_tables(const std::vector<exp::RunRecord>& records, exp::TableF
   out += "\n";
   out += exp::render_table(rows, exp::social_columns(), f, true,
                            "Social navigation metrics, mean ± standard deviation over seeds");
-  if (f == exp::TableFormat::Text || f == exp::TableFormat::Markdown)
+  out += "\n";
+  out += exp::render_table(rows, exp::decision_columns(), f, true,
+                           "Decisions and reconfiguration, mean ± standard deviation over seeds");
+  if (f == exp::TableFormat::Text || f == exp::TableFormat::Markdown) {
     if (std::string s = exp::render_summary(rows, f); !s.empty()) out += "\n" + s;
+    if (!thesis.empty()) {
+      std::string title = "Beside the thesis's Table III" + calibration_note(records);
+      out += "\n" + (f == exp::TableFormat::Markdown ? "### " + title + "\n\n" : title + "\n\n");
+      out += exp::render_thesis_comparison(records, thesis, f);
+    }
+  }
   return out;
 }
 
@@ -88,6 +108,17 @@ class Progress {
   double simulated_ = 0;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
+
+// The thesis's followed person: 0.3 m/s (section IV: "the human is already
+// walking at a relatively slow speed of 0.3 m/s"), at a constant pace that
+// does not wait for the robot (its stated limitation). Only the time limit
+// changes with it, by the same factor as the walk, so that runs can end.
+void thesis_calibration(sim::Scenario& sc) {
+  const double speed = 0.3;
+  if (sc.person.speed > speed) sc.duration *= sc.person.speed / speed;
+  sc.person.speed = speed;
+  sc.person.wait_for_robot = 0;
+}
 
 // A whole decimal number, nothing else.
 bool whole(const char* s, long long& out) {
@@ -250,6 +281,8 @@ bool read_records(const std::string& path, std::vector<exp::RunRecord>& out) {
         r.system = v.text;
       else if (k == "norms" && v.kind == Json::Kind::String)
         r.norms = v.text;
+      else if (k == "calibration" && v.kind == Json::Kind::String)
+        r.calibration = v.text;
       else if (k == "seed" && v.kind == Json::Kind::Number)
         r.seed = static_cast<std::uint64_t>(v.number);
       else if (k == "simulated" && v.kind == Json::Kind::Number)
@@ -296,6 +329,10 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   }
   if (systems.empty()) return fmt::print(stderr, "norm: error: --systems names no system\n"), 2;
   if (a.seeds < 1) return fmt::print(stderr, "norm: error: --seeds must be at least 1\n"), 2;
+  std::vector<exp::ThesisRow> thesis;
+  if (!a.thesis.empty())
+    if (std::string e = exp::read_thesis_table(a.thesis, thesis); !e.empty())
+      return fmt::print(stderr, "{}\n", e), 1;
   std::size_t shard_k = 1, shard_n = 1;
   if (std::string e; !parse_shard(a.shard, shard_k, shard_n, e))
     return fmt::print(stderr, "norm: error: {}\n", e), 2;
@@ -322,6 +359,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
       ++bad;
       continue;
     }
+    if (a.calibration == "thesis") thesis_calibration(*sc);
     scenarios.push_back(std::make_unique<sim::Scenario>(std::move(*sc)));
   }
   std::string error;
@@ -371,7 +409,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   exp::Digest sweep;
   sweep.add(from.norms).add(static_cast<std::uint64_t>(a.seeds)).add(static_cast<std::uint64_t>(a.samples));
   sweep.add(static_cast<std::uint64_t>(a.decision_every)).add(cfg.control_period).add(a.noise).add(a.miss);
-  sweep.add(static_cast<std::uint64_t>(a.jit));
+  sweep.add(static_cast<std::uint64_t>(a.jit)).add(a.calibration);
   for (exp::System s : systems) sweep.add(exp::system_name(s));
   for (const auto& sc : scenarios) {
     std::string e, d = exp::scenario_digest(*sc, e);
@@ -410,7 +448,10 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   RecordFile out;
   if (std::string e; !out.open(results_path, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
   auto record_of = [&](std::size_t i, const exp::RunResult& r) {
-    exp::RunRecord rec{r.scenario, r.system, r.norms, r.seed, r.metrics, r.simulated, r.wall, origins[i], {}};
+    exp::RunRecord rec;
+    rec.scenario = r.scenario, rec.system = r.system, rec.norms = r.norms, rec.calibration = a.calibration;
+    rec.seed = r.seed, rec.metrics = r.metrics, rec.simulated = r.simulated, rec.wall = r.wall;
+    rec.from = origins[i];
     return rec;
   };
 
@@ -464,7 +505,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
             r.trace.outcomes[q.outcome]);
     }
   }
-  fmt::print("{}", print_tables(records, format));
+  fmt::print("{}", print_tables(records, format, thesis));
   fmt::print(stderr,
              "norm: {} runs, {:.0f} s simulated in {:.1f} s on {} job{}: {:.0f} simulated seconds "
              "per wall second "
@@ -488,7 +529,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
     std::ofstream md(a.results_md);
     if (!md) return fmt::print(stderr, "norm: error: cannot write `{}`\n", a.results_md), 1;
     md << "<!-- Generated by `" << command_line << "`; do not edit by hand. -->\n\n";
-    md << print_tables(records, exp::TableFormat::Markdown);
+    md << print_tables(records, exp::TableFormat::Markdown, thesis);
   }
   return 0;
 }
@@ -497,6 +538,10 @@ int run_merge(const MergeArgs& a) {
   exp::TableFormat format;
   if (!exp::parse_table_format(a.format, format))
     return fmt::print(stderr, "norm: error: --format must be text, markdown, csv or json\n"), 2;
+  std::vector<exp::ThesisRow> thesis;
+  if (!a.thesis.empty())
+    if (std::string e = exp::read_thesis_table(a.thesis, thesis); !e.empty())
+      return fmt::print(stderr, "{}\n", e), 1;
   std::vector<exp::RunRecord> records;
   for (std::size_t i = 0; i < a.files.size(); ++i) {
     std::error_code ec;
@@ -514,7 +559,7 @@ int run_merge(const MergeArgs& a) {
     std::string e;
     if (!file.open(a.output, e) || !file.finish(lines, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
   }
-  fmt::print("{}", print_tables(records, format));
+  fmt::print("{}", print_tables(records, format, thesis));
   return 0;
 }
 

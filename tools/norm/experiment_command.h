@@ -27,6 +27,11 @@ struct ExperimentArgs {
   bool jit = false;  // the norms in native code (the same results)
   std::string stdlib_dir;
   std::string results_md;  // write docs/results.md-style Markdown here
+  // "brisk": the scenario files as they are (the followed person at 0.8 m/s,
+  // waiting while the robot is over 6 m behind); "thesis": the person at
+  // 0.3 m/s and never waiting, as the seed states (the time limit scaled to match).
+  std::string calibration = "brisk";
+  std::string thesis;  // the thesis's Table III as CSV: print our rows beside it ("": not)
 };
 int run_experiment(const ExperimentArgs& args, const std::string& command_line);
 
@@ -34,6 +39,7 @@ struct MergeArgs {
   std::vector<std::string> files;
   std::string format = "text";
   std::string output;  // the joined records, in sweep order ("": none)
+  std::string thesis;  // as ExperimentArgs::thesis
 };
 int run_merge(const MergeArgs& args);
 

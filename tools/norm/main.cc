@@ -170,6 +170,13 @@ int main(int argc, char** argv) {
   cmd_exp->add_flag("-q,--quiet", experiment.quiet, "No progress");
   cmd_exp->add_flag("--jit", experiment.jit,
                     "The norms' network in native code (LLVM): the same results");
+  cmd_exp->add_option("--calibration", experiment.calibration,
+                      "brisk (default): the scenarios as written, the followed person at 0.8 m/s waiting for the "
+                      "robot beyond 6 m; thesis: the person at 0.3 m/s, never waiting, as the thesis states")
+      ->check(CLI::IsMember({"brisk", "thesis"}));
+  cmd_exp->add_option("--thesis", experiment.thesis,
+                      "CSV of the thesis's Table III (examples/office/thesis-table3.csv): print our rows beside it "
+                      "and whether the orderings it reports hold");
   cmd_exp->add_option("--results-md", experiment.results_md,
                       "Also write the tables as Markdown to this file");
   norm::cli::MergeArgs merge;
@@ -178,6 +185,7 @@ int main(int argc, char** argv) {
   cmd_merge->add_option("files", merge.files, "JSON Lines files of `norm experiment`")->required();
   cmd_merge->add_option("--format", merge.format, "text, markdown, csv or json")
       ->check(CLI::IsMember({"text", "markdown", "csv", "json"}));
+  cmd_merge->add_option("--thesis", merge.thesis, "CSV of the thesis's Table III: our rows beside it");
   cmd_merge->add_option("-o,--output", merge.output,
                         "Also write the joined records, in the sweep's order, to this JSON Lines file");
 
