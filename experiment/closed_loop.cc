@@ -113,6 +113,7 @@ RunResult run_closed_loop(const RunSpec& spec) {
     pose.heading = l > 0 ? d * (1 / l) : sim::Vec2{1, 0};
   }
   std::vector<sim::Body> bodies, near;
+  sim::Percept percept;  // the latest, of the norms (and, sharing it, of the navigator)
   std::vector<sim::Body> others(1);
   NavSettings settings;
   nav::Plan plan;
@@ -125,7 +126,8 @@ RunResult run_closed_loop(const RunSpec& spec) {
     const sim::RobotState& rs = robot.state();
     // Perceive and decide: the reference norms every `decision_every` cycles.
     if (cycle % std::max(1, cfg.decision_every) == 0) {
-      sim::Percept p = perception.perceive(sc.world, robot.body(), crowd);
+      percept = perception.perceive(sc.world, robot.body(), crowd);
+      const sim::Percept& p = percept;
       if (rt::Status s = binding.write(agent, p); !s.ok()) {
         r.error = fmt::format("{}: error: the perception frame at {:.2f} s: {}\n", spec.norms_name, t, s.error);
         return r;
@@ -160,8 +162,14 @@ RunResult run_closed_loop(const RunSpec& spec) {
       goal = nav::waypoint(planner, pose, use.waypoint, use.follow_distance);
     }
     near.clear();
-    for (const sim::Pedestrian& p : crowd.people())
-      if (sim::length(p.body.pos - rs.pos) < cfg.people_range) near.push_back(p.body);
+    if (cfg.nav_shares_perception) {
+      for (const sim::PerceivedAgent& a : percept.agents)
+        if (!(a.target && a.interaction == sim::Interaction::Lost) && sim::length(a.pos - rs.pos) < cfg.people_range)
+          near.push_back(sim::Body{a.pos, a.vel, sc.body_radius});
+    } else {
+      for (const sim::Pedestrian& p : crowd.people())
+        if (sim::length(p.body.pos - rs.pos) < cfg.people_range) near.push_back(p.body);
+    }
     // Replanned when the waypoint has moved, or once a second (people move):
     // Nav2's follow-a-moving-goal tree replans at about 1 Hz.
     if (cycle == next_plan || sim::length(goal - planned_for) > cfg.replan_distance) {

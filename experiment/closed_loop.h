@@ -39,6 +39,9 @@ struct LoopConfig {
   double replan_period = 1.0;     // s between global plans ...
   double replan_distance = 0.25;  // m: ... or sooner, when the waypoint moved this far
   double people_range = 8.0;      // m: people farther away are not given to the navigator
+  // The navigator sees people through the norms' perception (line of sight,
+  // the same distance noise and misses) instead of the simulator's truth.
+  bool nav_shares_perception = false;
   double snapshot_every = 0;      // s between the replay's snapshots (0: none)
   nav::SmootherConfig smoother;  // the velocity smoother, the same in every system
   bool jit = false;  // the norms' network in native code (runtime/jit; the same decisions)

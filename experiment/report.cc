@@ -74,6 +74,9 @@ std::string run_data(const RunResult& r) {
   o += ",\"operators\":[";
   for (std::size_t i = 0; i < r.trace.operators.size(); ++i)
     o += (i ? "," : "") + jstr(r.trace.operators[i]);
+  o += "],\"outcomes\":[";
+  for (std::size_t i = 0; i < r.trace.outcomes.size(); ++i)
+    o += (i ? "," : "") + jstr(r.trace.outcomes[i]);
   o += "],\"metrics\":{";
   bool first = true;
   for (const MetricInfo& m : metric_infos()) {
@@ -96,6 +99,7 @@ std::string run_data(const RunResult& r) {
   series(o, "acc", s, 3, [&](const Sample&, std::size_t i) { return acc[i]; });
   series(o, "jerk", s, 2, [&](const Sample&, std::size_t i) { return jerk[i]; });
   series(o, "op", s, 0, [](const Sample& q, std::size_t) { return static_cast<double>(q.op); });
+  series(o, "oc", s, 0, [](const Sample& q, std::size_t) { return static_cast<double>(q.outcome); });
   series(o, "x", s, 2, [](const Sample& q, std::size_t) { return q.x; });
   series(o, "y", s, 2, [](const Sample& q, std::size_t) { return q.y; });
   series(o, "h", s, 2, [](const Sample& q, std::size_t) { return q.heading; });

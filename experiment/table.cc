@@ -255,8 +255,9 @@ std::string render_summary(const std::vector<TableRow>& rows, TableFormat format
 
 std::string run_json(const RunRecord& r) {
   std::string out = fmt::format(
-      "{{\"scenario\":{},\"system\":{},\"seed\":{},\"norms\":{},\"calibration\":{},\"simulated\":{},\"wall\":{}",
-      quote(r.scenario), quote(r.system), r.seed, quote(r.norms), quote(r.calibration), number(r.simulated, 3),
+      "{{\"scenario\":{},\"system\":{},\"seed\":{},\"norms\":{},\"calibration\":{},\"nav_perception\":{},\"simulated\":{},\"wall\":{}",
+      quote(r.scenario), quote(r.system), r.seed, quote(r.norms), quote(r.calibration), quote(r.nav_perception),
+      number(r.simulated, 3),
       number(r.wall, 4));
   out += ",\"metrics\":{";
   bool first = true;

@@ -16,6 +16,7 @@ namespace norm::exp {
 struct RunRecord {
   std::string scenario, system, norms;
   std::string calibration = "brisk";  // of the followed person (see `norm experiment --calibration`)
+  std::string nav_perception = "truth";  // what the navigator sees of people (`--nav-perception`)
   std::uint64_t seed = 0;
   Metrics metrics;
   double simulated = 0, wall = 0;  // s

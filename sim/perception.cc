@@ -25,12 +25,15 @@ Percept Perception::perceive(const World& world, const Body& robot, const Crowd&
     if (d <= cfg_.density_radius) ++out.people_near;
     bool visible = d <= cfg_.range && !(cfg_.line_of_sight && world.blocked(robot.pos, p.body.pos));
     if (visible && cfg_.miss_rate > 0 && rng_.uniform() < cfg_.miss_rate) visible = false;
+    if (visible && d <= cfg_.density_radius) ++out.seen_near;
     if (!visible && !p.followed) continue;
     PerceivedAgent a;
     a.id = static_cast<int>(i) + 1;
     a.target = p.followed;
     a.distance = d;
     if (cfg_.distance_noise > 0) a.distance = std::max(0.0, d + cfg_.distance_noise * rng_.gaussian());
+    a.pos = d > 1e-9 ? robot.pos + (p.body.pos - robot.pos) * (a.distance / d) : p.body.pos;
+    a.vel = p.body.vel;
     if (p.followed) {
       if (!visible) {
         a.interaction = Interaction::Lost;
@@ -49,7 +52,7 @@ Percept Perception::perceive(const World& world, const Body& robot, const Crowd&
     }
     out.agents.push_back(a);
   }
-  out.crowded = out.people_near > cfg_.crowded_above;
+  out.crowded = out.seen_near > cfg_.crowded_above;
   return out;
 }
 

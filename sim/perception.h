@@ -1,8 +1,9 @@
 // Perception: what the robot's sensors tell the norms each cycle, as the
 // thesis defines it (section III-A): the topology of the robot's place
 // (hard-coded regions), the density (crowded when more than 2 people are
-// within 5 m), and each person seen with a distance and an interaction
-// type. Optionally noisy: Gaussian error on distances, people missed at
+// seen within 5 m: walls hide people, misses count as unseen), and each
+// person seen with a distance and an interaction type (and a position and
+// velocity, for a navigator that shares this perception). Optionally noisy: Gaussian error on distances, people missed at
 // random, all from a seeded generator.
 #pragma once
 
@@ -33,6 +34,7 @@ const char* interaction_name(Interaction i);
 struct PerceivedAgent {
   int id = 0;               // the person's index + 1 (stable across frames)
   double distance = 0;      // m, to the robot (with noise)
+  Vec2 pos, vel;            // m, m/s: where (at the noisy distance, along the true bearing) and how it moves
   Interaction interaction = Interaction::Crossing;
   bool target = false;      // the followed person
 };
@@ -40,7 +42,8 @@ struct PerceivedAgent {
 struct Percept {
   Topology topology = Topology::Open;
   bool crowded = false;
-  int people_near = 0;  // within the density radius (true count, for metrics)
+  int people_near = 0;  // within the density radius (true count, seen or not, for metrics)
+  int seen_near = 0;    // of them, seen (what `crowded` counts)
   std::vector<PerceivedAgent> agents;
 };
 

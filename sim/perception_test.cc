@@ -94,3 +94,38 @@ TEST_CASE("the followed person queues, then goes on, then arrives") {
   CHECK(seen == std::vector<Interaction>{Interaction::Following, Interaction::InQueue, Interaction::Following,
                                          Interaction::Arrived});
 }
+
+TEST_CASE("crowded counts the people seen: not those behind a wall, nor the missed") {
+  Scenario s = room();
+  s.person.path = {{8, 6}, {8, 7}};
+  for (double y : {1.0, 2.0, 3.0}) {  // three people 3-4 m away, behind the half wall at x = 10
+    PedestrianSpec p;
+    p.start = {11, y};
+    p.standing = true;
+    s.pedestrians.push_back(p);
+  }
+  Crowd crowd(s);
+  Perception per;
+  Body robot{{8, 2}, {}, 0.3};
+  Percept p = per.perceive(s.world, robot, crowd);
+  CHECK(p.people_near == 4);  // the three and the followed person, within 5 m
+  CHECK(p.seen_near == 1);    // only the followed person is in sight
+  CHECK_FALSE(p.crowded);
+  robot.pos = {11, 5};  // past the wall's end: all four in sight
+  p = per.perceive(s.world, robot, crowd);
+  CHECK(p.seen_near == 4);
+  CHECK(p.crowded);
+  // where a seen person is: at the perceived distance along the true bearing
+  PerceptionConfig noisy;
+  noisy.distance_noise = 0.3;
+  Perception pn(noisy);
+  for (const PerceivedAgent& a : pn.perceive(s.world, robot, crowd).agents) {
+    const Body& b = crowd.people()[static_cast<std::size_t>(a.id - 1)].body;
+    CHECK(length(a.pos - robot.pos) == doctest::Approx(a.distance));
+    CHECK(cross(a.pos - robot.pos, b.pos - robot.pos) == doctest::Approx(0).epsilon(1e-9));
+  }
+  PerceptionConfig blind;
+  blind.miss_rate = 1;  // every person missed: nobody counts
+  Perception pb(blind);
+  CHECK(pb.perceive(s.world, robot, crowd).seen_near == 0);
+}

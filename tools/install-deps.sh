@@ -11,6 +11,7 @@ pkgs=(
   llvm-14-dev                      # the optional JIT (NORM_ENABLE_JIT: on when found)
   chromium                         # the report's test in a headless browser
   slurm-wlm munge parallel         # sweeps on a one-node Slurm cluster and under GNU parallel (tests/cluster/*)
+  python3                          # the cluster tests' record comparison, tools/results.sh
 )
 # npm brings the report's plotting library (experiment/report/package.json);
 # a machine that has npm from elsewhere keeps it.

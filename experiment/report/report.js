@@ -29,7 +29,14 @@ function savePng(canvas, name) {
 }
 
 // The norm decisions as coloured bands behind a plot: one band per stretch
-// of cycles with the same applied operator (none: no band).
+// of cycles with the same applied operator (none: no band); stretches that
+// ended in an impasse (tie, conflict, constraint failure, no change) are
+// hatched in grey and named at the top, whatever the policy then applied.
+const IMPASSE = new Set(["tie", "conflict", "constraint-failure", "none"]);
+function impasseName(run, i) {
+  const name = run.outcomes ? run.outcomes[run.oc[i]] : "";
+  return IMPASSE.has(name) ? name : "";
+}
 function bandsPlugin(run) {
   return {
     hooks: {
@@ -48,6 +55,28 @@ function bandsPlugin(run) {
           start = i;
         }
         ctx.restore();
+        if (!run.oc) return;
+        ctx.save();
+        ctx.strokeStyle = "rgba(80,80,80,0.45)";
+        ctx.fillStyle = "#444";
+        ctx.font = `${Math.round(10 * devicePixelRatio)}px sans-serif`;
+        start = 0;
+        for (let i = 1; i <= t.length; i++) {
+          if (i < t.length && impasseName(run, i) === impasseName(run, start)) continue;
+          const kind = impasseName(run, start);
+          if (kind) {
+            const x0 = u.valToPos(t[start], "x", true), x1 = Math.max(x0 + 1, u.valToPos(t[i - 1], "x", true));
+            ctx.beginPath();
+            for (let x = x0 - h; x < x1; x += 8 * devicePixelRatio) {
+              ctx.moveTo(Math.max(x, x0), top + Math.max(0, x0 - x));
+              ctx.lineTo(Math.min(x + h, x1), top + Math.min(h, x1 - x));
+            }
+            ctx.stroke();
+            if (x1 - x0 > 30 * devicePixelRatio) ctx.fillText(kind, x0 + 2, top + 11 * devicePixelRatio);
+          }
+          start = i;
+        }
+        ctx.restore();
       }],
     },
   };
@@ -55,7 +84,7 @@ function bandsPlugin(run) {
 
 function speedPlot(run, width, target) {
   const opts = {
-    title: "Speed, speed limit and distance to the person (bands: the norms' decisions)",
+    title: "Speed, speed limit and distance to the person (bands: the norms' decisions; hatched: impasses)",
     width, height: 300,
     plugins: [bandsPlugin(run)],
     scales: {x: {time: false}, v: {range: [0, 1.2]}, d: {}},

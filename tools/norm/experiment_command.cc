@@ -38,10 +38,13 @@ std::vector<std::string> split(const std::string& s, char sep) {
 
 std::string calibration_note(const std::vector<exp::RunRecord>& records) {
   if (records.empty()) return "";
-  return records[0].calibration == "thesis"
-             ? "; calibration `thesis`: the followed person at 0.3 m/s, not waiting, as the thesis states"
-             : "; calibration `brisk`: the followed person at 0.8 m/s, waiting while the robot is over 6 m "
-               "behind (the thesis: 0.3 m/s, never waiting)";
+  std::string out = records[0].calibration == "thesis"
+                        ? "; calibration `thesis`: the followed person at 0.3 m/s, not waiting, as the thesis states"
+                        : "; calibration `brisk`: the followed person at 0.8 m/s, waiting while the robot is over "
+                          "6 m behind (the thesis: 0.3 m/s, never waiting)";
+  if (records[0].nav_perception == "shared")
+    out += "; the navigator sees people only through the norms' perception";
+  return out;
 }
 
 std::string print_tables(const std::vector<exp::RunRecord>& records, exp::TableFormat f,
@@ -272,6 +275,10 @@ bool read_records(const std::string& path, std::vector<exp::RunRecord>& out) {
     };
     if (!parse_json(line, j, err)) return fail(err);
     if (j.kind != Json::Kind::Object) return fail("a run record is a JSON object");
+    if (std::none_of(j.members.begin(), j.members.end(), [](const auto& m) { return m.first == "sweep"; }))
+      return fail(
+          "the record has no digests (`sweep`, `digests`): it was written by an older norm, whose build, norm "
+          "base and scenario cannot be checked, and whose metrics may differ; rerun it");
     exp::RunRecord r;
     bool metrics = false;
     for (const auto& [k, v] : j.members) {
@@ -283,6 +290,8 @@ bool read_records(const std::string& path, std::vector<exp::RunRecord>& out) {
         r.norms = v.text;
       else if (k == "calibration" && v.kind == Json::Kind::String)
         r.calibration = v.text;
+      else if (k == "nav_perception" && v.kind == Json::Kind::String)
+        r.nav_perception = v.text;
       else if (k == "seed" && v.kind == Json::Kind::Number)
         r.seed = static_cast<std::uint64_t>(v.number);
       else if (k == "simulated" && v.kind == Json::Kind::Number)
@@ -390,6 +399,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
                stderr,
                "norm: error: --jit: this build has no JIT (configure with -DNORM_ENABLE_JIT=ON)\n"),
            2;
+  cfg.nav_shares_perception = a.nav_perception == "shared";
   cfg.perception.distance_noise = a.noise;
   cfg.perception.miss_rate = a.miss;
   if (a.report) cfg.snapshot_every = 0.25;
@@ -409,7 +419,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   exp::Digest sweep;
   sweep.add(from.norms).add(static_cast<std::uint64_t>(a.seeds)).add(static_cast<std::uint64_t>(a.samples));
   sweep.add(static_cast<std::uint64_t>(a.decision_every)).add(cfg.control_period).add(a.noise).add(a.miss);
-  sweep.add(static_cast<std::uint64_t>(a.jit)).add(a.calibration);
+  sweep.add(static_cast<std::uint64_t>(a.jit)).add(a.calibration).add(a.nav_perception);
   for (exp::System s : systems) sweep.add(exp::system_name(s));
   for (const auto& sc : scenarios) {
     std::string e, d = exp::scenario_digest(*sc, e);
@@ -450,6 +460,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   auto record_of = [&](std::size_t i, const exp::RunResult& r) {
     exp::RunRecord rec;
     rec.scenario = r.scenario, rec.system = r.system, rec.norms = r.norms, rec.calibration = a.calibration;
+    rec.nav_perception = a.nav_perception;
     rec.seed = r.seed, rec.metrics = r.metrics, rec.simulated = r.simulated, rec.wall = r.wall;
     rec.from = origins[i];
     return rec;

@@ -32,6 +32,7 @@ struct ExperimentArgs {
   // 0.3 m/s and never waiting, as the seed states (the time limit scaled to match).
   std::string calibration = "brisk";
   std::string thesis;  // the thesis's Table III as CSV: print our rows beside it ("": not)
+  std::string nav_perception = "truth";  // truth, or shared: the navigator sees people as the norms do
 };
 int run_experiment(const ExperimentArgs& args, const std::string& command_line);
 

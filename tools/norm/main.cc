@@ -174,6 +174,10 @@ int main(int argc, char** argv) {
                       "brisk (default): the scenarios as written, the followed person at 0.8 m/s waiting for the "
                       "robot beyond 6 m; thesis: the person at 0.3 m/s, never waiting, as the thesis states")
       ->check(CLI::IsMember({"brisk", "thesis"}));
+  cmd_exp->add_option("--nav-perception", experiment.nav_perception,
+                      "truth (default): the navigator sees every person where they are; shared: only through the "
+                      "norms' perception (line of sight, --noise, --miss)")
+      ->check(CLI::IsMember({"truth", "shared"}));
   cmd_exp->add_option("--thesis", experiment.thesis,
                       "CSV of the thesis's Table III (examples/office/thesis-table3.csv): print our rows beside it "
                       "and whether the orderings it reports hold");
