@@ -224,6 +224,12 @@ std::string render_summary(const std::vector<TableRow>& rows, TableFormat format
     const TableRow *n = find(sc, "norms"), *s = find(sc, "norms-smooth"),
                    *slow = find(sc, "baseline-slow"), *fast = find(sc, "baseline-fast");
     if (!n || !s) continue;
+    if (n->mean.switches == 0 && s->mean.switches == 0) {
+      out += fmt::format("{}{}: no limit switches in either system: the norms keep one speed limit, so there is "
+                         "no reconfiguration to compare\n",
+                         format == TableFormat::Markdown ? "- " : "", sc);
+      continue;
+    }
     double ratio = n->mean.window_jerk / std::max(s->mean.window_jerk, 1e-12);
     double points = s->mean.violation_share - n->mean.violation_share;
     bool jerk_ok = ratio >= 2, violation_ok = points <= 1;

@@ -196,7 +196,9 @@ void Crowd::advance_queues(double dt) {
     auto& members = queues_[q];
     if (members.empty()) continue;
     Pedestrian& first = people_[members.front()];
-    if (length(first.body.pos - queue_slot(q, 0)) > 0.3) continue;
+    // At the counter: within half a metre of the head (a robot waiting close
+    // behind may keep the person from standing exactly on it).
+    if (length(first.body.pos - queue_slot(q, 0)) > p_.at_queue_head) continue;
     first.served += dt;
     if (first.served < sc_.queues[q].service_time) continue;
     // Served: it leaves, the others move up.

@@ -95,8 +95,13 @@ TEST_CASE("a queue forms behind its head, serves, and moves up") {
   run(c, 6);  // walk there, then the first is served after 2 s
   CHECK(c.queue_members(0).size() <= 2);
   std::size_t front = c.queue_members(0).front();
-  run(c, 2);
-  CHECK(length(c.people()[front].body.pos - c.queue_slot(0, 0)) < 0.5);  // the next one moved up
+  // the next one moves up to the head within 2 s (and, served there, may leave again)
+  double closest = 1e9;
+  for (int k = 0; k < 40; ++k) {
+    c.step(0.05, {});
+    closest = std::min(closest, length(c.people()[front].body.pos - c.queue_slot(0, 0)));
+  }
+  CHECK(closest < 0.5);
 }
 
 TEST_CASE("the same scenario gives the same run, bit for bit; agent order does not matter") {

@@ -25,6 +25,7 @@ struct SocialForceParams {
   double arrival_slowdown = 0.8;      // m: slow down within this distance of a place to stand
   double speed_spread = 0.05;         // relative standard deviation of desired speeds (drawn from the seed)
   double queue_step_speed = 0.6;      // m/s: at least this pace when moving up to a place in a queue
+  double at_queue_head = 0.5;         // m: the first in a queue is served once this close to the head
   // The robot: besides the interaction above (which measures centre to
   // centre, as between people of one size), a repulsion from its body's
   // edge, so that people keep clear of a base larger than a person and

@@ -1,6 +1,7 @@
 #include "sim/world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace norm::sim {
@@ -81,7 +82,46 @@ Vec2 DistanceField::gradient(Vec2 p) const {
   return len > 1e-9 ? g * (1 / len) : Vec2{};
 }
 
-void World::finish(const DistanceFieldConfig& cfg) { field = DistanceField(walls, cfg); }
+void World::finish(const DistanceFieldConfig& cfg) {
+  field = DistanceField(walls, cfg);
+  index_walls();
+}
+
+void World::index_walls() {
+  indexed_ = 0;
+  cell_start_.clear(), cell_wall_.clear();
+  if (walls.empty()) return;
+  double x0 = std::numeric_limits<double>::max(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const Segment& s : walls)
+    for (Vec2 p : {s.a, s.b}) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  if (!(std::isfinite(x0) && std::isfinite(y0) && std::isfinite(x1) && std::isfinite(y1))) return;
+  // about as many cells as walls, at least 1 m, so that the grid stays small on any map
+  cell_ = std::max(1.0, std::sqrt((x1 - x0 + 1) * (y1 - y0 + 1) / static_cast<double>(walls.size())));
+  grid_origin_ = {x0, y0};
+  grid_nx_ = static_cast<long>((x1 - x0) / cell_) + 1;
+  grid_ny_ = static_cast<long>((y1 - y0) / cell_) + 1;
+  auto range = [&](const Segment& s, long& cx0, long& cy0, long& cx1, long& cy1) {
+    cx0 = static_cast<long>((std::min(s.a.x, s.b.x) - x0) / cell_), cx1 = static_cast<long>((std::max(s.a.x, s.b.x) - x0) / cell_);
+    cy0 = static_cast<long>((std::min(s.a.y, s.b.y) - y0) / cell_), cy1 = static_cast<long>((std::max(s.a.y, s.b.y) - y0) / cell_);
+  };
+  cell_start_.assign(static_cast<std::size_t>(grid_nx_ * grid_ny_ + 1), 0);
+  for (const Segment& s : walls) {
+    long cx0, cy0, cx1, cy1;
+    range(s, cx0, cy0, cx1, cy1);
+    for (long y = cy0; y <= cy1; ++y)
+      for (long x = cx0; x <= cx1; ++x) ++cell_start_[static_cast<std::size_t>(y * grid_nx_ + x) + 1];
+  }
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  cell_wall_.assign(cell_start_.back(), 0);
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::uint32_t i = 0; i < walls.size(); ++i) {
+    long cx0, cy0, cx1, cy1;
+    range(walls[i], cx0, cy0, cx1, cy1);
+    for (long y = cy0; y <= cy1; ++y)
+      for (long x = cx0; x <= cx1; ++x) cell_wall_[fill[static_cast<std::size_t>(y * grid_nx_ + x)]++] = i;
+  }
+  indexed_ = walls.size();
+}
 
 const Region* World::region_at(Vec2 p) const {
   for (const Region& r : regions)
@@ -107,8 +147,26 @@ Topology World::topology_at(Vec2 p, double nearing) const {
 }
 
 bool World::blocked(Vec2 a, Vec2 b) const {
+  const Segment ab{a, b};
+  if (indexed_ == walls.size() && indexed_ > 0 && std::isfinite(a.x + a.y + b.x + b.y)) {
+    // The cells of the line's bounding box, clipped to the grid (no wall lies outside it).
+    double fx0 = (std::min(a.x, b.x) - grid_origin_.x) / cell_, fx1 = (std::max(a.x, b.x) - grid_origin_.x) / cell_;
+    double fy0 = (std::min(a.y, b.y) - grid_origin_.y) / cell_, fy1 = (std::max(a.y, b.y) - grid_origin_.y) / cell_;
+    if (fx1 < 0 || fy1 < 0 || fx0 >= static_cast<double>(grid_nx_) || fy0 >= static_cast<double>(grid_ny_)) return false;
+    long cx0 = std::max(0L, static_cast<long>(fx0)), cx1 = std::min(grid_nx_ - 1, static_cast<long>(fx1));
+    long cy0 = std::max(0L, static_cast<long>(fy0)), cy1 = std::min(grid_ny_ - 1, static_cast<long>(fy1));
+    if ((cx1 - cx0 + 1) * (cy1 - cy0 + 1) <= static_cast<long>(walls.size())) {
+      for (long y = cy0; y <= cy1; ++y)
+        for (long x = cx0; x <= cx1; ++x) {
+          std::size_t c = static_cast<std::size_t>(y * grid_nx_ + x);
+          for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
+            if (intersects(walls[cell_wall_[k]], ab)) return true;
+        }
+      return false;
+    }
+  }
   for (const Segment& s : walls)
-    if (intersects(s, Segment{a, b})) return true;
+    if (intersects(s, ab)) return true;
   return false;
 }
 

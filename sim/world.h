@@ -88,8 +88,20 @@ struct World {
   // on-intersection region (when not in one): the thesis's "nearing" as a
   // distance instead of hand-drawn regions. nearing <= 0: regions only.
   Topology topology_at(Vec2 p, double nearing) const;
-  // Whether the straight line from a to b crosses a wall.
+  // Whether the straight line from a to b crosses a wall. Through a grid
+  // of the walls (built by finish()) when the line is short, so that a
+  // step's check costs the walls nearby, not all of a large map's.
   bool blocked(Vec2 a, Vec2 b) const;
+
+ private:
+  // Walls by grid cell (cell_wall_ ranges per cell, CSR), over the walls'
+  // bounding box; a wall is listed in every cell its bounding box touches.
+  double cell_ = 1.0;  // m
+  Vec2 grid_origin_;
+  long grid_nx_ = 0, grid_ny_ = 0;
+  std::size_t indexed_ = 0;  // walls.size() when built: a changed list falls back to the plain scan
+  std::vector<std::uint32_t> cell_start_, cell_wall_;
+  void index_walls();
 };
 
 }  // namespace norm::sim

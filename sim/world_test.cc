@@ -75,3 +75,42 @@ TEST_CASE("nearing an intersection by distance") {
   CHECK(w.topology_at({11, 1.5}, 2.0) == Topology::OnIntersection);
   CHECK(w.topology_at({8.5, 1.5}, 0) == Topology::Corridor);  // off: the regions alone
 }
+
+TEST_CASE("blocked() through the wall grid agrees with scanning every wall") {
+  // Random walls (some axis-aligned, some touching, some long) and random
+  // queries, short and long, against a plain scan written here.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-5, 45), step(-1.5, 1.5);
+  for (int map = 0; map < 20; ++map) {
+    World w;
+    int n = 5 + map * 10;
+    for (int i = 0; i < n; ++i) {
+      Vec2 a{u(rng), u(rng)};
+      Vec2 b = i % 3 == 0 ? Vec2{a.x, u(rng)} : i % 3 == 1 ? a + Vec2{step(rng) * 4, step(rng) * 4} : Vec2{u(rng), u(rng)};
+      w.walls.push_back({a, b});
+    }
+    w.walls.push_back({w.walls[0].b, {w.walls[0].b.x + 3, w.walls[0].b.y}});  // touching a wall's end
+    w.finish();
+    auto scan = [&](Vec2 a, Vec2 b) {
+      for (const Segment& s : w.walls)
+        if (intersects(s, Segment{a, b})) return true;
+      return false;
+    };
+    int hits = 0;
+    for (int q = 0; q < 2000; ++q) {
+      Vec2 a{u(rng), u(rng)};
+      Vec2 b = q % 2 ? a + Vec2{step(rng), step(rng)} : Vec2{u(rng), u(rng)};
+      if (q % 50 == 0) b = a;  // a point
+      if (q % 97 == 0) a = w.walls[static_cast<std::size_t>(q) % w.walls.size()].a;  // through a wall's end
+      bool expect = scan(a, b);
+      hits += expect;
+      CAPTURE(map);
+      CAPTURE(q);
+      REQUIRE(w.blocked(a, b) == expect);
+    }
+    CHECK(hits > 20);
+    // walls changed after finish(): the plain scan, still right
+    w.walls.push_back({{-100, -100}, {-90, -90}});
+    CHECK(w.blocked({-95, -100}, {-95, -80}));
+  }
+}

@@ -88,3 +88,8 @@ foreach(engine slurm parallel)
                    ${CMAKE_CURRENT_BINARY_DIR}/${engine}-test)
   set_tests_properties(cluster/${engine} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2 LABELS cluster)
 endforeach()
+
+# docs/results.md is generated from the committed run records in docs/runs/:
+# regenerating it must give the same page (tools/results.sh --check).
+add_test(NAME results/drift COMMAND ${CMAKE_COMMAND} -E env NORM=$<TARGET_FILE:norm>
+         ${PROJECT_SOURCE_DIR}/tools/results.sh --check)
