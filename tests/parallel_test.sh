@@ -8,13 +8,9 @@
 # when GNU parallel is not installed and NORM_REQUIRE_SLURM is not 1.
 set -euo pipefail
 norm=$1 src=$2 work=$3
-for tool in parallel python3; do
-  if ! command -v "$tool" >/dev/null; then
-    if [ "${NORM_REQUIRE_SLURM:-0}" = 1 ]; then echo "FAIL: $tool is not installed (tools/install-deps.sh installs it)"; exit 1; fi
-    echo "SKIP: $tool is not installed (tools/install-deps.sh installs it)"
-    exit 77
-  fi
-done
+# shellcheck source=tests/cluster_tools.sh
+. "$src/tests/cluster_tools.sh"
+require parallel python3
 rm -rf "$work"
 mkdir -p "$work"
 cd "$src"

@@ -11,13 +11,9 @@
 # sets it: in CI the packages are installed, so a missing one fails).
 set -euo pipefail
 norm=$1 src=$2 work=$3
-for tool in slurmctld slurmd munged mungekey sbatch scontrol sinfo python3; do
-  if ! command -v "$tool" >/dev/null; then
-    if [ "${NORM_REQUIRE_SLURM:-0}" = 1 ]; then echo "FAIL: $tool is not installed (tools/install-deps.sh installs slurm-wlm and munge)"; exit 1; fi
-    echo "SKIP: $tool is not installed (tools/install-deps.sh installs slurm-wlm and munge)"
-    exit 77
-  fi
-done
+# shellcheck source=tests/cluster_tools.sh
+. "$src/tests/cluster_tools.sh"
+require slurmctld slurmd munged mungekey sbatch scontrol sinfo python3
 rm -rf "$work"
 mkdir -p "$work"
 # unix socket paths are short: the cluster lives under /tmp
