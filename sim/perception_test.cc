@@ -14,16 +14,17 @@ Scenario room() {
   s.person.speed = 0.3;
   return s;
 }
+void add_standing(Scenario& s, Vec2 at) {
+  PedestrianSpec p;
+  p.start = at;
+  p.standing = true;
+  s.pedestrians.push_back(p);
+}
 }  // namespace
 
 TEST_CASE("topology, density and the followed person, as the thesis defines them") {
   Scenario s = room();
-  for (double x : {2.0, 3.0, 4.0}) {  // three people within 5 m: crowded (more than 2)
-    PedestrianSpec p;
-    p.start = {x, 2};
-    p.standing = true;
-    s.pedestrians.push_back(p);
-  }
+  for (double x : {2.0, 3.0, 4.0}) add_standing(s, {x, 2});  // three people within 5 m: crowded (more than 2)
   Crowd crowd(s);
   Perception per;
   Body robot{{1, 5}, {}, 0.3};
@@ -98,12 +99,7 @@ TEST_CASE("the followed person queues, then goes on, then arrives") {
 TEST_CASE("crowded counts the people seen: not those behind a wall, nor the missed") {
   Scenario s = room();
   s.person.path = {{8, 6}, {8, 7}};
-  for (double y : {1.0, 2.0, 3.0}) {  // three people 3-4 m away, behind the half wall at x = 10
-    PedestrianSpec p;
-    p.start = {11, y};
-    p.standing = true;
-    s.pedestrians.push_back(p);
-  }
+  for (double y : {1.0, 2.0, 3.0}) add_standing(s, {11, y});  // three people 3-4 m away, behind the half wall at x = 10
   Crowd crowd(s);
   Perception per;
   Body robot{{8, 2}, {}, 0.3};
