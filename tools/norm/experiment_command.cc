@@ -319,39 +319,16 @@ bool read_records(const std::string& path, std::vector<exp::RunRecord>& out) {
   return true;
 }
 
-}  // namespace
+using Scenarios = std::vector<std::unique_ptr<sim::Scenario>>;
 
-int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
-  exp::TableFormat format;
-  if (!exp::parse_table_format(a.format, format))
-    return fmt::print(stderr, "norm: error: --format must be text, markdown, csv or json\n"), 2;
-  std::vector<exp::System> systems;
-  for (const std::string& s : split(a.systems, ',')) {
-    exp::System sys;
-    if (!exp::parse_system(s, sys))
-      return fmt::print(stderr,
-                        "norm: error: unknown system `{}` (baseline-slow, baseline-fast, norms, "
-                        "norms-smooth)\n",
-                        s),
-             2;
-    systems.push_back(sys);
-  }
-  if (systems.empty()) return fmt::print(stderr, "norm: error: --systems names no system\n"), 2;
-  if (a.seeds < 1) return fmt::print(stderr, "norm: error: --seeds must be at least 1\n"), 2;
-  std::vector<exp::ThesisRow> thesis;
-  if (!a.thesis.empty())
-    if (std::string e = exp::read_thesis_table(a.thesis, thesis); !e.empty())
-      return fmt::print(stderr, "{}\n", e), 1;
-  std::size_t shard_k = 1, shard_n = 1;
-  if (std::string e; !parse_shard(a.shard, shard_k, shard_n, e))
-    return fmt::print(stderr, "norm: error: {}\n", e), 2;
+// The scenarios (the calibration applied) and the norms, every problem
+// reported before the first run starts; 0, or 1 when any input is bad.
+int load_inputs(const ExperimentArgs& a, Scenarios& scenarios, rt::NetworkPtr& net) {
   std::vector<std::string> files = a.scenarios;
   if (files.empty())
     for (int k = 0; k <= 5; ++k)
       files.push_back(fmt::format("examples/office/scenario-{}.yaml", k));
 
-  // Everything is checked before the first run starts.
-  std::vector<std::unique_ptr<sim::Scenario>> scenarios;
   int bad = 0;
   for (const std::string& f : files) {
     std::vector<std::string> errors;
@@ -372,7 +349,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
     scenarios.push_back(std::make_unique<sim::Scenario>(std::move(*sc)));
   }
   std::string error;
-  rt::NetworkPtr net = rt::compile_norm(a.norms, error);
+  net = rt::compile_norm(a.norms, error);
   if (!net) {
     fmt::print(stderr, "{}", error);
     ++bad;
@@ -381,8 +358,11 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
     ++bad;
   }
   if (bad) return fmt::print(stderr, "norm: the experiment did not start\n"), 1;
+  return 0;
+}
 
-  exp::LoopConfig cfg;
+// The loop's settings from the options; 0 or the exit code.
+int make_config(const ExperimentArgs& a, exp::LoopConfig& cfg) {
   cfg.samples = a.samples;
   cfg.decision_every = a.decision_every;
   if (!(a.control_rate >= 1 && a.control_rate <= 1000))
@@ -409,6 +389,17 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
                "norm: error: this build has no report (uPlot was not installed when it was built: "
                "tools/install-deps.sh installs it); run with --no-report\n"),
            1;
+  return 0;
+}
+
+// The runs of this shard, each with its provenance; 0 or the exit code.
+struct RunPlan {
+  std::vector<exp::RunSpec> specs;
+  std::vector<exp::Provenance> origins;  // by spec
+};
+int plan_runs(const ExperimentArgs& a, const Scenarios& scenarios, const std::vector<exp::System>& systems,
+              const rt::NetworkPtr& net, const exp::LoopConfig& cfg, std::size_t shard_k, std::size_t shard_n,
+              RunPlan& plan) {
   // Where every record comes from (experiment/provenance.h).
   exp::Provenance from;
   from.build = exp::build_digest();
@@ -428,17 +419,15 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
     sweep.add(sc->name).add(d);
   }
   from.sweep = sweep.hex();
-  std::vector<exp::RunSpec> specs;
-  std::vector<exp::Provenance> origins;
   std::size_t index = 0;
   for (std::size_t n = 0; n < scenarios.size(); ++n)
     for (exp::System s : systems)
       for (int seed = 1; seed <= a.seeds; ++seed, ++index) {
         if (index % shard_n != shard_k - 1) continue;
         const auto& sc = scenarios[n];
-        origins.push_back(from);
-        origins.back().run = index;
-        origins.back().scenario = scenario_digests[n];
+        plan.origins.push_back(from);
+        plan.origins.back().run = index;
+        plan.origins.back().scenario = scenario_digests[n];
         exp::RunSpec spec;
         spec.scenario = sc.get();
         spec.system = s;
@@ -446,15 +435,95 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
         spec.norms = net;
         spec.norms_name = a.norms;
         spec.config = cfg;
-        specs.push_back(spec);
+        plan.specs.push_back(spec);
       }
-  int jobs =
-      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return 0;
+}
+
+// OUT-DIR/traces/SCENARIO-SYSTEM-SEED.csv per run; "" or the error.
+std::string write_traces(const std::string& out_dir, const std::vector<exp::RunResult>& results) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir + "/traces", ec);
+  for (const exp::RunResult& r : results) {
+    std::string path = fmt::format("{}/traces/{}-{}-{}.csv", out_dir, r.scenario, r.system, r.seed);
+    std::ofstream csv(path);
+    if (!csv) return fmt::format("cannot write `{}`", path);
+    csv << "t,x,y,heading,v,w,cmd_v,ess,limit,admissible,norm_limit,target_distance,nearest,"
+           "goal_x,goal_y,operator,outcome\n";
+    for (const exp::Sample& q : r.trace.samples)
+      csv << fmt::format(
+          "{:.2f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.1f},{:.3f},{:.4f},{:.3f},{:.4f},"
+          "{:.4f},{:.3f},{:.3f},{},{}\n",
+          q.t, q.x, q.y, q.heading, q.v, q.w, q.cmd_v, q.ess, q.limit, q.admissible, q.norm_limit,
+          q.target_distance, std::min(q.nearest, 99.0), q.goal_x, q.goal_y,
+          q.op < 0 ? std::string() : r.trace.operators[static_cast<std::size_t>(q.op)],
+          r.trace.outcomes[q.outcome]);
+  }
+  return {};
+}
+
+// The report and the Markdown tables, when asked for; 0 or the exit code.
+int write_documents(const ExperimentArgs& a, const Scenarios& scenarios, const std::vector<exp::RunResult>& results,
+                    const std::vector<exp::RunRecord>& records, const std::vector<exp::ThesisRow>& thesis,
+                    std::size_t shard_k, std::size_t shard_n, const std::string& command_line) {
+  if (a.report) {
+    std::vector<const sim::Scenario*> list;
+    std::vector<std::string> names;
+    for (const auto& sc : scenarios) list.push_back(sc.get()), names.push_back(sc->name);
+    std::string report =
+        a.out_dir + "/" + (shard_n > 1 ? fmt::format("report-{}-of-{}.html", shard_k, shard_n) : "report.html");
+    if (std::string err = exp::write_report(report, results, records, list, names, command_line); !err.empty())
+      return fmt::print(stderr, "norm: error: {}\n", err), 1;
+    fmt::print(stderr, "norm: report in {}\n", report);
+  }
+  if (!a.results_md.empty()) {
+    std::ofstream md(a.results_md);
+    if (!md) return fmt::print(stderr, "norm: error: cannot write `{}`\n", a.results_md), 1;
+    md << "<!-- Generated by `" << command_line << "`; do not edit by hand. -->\n\n";
+    md << print_tables(records, exp::TableFormat::Markdown, thesis);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
+  exp::TableFormat format;
+  if (!exp::parse_table_format(a.format, format))
+    return fmt::print(stderr, "norm: error: --format must be text, markdown, csv or json\n"), 2;
+  std::vector<exp::System> systems;
+  for (const std::string& s : split(a.systems, ',')) {
+    exp::System sys;
+    if (!exp::parse_system(s, sys))
+      return fmt::print(stderr,
+                        "norm: error: unknown system `{}` (baseline-slow, baseline-fast, norms, "
+                        "norms-smooth)\n",
+                        s),
+             2;
+    systems.push_back(sys);
+  }
+  if (systems.empty()) return fmt::print(stderr, "norm: error: --systems names no system\n"), 2;
+  if (a.seeds < 1) return fmt::print(stderr, "norm: error: --seeds must be at least 1\n"), 2;
+  std::vector<exp::ThesisRow> thesis;
+  if (!a.thesis.empty())
+    if (std::string e = exp::read_thesis_table(a.thesis, thesis); !e.empty())
+      return fmt::print(stderr, "{}\n", e), 1;
+  std::size_t shard_k = 1, shard_n = 1;
+  if (std::string e; !parse_shard(a.shard, shard_k, shard_n, e))
+    return fmt::print(stderr, "norm: error: {}\n", e), 2;
+  Scenarios scenarios;
+  rt::NetworkPtr net;
+  if (int rc = load_inputs(a, scenarios, net)) return rc;
+  exp::LoopConfig cfg;
+  if (int rc = make_config(a, cfg)) return rc;
+  RunPlan plan;
+  if (int rc = plan_runs(a, scenarios, systems, net, cfg, shard_k, shard_n, plan)) return rc;
+
+  int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::error_code ec;
   std::filesystem::create_directories(a.out_dir, ec);
   std::string results_path =
-      a.out_dir + "/" +
-      (shard_n > 1 ? fmt::format("results-{}-of-{}.jsonl", shard_k, shard_n) : "results.jsonl");
+      a.out_dir + "/" + (shard_n > 1 ? fmt::format("results-{}-of-{}.jsonl", shard_k, shard_n) : "results.jsonl");
   RecordFile out;
   if (std::string e; !out.open(results_path, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
   auto record_of = [&](std::size_t i, const exp::RunResult& r) {
@@ -462,20 +531,19 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
     rec.scenario = r.scenario, rec.system = r.system, rec.norms = r.norms, rec.calibration = a.calibration;
     rec.nav_perception = a.nav_perception;
     rec.seed = r.seed, rec.metrics = r.metrics, rec.simulated = r.simulated, rec.wall = r.wall;
-    rec.from = origins[i];
+    rec.from = plan.origins[i];
     return rec;
   };
 
   auto t0 = std::chrono::steady_clock::now();
-  std::vector<exp::RunResult> results(specs.size());
-  Progress progress(specs.size(), a.quiet);
+  std::vector<exp::RunResult> results(plan.specs.size());
+  Progress progress(plan.specs.size(), a.quiet);
   std::string run_error;
-  exp::run_sweep(specs, jobs, [&](std::size_t i, exp::RunResult&& r) {
+  exp::run_sweep(plan.specs, jobs, [&](std::size_t i, exp::RunResult&& r) {
     progress.done(r);
     if (!r.error.empty() && run_error.empty()) run_error = r.error;
     if (r.error.empty()) out.add(exp::run_json(record_of(i, r)));
-    if (!a.traces && !a.report)
-      r.trace = {};  // the CSV files and the report are their only readers
+    if (!a.traces && !a.report) r.trace = {};  // the CSV files and the report are their only readers
     results[i] = std::move(r);
   });
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -487,8 +555,7 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   for (std::size_t i = 0; i < results.size(); ++i) {
     const exp::RunResult& r = results[i];
     if (r.decision_errors)
-      fmt::print(stderr,
-                 "norm: warning: {} {} seed {}: {} decision{} reported an error; the first {}\n",
+      fmt::print(stderr, "norm: warning: {} {} seed {}: {} decision{} reported an error; the first {}\n",
                  r.scenario, r.system, r.seed, r.decision_errors, r.decision_errors == 1 ? "" : "s",
                  r.first_decision_error);
     records.push_back(record_of(i, r));
@@ -497,52 +564,17 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
     computing += r.wall;
   }
   if (std::string e; !out.finish(lines, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
-  if (a.traces) {
-    std::filesystem::create_directories(a.out_dir + "/traces", ec);
-    for (const exp::RunResult& r : results) {
-      std::string path =
-          fmt::format("{}/traces/{}-{}-{}.csv", a.out_dir, r.scenario, r.system, r.seed);
-      std::ofstream csv(path);
-      if (!csv) return fmt::print(stderr, "norm: error: cannot write `{}`\n", path), 1;
-      csv << "t,x,y,heading,v,w,cmd_v,ess,limit,admissible,norm_limit,target_distance,nearest,"
-             "goal_x,goal_y,operator,outcome\n";
-      for (const exp::Sample& q : r.trace.samples)
-        csv << fmt::format(
-            "{:.2f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.1f},{:.3f},{:.4f},{:.3f},{:.4f},"
-            "{:.4f},{:.3f},{:.3f},{},{}\n",
-            q.t, q.x, q.y, q.heading, q.v, q.w, q.cmd_v, q.ess, q.limit, q.admissible, q.norm_limit,
-            q.target_distance, std::min(q.nearest, 99.0), q.goal_x, q.goal_y,
-            q.op < 0 ? std::string() : r.trace.operators[static_cast<std::size_t>(q.op)],
-            r.trace.outcomes[q.outcome]);
-    }
-  }
+  if (a.traces)
+    if (std::string e = write_traces(a.out_dir, results); !e.empty())
+      return fmt::print(stderr, "norm: error: {}\n", e), 1;
   fmt::print("{}", print_tables(records, format, thesis));
   fmt::print(stderr,
-             "norm: {} runs, {:.0f} s simulated in {:.1f} s on {} job{}: {:.0f} simulated seconds "
-             "per wall second "
+             "norm: {} runs, {:.0f} s simulated in {:.1f} s on {} job{}: {:.0f} simulated seconds per wall second "
              "({:.0f} per core-second)\n",
-             records.size(), simulated, wall, jobs, jobs == 1 ? "" : "s",
-             simulated / std::max(wall, 1e-9), simulated / std::max(computing, 1e-9));
+             records.size(), simulated, wall, jobs, jobs == 1 ? "" : "s", simulated / std::max(wall, 1e-9),
+             simulated / std::max(computing, 1e-9));
   fmt::print(stderr, "norm: results in {}\n", results_path);
-  if (a.report) {
-    std::vector<const sim::Scenario*> list;
-    std::vector<std::string> names;
-    for (const auto& sc : scenarios) list.push_back(sc.get()), names.push_back(sc->name);
-    std::string report =
-        a.out_dir + "/" +
-        (shard_n > 1 ? fmt::format("report-{}-of-{}.html", shard_k, shard_n) : "report.html");
-    if (std::string err = exp::write_report(report, results, records, list, names, command_line);
-        !err.empty())
-      return fmt::print(stderr, "norm: error: {}\n", err), 1;
-    fmt::print(stderr, "norm: report in {}\n", report);
-  }
-  if (!a.results_md.empty()) {
-    std::ofstream md(a.results_md);
-    if (!md) return fmt::print(stderr, "norm: error: cannot write `{}`\n", a.results_md), 1;
-    md << "<!-- Generated by `" << command_line << "`; do not edit by hand. -->\n\n";
-    md << print_tables(records, exp::TableFormat::Markdown, thesis);
-  }
-  return 0;
+  return write_documents(a, scenarios, results, records, thesis, shard_k, shard_n, command_line);
 }
 
 int run_merge(const MergeArgs& a) {
