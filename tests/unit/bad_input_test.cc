@@ -102,3 +102,65 @@ TEST_CASE("an import cycle names every link") {
   CHECK(d.notes[0].message.find("b.norm") != std::string::npos);
   fs::remove_all(dir);
 }
+
+namespace {
+// `norm ARGS` in `dir`: its exit status and what it printed (stdout and stderr).
+int run_cli(const fs::path& dir, const std::string& args, std::string& out) {
+  fs::path log = dir / "cli.log";
+  std::string cmd = "cd '" + dir.string() + "' && " + std::string(NORM_BINARY) + " " + args + " >'" + log.string() +
+                    "' 2>&1";
+  int st = std::system(cmd.c_str());
+  std::ifstream in(log);
+  out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+}  // namespace
+
+TEST_CASE("no command overwrites its own input, and names from input data stay inside the output folder") {
+  fs::path dir = scratch() / "overwrite";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "deep" / "er");
+  std::string src = NORM_SOURCE_DIR;
+  fs::copy_file(src + "/norms/social-speed.norm", dir / "n.norm");
+  for (const char* f : {"scenario-3.yaml", "office-map.yaml"})
+    fs::copy_file(src + "/examples/office/" + f, dir / "deep" / "er" / f);
+  const std::string norms = slurp(dir / "n.norm"), scenario = slurp(dir / "deep/er/scenario-3.yaml"),
+                    map = slurp(dir / "deep/er/office-map.yaml");
+  std::string out;
+
+  CHECK(run_cli(dir, "build n.norm -o n.norm", out) == 1);
+  CHECK(out == "norm: error: -o `n.norm` is also an input (`n.norm`): refusing to overwrite it\n");
+  CHECK(run_cli(dir, "build n.norm -o ./n.norm", out) == 1);  // the same file, spelled otherwise
+  CHECK(run_cli(dir, "sim deep/er/scenario-3.yaml --record deep/er/scenario-3.yaml --duration 1", out) == 1);
+  CHECK(out.find("--record `deep/er/scenario-3.yaml` is also an input") != std::string::npos);
+  CHECK(run_cli(dir, "sim deep/er/scenario-3.yaml --frames deep/er/office-map.yaml --duration 1", out) == 1);
+  CHECK(out.find("--frames `deep/er/office-map.yaml` is also an input (`deep/er/office-map.yaml`)") !=
+        std::string::npos);
+  CHECK(run_cli(dir, "experiment -q --no-report --seeds 1 --systems baseline-slow --norms n.norm "
+                     "deep/er/scenario-3.yaml --results-md n.norm",
+                out) == 1);
+  CHECK(out.find("--results-md `n.norm` is also an input") != std::string::npos);
+  CHECK(slurp(dir / "n.norm") == norms);
+  CHECK(slurp(dir / "deep/er/scenario-3.yaml") == scenario);
+  CHECK(slurp(dir / "deep/er/office-map.yaml") == map);
+
+  // A scenario named to climb out of the output folder: its traces stay in it.
+  std::string evil = scenario;
+  std::size_t at = evil.find("name: office-3");
+  REQUIRE(at != std::string::npos);
+  evil.replace(at, 14, "name: \"../../../pwned\"");
+  write(dir / "deep/er/evil.yaml", evil);
+  CHECK(run_cli(dir / "deep", "experiment -q --no-report --traces --seeds 1 --systems baseline-slow --samples 50 "
+                              "--norms ../n.norm er/evil.yaml -o out",
+                out) == 0);
+  CHECK(fs::exists(dir / "deep/out/traces/_._.._.._pwned-baseline-slow-1.csv"));
+  std::size_t csv = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    csv += e.path().extension() == ".csv";
+  CHECK(csv == 1);  // that one, and nothing written outside deep/out
+  fs::remove_all(dir);
+}

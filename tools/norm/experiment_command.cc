@@ -24,6 +24,7 @@
 #include "runtime/jit/jit.h"
 #include "sim/scenario.h"
 #include "tools/norm/json.h"
+#include "tools/norm/paths.h"
 
 namespace norm::cli {
 namespace {
@@ -445,7 +446,9 @@ std::string write_traces(const std::string& out_dir, const std::vector<exp::RunR
   std::error_code ec;
   std::filesystem::create_directories(out_dir + "/traces", ec);
   for (const exp::RunResult& r : results) {
-    std::string path = fmt::format("{}/traces/{}-{}-{}.csv", out_dir, r.scenario, r.system, r.seed);
+    // the scenario's name is input data: one safe file name, inside traces/
+    std::string path = fmt::format("{}/traces/{}.csv", out_dir,
+                                   safe_file_name(fmt::format("{}-{}-{}", r.scenario, r.system, r.seed)));
     std::ofstream csv(path);
     if (!csv) return fmt::format("cannot write `{}`", path);
     csv << "t,x,y,heading,v,w,cmd_v,ess,limit,admissible,norm_limit,target_distance,nearest,"
@@ -524,6 +527,12 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   std::filesystem::create_directories(a.out_dir, ec);
   std::string results_path =
       a.out_dir + "/" + (shard_n > 1 ? fmt::format("results-{}-of-{}.jsonl", shard_k, shard_n) : "results.jsonl");
+  // No output may overwrite an input: the norms, the scenarios and their maps, the thesis's table.
+  std::vector<std::string> inputs = {a.norms, a.thesis};
+  for (const auto& sc : scenarios) inputs.insert(inputs.end(), sc->sources.begin(), sc->sources.end());
+  for (const auto& [path, option] : {std::pair{results_path, "-o (results)"}, std::pair{a.results_md, "--results-md"},
+                                     std::pair{a.out_dir + "/report.html", "-o (report)"}})
+    if (std::string e = refuse_overwrite(path, option, inputs); !e.empty()) return fmt::print(stderr, "{}", e), 1;
   RecordFile out;
   if (std::string e; !out.open(results_path, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
   auto record_of = [&](std::size_t i, const exp::RunResult& r) {

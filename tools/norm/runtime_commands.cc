@@ -1,5 +1,7 @@
 #include "tools/norm/runtime_commands.h"
 
+#include "tools/norm/paths.h"
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -123,6 +125,7 @@ int run_build(const BuildArgs& args) {
     if (out.size() > 5 && out.compare(out.size() - 5, 5, ".norm") == 0) out.resize(out.size() - 5);
     out += ".normc";
   }
+  if (std::string e = refuse_overwrite(out, "-o", {args.file}); !e.empty()) return fmt::print(stderr, "{}", e), 1;
   std::ofstream f(out, std::ios::binary);
   f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   if (!f) {

@@ -10,6 +10,7 @@
 #include "sim/pedsim.h"
 #include "sim/perception.h"
 #include "sim/scenario.h"
+#include "tools/norm/paths.h"
 
 namespace norm::cli {
 
@@ -24,6 +25,10 @@ int run_sim(const SimArgs& args) {
     fmt::print(stderr, "norm: {} error{} in the scenario\n", errors.size(), errors.size() == 1 ? "" : "s");
     return 1;
   }
+  std::vector<std::string> inputs = sc->sources;
+  inputs.push_back(args.scenario);
+  for (const auto& [out, option] : {std::pair{args.record, "--record"}, std::pair{args.frames, "--frames"}})
+    if (std::string e = refuse_overwrite(out, option, inputs); !e.empty()) return fmt::print(stderr, "{}", e), 1;
   std::ofstream record, frames;
   if (!args.record.empty()) {
     record.open(args.record);

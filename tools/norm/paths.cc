@@ -1,0 +1,37 @@
+#include "tools/norm/paths.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+namespace norm::cli {
+
+bool same_file(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec) && !ec;
+  fs::path pa = fs::weakly_canonical(fs::absolute(a, ec), ec), pb = fs::weakly_canonical(fs::absolute(b, ec), ec);
+  return pa == pb;
+}
+
+std::string refuse_overwrite(const std::string& out, const std::string& option,
+                             const std::vector<std::string>& inputs) {
+  if (out.empty()) return {};
+  for (const std::string& in : inputs)
+    if (!in.empty() && same_file(out, in))
+      return fmt::format("norm: error: {} `{}` is also an input (`{}`): refusing to overwrite it\n", option, out, in);
+  return {};
+}
+
+std::string safe_file_name(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
+              (c == '.' && !out.empty());
+    out += ok ? c : '_';
+    if (out.size() >= 100) break;
+  }
+  return out.empty() ? "_" : out;
+}
+
+}  // namespace norm::cli
