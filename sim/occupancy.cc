@@ -1,5 +1,7 @@
 #include "sim/occupancy.h"
 
+#include <cmath>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -109,8 +111,9 @@ bool load_ros_map(const std::string& path, std::vector<Segment>& walls, std::str
     }
     char* end = nullptr;
     out = std::strtod(n->scalar.c_str(), &end);
-    if (n->kind != YamlNode::Kind::Scalar || n->scalar.empty() || *end) {
-      error = path + ":" + std::to_string(n->line) + ":" + std::to_string(n->col) + ": `" + k + "` must be a number";
+    if (n->kind != YamlNode::Kind::Scalar || n->scalar.empty() || *end || !std::isfinite(out)) {
+      error = path + ":" + std::to_string(n->line) + ":" + std::to_string(n->col) + ": `" + k +
+              "` must be a finite number";
       return false;
     }
     return true;
@@ -126,7 +129,17 @@ bool load_ros_map(const std::string& path, std::vector<Segment>& walls, std::str
   if (const YamlNode* o = field("origin")) {
     if (o->kind != YamlNode::Kind::Sequence || o->items.size() < 2)
       return error = path + ": `origin` must be [x, y, yaw]", false;
-    origin = {std::strtod(o->items[0].scalar.c_str(), nullptr), std::strtod(o->items[1].scalar.c_str(), nullptr)};
+    double xy[2];
+    for (int i = 0; i < 2; ++i) {
+      char* end = nullptr;
+      const std::string& t = o->items[static_cast<std::size_t>(i)].scalar;
+      xy[i] = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end || !std::isfinite(xy[i]) || std::fabs(xy[i]) > 1e6)
+        return error = path + ":" + std::to_string(o->line) + ":" + std::to_string(o->col) +
+                       ": `origin` must be [x, y, yaw] with finite x and y within 1e6 m",
+               false;
+    }
+    origin = {xy[0], xy[1]};
   }
   std::string img = (std::filesystem::path(path).parent_path() / image->scalar).string();
   std::vector<std::vector<int>> px;

@@ -61,3 +61,28 @@ TEST_CASE("a scenario on a ROS map_server map") {
   CHECK(errors[0].find("image `nothing.pgm`: cannot open") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("a map's resolution and origin must be finite: NaN and infinity are located errors") {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / "norm-occupancy-nan-test";
+  fs::create_directories(dir);
+  {
+    std::ofstream pgm(dir / "map.pgm", std::ios::binary);
+    pgm << "P5\n4 4\n255\n";
+    for (int i = 0; i < 16; ++i) pgm.put(static_cast<char>(254));
+  }
+  auto load = [&](const std::string& yaml) {
+    std::ofstream(dir / "map.yaml") << yaml;
+    std::vector<Segment> walls;
+    std::string error;
+    bool ok = load_ros_map((dir / "map.yaml").string(), walls, error);
+    return ok ? std::string("ok") : error.substr(error.find("map.yaml"));
+  };
+  CHECK(load("image: map.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n") == "ok");
+  CHECK(load("image: map.pgm\nresolution: nan\n") == "map.yaml:2:13: `resolution` must be a finite number");
+  CHECK(load("image: map.pgm\nresolution: inf\n") == "map.yaml:2:13: `resolution` must be a finite number");
+  CHECK(load("image: map.pgm\nresolution: 0.5\norigin: [nan, 0, 0]\n") ==
+        "map.yaml:3:9: `origin` must be [x, y, yaw] with finite x and y within 1e6 m");
+  CHECK(load("image: map.pgm\nresolution: 0.5\norigin: [0, 1e300, 0]\n").find("`origin` must be") != std::string::npos);
+  fs::remove_all(dir);
+}

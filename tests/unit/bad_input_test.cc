@@ -164,3 +164,27 @@ TEST_CASE("no command overwrites its own input, and names from input data stay i
   CHECK(csv == 1);  // that one, and nothing written outside deep/out
   fs::remove_all(dir);
 }
+
+TEST_CASE("numbers that would overflow a conversion are refused with a message") {
+  fs::path dir = scratch() / "numbers";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string src = NORM_SOURCE_DIR, out;
+  CHECK(run_cli(dir, "sim " + src + "/examples/office/scenario-3.yaml --duration inf", out) == 2);
+  CHECK(out.find("--duration must be a finite number") != std::string::npos);
+  CHECK(run_cli(dir, "sim " + src + "/examples/office/scenario-3.yaml --duration nan", out) == 2);
+  // a run record whose seed is negative, NaN-like or beyond 2^53: refused, not cast
+  std::string record = slurp(src + "/tests/golden/experiment-merge/shard-1.jsonl");
+  record = record.substr(0, record.find('\n'));
+  for (const char* seed : {"-1", "1e30", "1.5"}) {
+    std::string bad = record;
+    std::size_t at = bad.find("\"seed\":1,");
+    REQUIRE(at != std::string::npos);
+    bad.replace(at, 9, std::string("\"seed\":") + seed + ",");
+    write(dir / "bad.jsonl", bad + "\n");
+    CAPTURE(seed);
+    CHECK(run_cli(dir, "experiment merge bad.jsonl", out) == 1);
+    CHECK(out.find("bad.jsonl:1: error: `seed` must be a whole number from 0 to 2^53") != std::string::npos);
+  }
+  fs::remove_all(dir);
+}

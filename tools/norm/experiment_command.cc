@@ -293,8 +293,11 @@ bool read_records(const std::string& path, std::vector<exp::RunRecord>& out) {
         r.calibration = v.text;
       else if (k == "nav_perception" && v.kind == Json::Kind::String)
         r.nav_perception = v.text;
-      else if (k == "seed" && v.kind == Json::Kind::Number)
+      else if (k == "seed" && v.kind == Json::Kind::Number) {
+        if (!(v.number >= 0 && v.number <= 9007199254740992.0) || v.number != std::floor(v.number))
+          return fail(fmt::format("`seed` must be a whole number from 0 to 2^53, not {}", v.number));
         r.seed = static_cast<std::uint64_t>(v.number);
+      }
       else if (k == "simulated" && v.kind == Json::Kind::Number)
         r.simulated = v.number;
       else if (k == "wall" && v.kind == Json::Kind::Number)

@@ -78,6 +78,10 @@ bool to_frame(const Json& j, rt::Agent& agent, rt::Frame& f, std::string& error)
         case Json::Kind::Number: {
           rt::AttrRef r = agent.attr(input, k);
           bool int_slot = r.valid() && agent.network().slots[r.slot].kind == rt::VKind::Int;
+          if (int_slot && v.integral && !(v.number >= -9.2e18 && v.number <= 9.2e18)) {
+            error = "^" + k + " of `" + input + "`: " + fmt::format("{}", v.number) + " is out of the integer range";
+            return false;
+          }
           if (int_slot && v.integral) fo.attrs.emplace_back(k, rt::Val::int_(static_cast<std::int64_t>(v.number)));
           else fo.attrs.emplace_back(k, rt::Val::real_(v.number));
           break;

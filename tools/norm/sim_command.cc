@@ -17,6 +17,10 @@ namespace norm::cli {
 int run_sim(const SimArgs& args) {
   std::vector<std::string> errors, warnings;
   bool xml = args.scenario.size() > 4 && args.scenario.compare(args.scenario.size() - 4, 4, ".xml") == 0;
+  if (!(std::isfinite(args.duration) && args.duration <= 1e7) || !(std::isfinite(args.every) && args.every > 0))
+    return fmt::print(stderr, "norm: error: --duration must be a finite number of seconds up to 1e7, and --every "
+                              "a positive finite number of seconds\n"),
+           2;
   std::optional<sim::Scenario> sc =
       xml ? sim::load_pedsim(args.scenario, errors, warnings) : sim::load_scenario(args.scenario, errors);
   for (const std::string& w : warnings) fmt::print(stderr, "{}\n", w);
