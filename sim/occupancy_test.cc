@@ -8,6 +8,23 @@
 #include "sim/scenario.h"
 
 using namespace norm::sim;
+namespace fs = std::filesystem;
+
+namespace {
+// A fresh folder `name` under the temporary directory, with `map.pgm`:
+// w x h cells, `value(row, col)` each (254 free, 0 occupied).
+template <class Value>
+fs::path map_folder(const char* name, int w, int h, Value value) {
+  fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream pgm(dir / "map.pgm", std::ios::binary);
+  pgm << "P5\n# made by the test\n" << w << " " << h << "\n255\n";
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) pgm.put(static_cast<char>(value(r, c)));
+  return dir;
+}
+}  // namespace
 
 TEST_CASE("occupied cells become their boundary, merged into straight walls") {
   // one occupied cell in the middle of a 3x3 grid of 0.5 m cells
@@ -26,15 +43,9 @@ TEST_CASE("occupied cells become their boundary, merged into straight walls") {
 }
 
 TEST_CASE("a scenario on a ROS map_server map") {
-  namespace fs = std::filesystem;
-  fs::path dir = fs::temp_directory_path() / "norm-occupancy-test";
-  fs::create_directories(dir);
+  // 20 x 10 cells of 0.5 m: free, with a wall across x = 5 m that leaves a gap at the top
+  fs::path dir = map_folder("norm-occupancy-test", 20, 10, [](int r, int c) { return c == 10 && r >= 3 ? 0 : 254; });
   {
-    // 20 x 10 cells of 0.5 m: free, with a wall across x = 5 m that leaves a gap at the top
-    std::ofstream pgm(dir / "map.pgm", std::ios::binary);
-    pgm << "P5\n# made by the test\n20 10\n255\n";
-    for (int r = 0; r < 10; ++r)
-      for (int c = 0; c < 20; ++c) pgm.put(static_cast<char>(c == 10 && r >= 3 ? 0 : 254));
     std::ofstream yaml(dir / "map.yaml");
     yaml << "image: map.pgm\nresolution: 0.5\norigin: [0.0, 0.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
     std::ofstream sc(dir / "scenario.yaml");
@@ -63,14 +74,7 @@ TEST_CASE("a scenario on a ROS map_server map") {
 }
 
 TEST_CASE("a map's resolution and origin must be finite: NaN and infinity are located errors") {
-  namespace fs = std::filesystem;
-  fs::path dir = fs::temp_directory_path() / "norm-occupancy-nan-test";
-  fs::create_directories(dir);
-  {
-    std::ofstream pgm(dir / "map.pgm", std::ios::binary);
-    pgm << "P5\n4 4\n255\n";
-    for (int i = 0; i < 16; ++i) pgm.put(static_cast<char>(254));
-  }
+  fs::path dir = map_folder("norm-occupancy-nan-test", 4, 4, [](int, int) { return 254; });
   auto load = [&](const std::string& yaml) {
     std::ofstream(dir / "map.yaml") << yaml;
     std::vector<Segment> walls;
