@@ -28,8 +28,12 @@ find_package(fmt REQUIRED)
 
 if(NORM_FUZZ)
   # Instrument every project library for the fuzzer (coverage + sanitizers).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow is named although `undefined` holds it in clang 14:
+  # a double from input converted to an integer out of range is the
+  # undefined behaviour input can reach most easily. Every report aborts.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 add_subdirectory(runtime)

@@ -123,6 +123,10 @@ RunResult run_closed_loop(const RunSpec& spec) {
   r.trace.samples.reserve(static_cast<std::size_t>(max_cycles) + 1);
 
   for (long cycle = 0; cycle < max_cycles; ++cycle) {
+    if (spec.cancel && spec.cancel->load(std::memory_order_relaxed)) {
+      r.cancelled = true;
+      return r;
+    }
     const sim::RobotState& rs = robot.state();
     // Perceive and decide: the reference norms every `decision_every` cycles.
     if (cycle % std::max(1, cfg.decision_every) == 0) {

@@ -9,6 +9,8 @@
 // against (thesis, Table III), while only the norm-driven systems obey it.
 #pragma once
 
+#include <atomic>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -57,6 +59,9 @@ struct RunSpec {
   rt::NetworkPtr norms;    // drives the norm systems; the reference for every system
   std::string norms_name;  // the norm file, for messages
   LoopConfig config;
+  // When set and true, the run stops at its next control cycle with
+  // `cancelled` (an interrupted sweep: SIGINT, SIGTERM, SIGHUP).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct RunResult {
@@ -72,6 +77,7 @@ struct RunResult {
       0;                             // cycles whose decision reported an error (runaway rules, ...)
   std::string first_decision_error;  // "at 12.35 s: ..."
   std::string error;  // set when the run could not start (the metrics are then empty)
+  bool cancelled = false;  // stopped by RunSpec::cancel: its metrics are of no use
 };
 
 // Checks the norms against perception (errors before the run starts) and

@@ -13,12 +13,12 @@ std::string where(const RunRecord& r) { return r.where.empty() ? "a record" : r.
 // One line if `key` of the records takes more than one value: each value
 // with the first record that has it and how many do.
 template <class Key>
-std::string differ(const std::vector<RunRecord>& records, Key key, const std::string& what,
+std::string differ(const std::vector<const RunRecord*>& records, Key key, const std::string& what,
                    const std::string& advice) {
   std::map<std::string, std::pair<const RunRecord*, std::size_t>> seen;
   std::vector<std::string> order;
-  for (const RunRecord& r : records) {
-    auto [it, fresh] = seen.try_emplace(key(r), &r, 0);
+  for (const RunRecord* r : records) {
+    auto [it, fresh] = seen.try_emplace(key(*r), r, 0);
     if (fresh) order.push_back(it->first);
     ++it->second.second;
   }
@@ -78,27 +78,38 @@ std::string join_shards(std::vector<RunRecord>& records) {
           "norm: error: {}: the record has no digests (`sweep`, `digests`): it was written by an older "
           "norm, whose build, norm base and scenario cannot be checked; rerun it\n",
           where(r));
+  // pointers, not copies: a merge may join many records
+  std::vector<const RunRecord*> all;
+  all.reserve(records.size());
+  for (const RunRecord& r : records) all.push_back(&r);
   std::string out;
-  out += differ(records, [](const RunRecord& r) { return r.from.build; }, "builds of norm",
+  out += differ(all, [](const RunRecord& r) { return r.from.build; }, "builds of norm",
                 "rerun every shard with one build");
-  out += differ(records, [](const RunRecord& r) { return r.from.norms; }, "norm bases",
+  out += differ(all, [](const RunRecord& r) { return r.from.norms; }, "norm bases",
                 "a sweep runs one norm base");
-  std::map<std::string, std::vector<RunRecord>> by_scenario;
-  for (const RunRecord& r : records) by_scenario[r.scenario].push_back(r);
+  std::map<std::string, std::vector<const RunRecord*>> by_scenario;
+  for (const RunRecord* r : all) by_scenario[r->scenario].push_back(r);
   for (const auto& [name, rs] : by_scenario)
     out += differ(rs, [](const RunRecord& r) { return r.from.scenario; },
                   fmt::format("versions of scenario `{}`", name), "its files changed between the shards");
-  out += differ(records, [](const RunRecord& r) { return fmt::format("{} runs", r.from.runs); },
+  out += differ(all, [](const RunRecord& r) { return fmt::format("{} runs", r.from.runs); },
                 "sweeps of different sizes", "merge the shards of one sweep");
-  out += differ(records, [](const RunRecord& r) { return fmt::format("{} shards", r.from.shards); },
+  out += differ(all, [](const RunRecord& r) { return fmt::format("{} shards", r.from.shards); },
                 "ways of sharding", "run every shard with the same --shard K/N");
   if (!out.empty()) return out;
-  out += differ(records, [](const RunRecord& r) { return r.from.sweep; }, "sweeps",
+  out += differ(all, [](const RunRecord& r) { return r.from.sweep; }, "sweeps",
                 "their scenarios, systems, seeds or options differ");
   if (!out.empty()) return out;
   if (std::string c = completeness(records); !c.empty()) return c;
-  std::stable_sort(records.begin(), records.end(),
-                   [](const RunRecord& a, const RunRecord& b) { return a.from.run < b.from.run; });
+  // into sweep order: the indices sorted, then each record moved once
+  std::vector<std::size_t> order(records.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return records[a].from.run < records[b].from.run; });
+  std::vector<RunRecord> sorted;
+  sorted.reserve(records.size());
+  for (std::size_t i : order) sorted.push_back(std::move(records[i]));
+  records = std::move(sorted);
   return {};
 }
 

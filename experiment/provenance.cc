@@ -86,8 +86,8 @@ std::string scenario_digest(const sim::Scenario& sc, std::string& error) {
   Digest d;
   for (const std::string& f : sc.sources) {
     std::string text;
-    if (!sim::read_text_file(f, text)) {
-      error = fmt::format("cannot read `{}` again to digest it", f);
+    if (std::string why = sim::read_text_file(f, text, sim::InputLimits::kImageBytes); !why.empty()) {
+      error = fmt::format("cannot read `{}` again to digest it: {}", f, why);
       return {};
     }
     d.add(std::filesystem::path(f).filename().string()).add(text);

@@ -8,11 +8,12 @@
 namespace norm::exp {
 
 void run_sweep(const std::vector<RunSpec>& specs, int jobs,
-               const std::function<void(std::size_t, RunResult&&)>& done) {
+               const std::function<void(std::size_t, RunResult&&)>& done, const std::atomic<bool>* stop) {
   std::atomic<std::size_t> next{0};
   std::mutex mu;
   auto worker = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < specs.size();) {
+      if (stop && stop->load()) return;
       RunResult r = run_closed_loop(specs[i]);
       std::lock_guard<std::mutex> lock(mu);
       done(i, std::move(r));

@@ -14,11 +14,19 @@ const MetricInfo* info(const std::string& name) {
   return nullptr;
 }
 
+// A JSON string. Control characters are escaped: a record is one line,
+// and a scenario's name (input data) may hold a newline.
 std::string quote(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += fmt::format("\\u{:04x}", static_cast<unsigned>(static_cast<unsigned char>(c)));
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
 }

@@ -1,5 +1,7 @@
 #include "experiment/thesis.h"
 
+#include "compiler/diag/input_file.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -100,8 +102,10 @@ std::string ordering_line(const Ordering& o, const std::map<std::string, BySeed>
 }  // namespace
 
 std::string read_thesis_table(const std::string& path, std::vector<ThesisRow>& out) {
-  std::ifstream in(path);
-  if (!in) return fmt::format("{}: error: cannot read the thesis's table", path);
+  std::string text;
+  if (std::string why = read_input_file(path, std::size_t{1} << 20, text); !why.empty())
+    return fmt::format("{}: error: cannot read the thesis's table: {}", path, why);
+  std::istringstream in(text);
   std::string line;
   bool header = false;
   for (int n = 1; std::getline(in, line); ++n) {

@@ -268,6 +268,51 @@ TEST_CASE("bad input is refused with a clear error, and the agent keeps running"
   CHECK(!a.attr("agent", "nope").valid());
 }
 
+// set_frame finds clashes of unique values by sorting them (a frame may
+// hold many people); the plain pairwise search here is the oracle: the
+// first pair (i, j) in object order that shares an id, or a true ^target.
+TEST_CASE("a clash of unique values in a large frame is named as the pairwise search names it") {
+  rt::Agent a(thesis());
+  rt::Frame base = frame({"open", "sparse", "following", 2});
+  std::uint64_t rng = 12345;
+  auto next = [&](std::uint64_t n) {
+    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+    return (rng >> 33) % n;
+  };
+  for (int trial = 0; trial < 40; ++trial) {
+    std::size_t n = 200 + next(800);
+    rt::Frame f;
+    f.objects.push_back(base.objects[0]);
+    std::vector<std::int64_t> id(n);
+    std::vector<bool> target(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      id[k] = static_cast<std::int64_t>(k + 1);
+      target[k] = false;
+    }
+    // a few clashes of either kind, at random places (some trials none)
+    for (std::uint64_t c = next(4); c > 0; --c) {
+      if (next(2)) id[next(n)] = id[next(n)];
+      else target[next(n)] = true;
+    }
+    if (trial % 5 == 0) target[next(n)] = true;  // one true target alone is no clash
+    for (std::size_t k = 0; k < n; ++k) {
+      rt::Frame::Object o = base.objects[1];
+      o.attrs[0].second = rt::Val::int_(id[k]);
+      o.attrs[1].second = rt::Val::boolean(target[k]);
+      f.objects.push_back(o);
+    }
+    std::string want;
+    for (std::size_t i = 0; i < n && want.empty(); ++i)
+      for (std::size_t j = i + 1; j < n && want.empty(); ++j) {
+        std::string pair = "objects " + std::to_string(i + 2) + " and " + std::to_string(j + 2) + ": ";
+        if (id[i] == id[j]) want = pair + "^id is unique, both have " + std::to_string(id[i]);
+        else if (target[i] && target[j]) want = pair + "^target is unique, both have true";
+      }
+    CAPTURE(trial);
+    CHECK(a.set_frame(f).error == want);
+  }
+}
+
 TEST_CASE("why and why-not name the first failing condition") {
   rt::Agent a(thesis());
   run(a, {"corridor", "sparse", "following", 2});

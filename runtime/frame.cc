@@ -3,18 +3,56 @@
 // input are matched by position, so a moving person is one object whose
 // ^distance changes, not a new object each frame).
 #include <algorithm>
+#include <tuple>
 
 #include "runtime/agent_impl.h"
 
 namespace norm::rt {
 
+namespace {
+
+struct Resolved {
+  std::uint32_t type;
+  std::vector<std::pair<std::uint32_t, Val>> attrs;
+};
+
+// Unique attributes: at most one object holds each value (a bool: true).
+// The values of unique slots are sorted, so equal ones are neighbours: a
+// frame of n objects costs n log n, not n^2 (frames may hold many people).
+Status check_unique(const Network& nw, const std::vector<Resolved>& objs) {
+  struct Held {
+    std::uint32_t slot;
+    VKind kind;
+    std::uint32_t aux;
+    std::uint64_t bits;
+    std::size_t object;
+    const Val* val;
+  };
+  std::vector<Held> held;
+  for (std::size_t i = 0; i < objs.size(); ++i)
+    for (const auto& [s, v] : objs[i].attrs)
+      if (nw.slots[s].unique && !(v.kind == VKind::Bool && v.integer == 0))
+        held.push_back({s, v.kind, static_cast<std::uint32_t>(v.aux), v.bits(), i, &v});
+  auto key = [](const Held& h) { return std::tie(h.slot, h.kind, h.aux, h.bits, h.object); };
+  std::sort(held.begin(), held.end(), [&](const Held& a, const Held& b) { return key(a) < key(b); });
+  const Held* first = nullptr;  // the clash of the lowest-numbered objects is reported
+  const Held* second = nullptr;
+  for (std::size_t k = 1; k < held.size(); ++k) {
+    const Held &a = held[k - 1], &b = held[k];
+    if (a.slot != b.slot || !a.val->same(*b.val)) continue;
+    if (!first || std::pair(a.object, b.object) < std::pair(first->object, second->object)) first = &a, second = &b;
+  }
+  if (!first) return {};
+  return Status::fail("objects " + std::to_string(first->object + 1) + " and " + std::to_string(second->object + 1) +
+                      ": ^" + nw.sym(nw.slots[first->slot].name) + " is unique, both have " +
+                      nw.format(*first->val, nw.slots[first->slot].dim));
+}
+
+}  // namespace
+
 Status Agent::set_frame(const Frame& f) {
   Impl& m = *impl_;
   const Network& nw = *m.net;
-  struct Resolved {
-    std::uint32_t type;
-    std::vector<std::pair<std::uint32_t, Val>> attrs;
-  };
   std::vector<Resolved> objs;
   std::vector<std::uint32_t> per_type(nw.types.size(), 0);
   for (std::size_t i = 0; i < f.objects.size(); ++i) {
@@ -70,16 +108,7 @@ Status Agent::set_frame(const Frame& f) {
     }
     objs.push_back(std::move(r));
   }
-  // unique attributes: at most one object holds each value (bool: true)
-  for (std::size_t i = 0; i < objs.size(); ++i)
-    for (const auto& [s, v] : objs[i].attrs) {
-      if (!nw.slots[s].unique || (v.kind == VKind::Bool && v.integer == 0)) continue;
-      for (std::size_t j = i + 1; j < objs.size(); ++j)
-        for (const auto& [s2, v2] : objs[j].attrs)
-          if (s2 == s && v2.same(v))
-            return Status::fail("objects " + std::to_string(i + 1) + " and " + std::to_string(j + 1) + ": ^" +
-                                nw.sym(nw.slots[s].name) + " is unique, both have " + nw.format(v, nw.slots[s].dim));
-    }
+  if (Status st = check_unique(nw, objs); !st.ok()) return st;
 
   // Apply: pair by position within each input.
   if (f.time >= 0) set_time(f.time);

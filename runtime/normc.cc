@@ -1,6 +1,7 @@
 #include "runtime/normc.h"
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -232,6 +233,24 @@ NetworkPtr load_normc_bytes(const std::vector<std::uint8_t>& bytes, std::string&
 }
 
 NetworkPtr load_normc(const std::string& path, std::string& error) {
+  // a regular file of at most kMaxNormcBytes, checked before reading (not
+  // /dev/zero, a pipe or a directory); the reader checks every count against it
+  constexpr std::uintmax_t kMaxNormcBytes = std::uintmax_t{64} << 20;
+  std::error_code ec;
+  std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) {
+    error = path + ": cannot open";
+    return nullptr;
+  }
+  if (!std::filesystem::is_regular_file(st)) {
+    error = path + ": not a regular file";
+    return nullptr;
+  }
+  if (std::uintmax_t size = std::filesystem::file_size(path, ec); ec || size > kMaxNormcBytes) {
+    error = path + ": " + (ec ? "cannot read its size" : std::to_string(size) + " bytes, over the limit of " +
+                                                              std::to_string(kMaxNormcBytes));
+    return nullptr;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = path + ": cannot open";

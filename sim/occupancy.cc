@@ -1,7 +1,8 @@
 #include "sim/occupancy.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +13,8 @@
 
 namespace norm::sim {
 
-std::vector<Segment> grid_walls(const std::vector<std::vector<bool>>& occ, double res, Vec2 origin) {
+std::vector<Segment> grid_walls(const std::vector<std::vector<bool>>& occ, double res, Vec2 origin,
+                                std::size_t max_walls) {
   std::vector<Segment> out;
   long h = static_cast<long>(occ.size()), w = h ? static_cast<long>(occ[0].size()) : 0;
   auto at = [&](long r, long c) { return r >= 0 && r < h && c >= 0 && c < w && occ[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]; };
@@ -29,6 +31,7 @@ std::vector<Segment> grid_walls(const std::vector<std::vector<bool>>& occ, doubl
       bool upper = at(r - 1, c);
       while (c < w && at(r - 1, c) != at(r, c) && at(r - 1, c) == upper) ++c;
       out.push_back({{X(s), Y(r)}, {X(c), Y(r)}});
+      if (out.size() > max_walls) return out;
     }
   // vertical edges: between columns c-1 and c
   for (long c = 0; c <= w; ++c)
@@ -41,58 +44,73 @@ std::vector<Segment> grid_walls(const std::vector<std::vector<bool>>& occ, doubl
       bool left = at(r, c - 1);
       while (r < h && at(r, c - 1) != at(r, c) && at(r, c - 1) == left) ++r;
       out.push_back({{X(c), Y(s)}, {X(c), Y(r)}});
+      if (out.size() > max_walls) return out;
     }
   return out;
 }
 
 namespace {
 
-bool read_pgm(const std::string& path, std::vector<std::vector<int>>& px, int& maxval, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return error = "cannot open", false;
-  std::string magic;
-  in >> magic;
-  if (magic != "P5" && magic != "P2") return error = "not a PGM file (P5 or P2)", false;
-  auto next = [&](long& v) {
-    while (true) {
-      in >> std::ws;
-      if (in.peek() == '#') {
-        std::string skip;
-        std::getline(in, skip);
-        continue;
-      }
-      return static_cast<bool>(in >> v);
+// The PGM header's whitespace and comments, then a decimal number.
+class PgmHeader {
+ public:
+  explicit PgmHeader(const std::string& t) : t_(t) {}
+  bool number(long& v) {
+    while (at_ < t_.size()) {
+      if (std::isspace(static_cast<unsigned char>(t_[at_]))) ++at_;
+      else if (t_[at_] == '#') while (at_ < t_.size() && t_[at_] != '\n') ++at_;
+      else break;
     }
-  };
+    std::size_t start = at_;
+    v = 0;
+    while (at_ < t_.size() && std::isdigit(static_cast<unsigned char>(t_[at_])) && at_ - start < 9)
+      v = v * 10 + (t_[at_++] - '0');
+    return at_ > start && !(at_ < t_.size() && std::isdigit(static_cast<unsigned char>(t_[at_])));
+  }
+  std::size_t& at() { return at_; }
+
+ private:
+  const std::string& t_;
+  std::size_t at_ = 2;  // after the magic number
+};
+
+}  // namespace
+
+bool parse_pgm(const std::string& bytes, Pgm& img, std::string& error, std::size_t max_cells) {
+  bool binary = bytes.compare(0, 2, "P5") == 0;
+  if (!binary && bytes.compare(0, 2, "P2") != 0) return error = "not a PGM file (P5 or P2)", false;
+  PgmHeader in(bytes);
   long w, h, mv;
-  if (!next(w) || !next(h) || !next(mv) || w <= 0 || h <= 0 || w > 20000 || h > 20000 || mv <= 0 || mv > 255)
+  if (!in.number(w) || !in.number(h) || !in.number(mv) || w <= 0 || h <= 0 || mv <= 0 || mv > 255)
     return error = "a bad PGM header (width, height, 8-bit maximum)", false;
-  maxval = static_cast<int>(mv);
-  px.assign(static_cast<std::size_t>(h), std::vector<int>(static_cast<std::size_t>(w)));
-  if (magic == "P5") {
-    in.get();  // the one whitespace after the header
-    for (auto& row : px)
-      for (int& v : row) {
-        int c = in.get();
-        if (c == EOF) return error = "the image data is truncated", false;
-        v = c;
-      }
-  } else {
-    for (auto& row : px)
-      for (int& v : row) {
-        long x;
-        if (!next(x)) return error = "the image data is truncated", false;
-        v = static_cast<int>(x);
-      }
+  if (static_cast<unsigned long long>(w) * static_cast<unsigned long long>(h) > max_cells)
+    return error = "the image is " + std::to_string(w) + " x " + std::to_string(h) + " cells, over the limit of " +
+                   std::to_string(max_cells),
+           false;
+  std::size_t cells = static_cast<std::size_t>(w * h);
+  std::size_t& at = in.at();
+  // P5: exactly one whitespace, then a byte a cell; P2: at least a digit and a space a cell
+  std::size_t need = binary ? cells + 1 : 2 * cells - 1;
+  if (bytes.size() - std::min(bytes.size(), at) < need) return error = "the image data is truncated", false;
+  img.width = w, img.height = h, img.maxval = static_cast<int>(mv);
+  img.pixels.assign(cells, 0);
+  if (binary) {
+    std::copy_n(bytes.begin() + static_cast<std::ptrdiff_t>(at + 1), cells, img.pixels.begin());
+    return true;
+  }
+  for (std::uint8_t& v : img.pixels) {
+    long x;
+    if (!in.number(x)) return error = "the image data is truncated or not numbers", false;
+    if (x > mv) return error = "a pixel value is over the header's maximum", false;
+    v = static_cast<std::uint8_t>(x);
   }
   return true;
 }
 
-}  // namespace
-
 bool load_ros_map(const std::string& path, std::vector<Segment>& walls, std::string& error) {
   std::string text;
-  if (!read_text_file(path, text)) return error = path + ": cannot open the map", false;
+  if (std::string why = read_text_file(path, text); !why.empty())
+    return error = path + ": " + why, false;
   YamlNode root;
   YamlError ye;
   if (!parse_yaml(text, root, ye))
@@ -141,21 +159,28 @@ bool load_ros_map(const std::string& path, std::vector<Segment>& walls, std::str
     }
     origin = {xy[0], xy[1]};
   }
-  std::string img = (std::filesystem::path(path).parent_path() / image->scalar).string();
-  std::vector<std::vector<int>> px;
-  int maxval = 255;
-  std::string e;
-  if (!read_pgm(img, px, maxval, e)) return error = path + ": image `" + image->scalar + "`: " + e, false;
-  std::vector<std::vector<bool>> occ(px.size());
-  for (std::size_t r = 0; r < px.size(); ++r) {
-    occ[r].resize(px[r].size());
-    for (std::size_t c = 0; c < px[r].size(); ++c) {
-      double p = static_cast<double>(px[r][c]) / maxval;
+  std::string img = (std::filesystem::path(path).parent_path() / image->scalar).string(), bytes, e;
+  Pgm px;
+  if (std::string why = read_text_file(img, bytes, InputLimits::kImageBytes); !why.empty())
+    return error = path + ": image `" + image->scalar + "`: " + why, false;
+  if (!parse_pgm(bytes, px, e, InputLimits::kMapCells))
+    return error = path + ": image `" + image->scalar + "`: " + e, false;
+  bytes = {};
+  std::vector<std::vector<bool>> occ(static_cast<std::size_t>(px.height));
+  for (std::size_t r = 0; r < occ.size(); ++r) {
+    occ[r].resize(static_cast<std::size_t>(px.width));
+    for (std::size_t c = 0; c < occ[r].size(); ++c) {
+      double p = static_cast<double>(px.pixels[r * occ[r].size() + c]) / px.maxval;
       double occupancy = negate != 0 ? p : 1 - p;  // map_server: dark is occupied unless negated
       occ[r][c] = occupancy > occ_thresh;
     }
   }
-  walls = grid_walls(occ, res, origin);
+  px = {};
+  walls = grid_walls(occ, res, origin, InputLimits::kWalls);
+  if (walls.size() > InputLimits::kWalls)
+    return walls.clear(), error = path + ": image `" + image->scalar + "`: its occupied cells make more than the limit of " +
+                                  std::to_string(InputLimits::kWalls) + " wall segments",
+           false;
   return true;
 }
 

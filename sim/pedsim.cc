@@ -7,7 +7,9 @@
 #include <map>
 #include <sstream>
 
+#include "compiler/diag/printable.h"
 #include "compiler/diag/suggest.h"
+#include "sim/limits.h"
 #include "sim/random.h"
 #include "sim/text_file.h"
 
@@ -48,12 +50,16 @@ class Xml {
   }
 
  private:
-  void where(std::size_t pos, int& line, int& col) const {
-    line = 1, col = 1;
-    for (std::size_t i = 0; i < pos && i < t_.size(); ++i) {
-      if (t_[i] == '\n') ++line, col = 1;
-      else ++col;
+  // Line and column of `pos`, counted on from the last position asked
+  // for (elements are asked for in file order, so the whole file is
+  // scanned once, not once an element).
+  void where(std::size_t pos, int& line, int& col) {
+    if (pos < mark_) mark_ = 0, mark_line_ = 1, mark_col_ = 1;
+    for (; mark_ < pos && mark_ < t_.size(); ++mark_) {
+      if (t_[mark_] == '\n') ++mark_line_, mark_col_ = 1;
+      else ++mark_col_;
     }
+    line = mark_line_, col = mark_col_;
   }
   bool fail(std::string m) {
     if (err_.empty()) err_ = std::move(m), err_at_ = at_;
@@ -85,6 +91,8 @@ class Xml {
   }
   bool element(Element& e, int depth) {
     if (depth > 32) return fail("nested too deeply");
+    if (++elements_ > InputLimits::kXmlElements)
+      return fail("more than the limit of " + std::to_string(InputLimits::kXmlElements) + " elements");
     if (at_ >= t_.size() || t_[at_] != '<') return fail("expected an element");
     std::size_t start = at_;
     ++at_;
@@ -133,7 +141,9 @@ class Xml {
   }
 
   const std::string& t_;
-  std::size_t at_ = 0, err_at_ = 0;
+  std::size_t at_ = 0, err_at_ = 0, elements_ = 0;
+  std::size_t mark_ = 0;
+  int mark_line_ = 1, mark_col_ = 1;
   std::string err_;
 };
 
@@ -143,10 +153,10 @@ class Importer {
       : file_(file), errors_(errors), warnings_(warnings) {}
 
   void error(const Element& e, const std::string& m) {
-    errors_.push_back(file_ + ":" + std::to_string(e.line) + ":" + std::to_string(e.col) + ": error: <" + e.name + ">: " + m);
+    errors_.push_back(printable(file_ + ":" + std::to_string(e.line) + ":" + std::to_string(e.col) + ": error: <" + e.name + ">: " + m, false));
   }
   void warning(const Element& e, const std::string& m) {
-    warnings_.push_back(file_ + ":" + std::to_string(e.line) + ":" + std::to_string(e.col) + ": warning: <" + e.name + ">: " + m);
+    warnings_.push_back(printable(file_ + ":" + std::to_string(e.line) + ":" + std::to_string(e.col) + ": warning: <" + e.name + ">: " + m, false));
   }
   std::optional<double> num(const Element& e, const char* key, bool required = true, double def = 0) {
     const std::string* v = e.attr(key);
@@ -196,14 +206,27 @@ class Importer {
         }
       } else if (e.name == "agent") {
         agents_.push_back(&e);
+        if (agents_.size() > InputLimits::kPeople) {
+          error(e, "more than the limit of " + std::to_string(InputLimits::kPeople) + " <agent> elements");
+          return std::nullopt;
+        }
       } else if (e.name == "attraction" || e.name == "source") {
         warning(e, "not supported: ignored");
       } else {
         warning(e, "unknown element: ignored");
       }
     }
+    if (s.world.walls.size() > InputLimits::kWalls) {
+      error(root, "more than the limit of " + std::to_string(InputLimits::kWalls) + " obstacles");
+      return std::nullopt;
+    }
+    if (!people_within_limit(root)) return std::nullopt;
     s.world.finish();
     Random rng(s.seed);
+    std::vector<std::string> names;  // for "did you mean"
+    for (const auto& [id, w] : waypoints) names.push_back(id);
+    std::vector<std::string> qnames;
+    for (const auto& [id, q] : queues) qnames.push_back(id);
     bool robot = false;
     for (const Element* e : agents_) {
       auto x = num(*e, "x"), y = num(*e, "y"), n = num(*e, "n", false, 1), dx = num(*e, "dx", false, 0),
@@ -219,10 +242,6 @@ class Importer {
         continue;
       }
       PedestrianSpec tmpl;
-      std::vector<std::string> names;
-      for (const auto& [id, w] : waypoints) names.push_back(id);
-      std::vector<std::string> qnames;
-      for (const auto& [id, q] : queues) qnames.push_back(id);
       for (const Element& c : e->children) {
         const std::string* id = c.attr("id");
         if (c.name == "addwaypoint") {
@@ -250,6 +269,22 @@ class Importer {
     return s;
   }
 
+  // The people the <agent> groups ask for, summed before any is made.
+  bool people_within_limit(const Element& root) {
+    double total = 0;
+    for (const Element* e : agents_) {
+      const std::string* n = e->attr("n");
+      const std::string* type = e->attr("type");
+      if (type && std::strtod(type->c_str(), nullptr) == 2) continue;  // the robot
+      double k = n ? std::strtod(n->c_str(), nullptr) : 1;
+      if (k >= 1 && k <= 1e15) total += std::floor(k);
+    }
+    if (total <= static_cast<double>(InputLimits::kPeople)) return true;
+    error(root, "the <agent> groups ask for " + std::to_string(static_cast<long long>(total)) +
+                    " people, over the limit of " + std::to_string(InputLimits::kPeople));
+    return false;
+  }
+
  private:
   std::string file_;
   std::vector<std::string>& errors_;
@@ -265,7 +300,7 @@ std::optional<Scenario> parse_pedsim(const std::string& file, const std::string&
   std::string error;
   int line = 0, col = 0;
   if (!Xml(text).parse(root, error, line, col)) {
-    errors.push_back(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: " + error);
+    errors.push_back(printable(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: " + error, false));
     return std::nullopt;
   }
   std::string name = file;
@@ -277,8 +312,8 @@ std::optional<Scenario> parse_pedsim(const std::string& file, const std::string&
 std::optional<Scenario> load_pedsim(const std::string& path, std::vector<std::string>& errors,
                                     std::vector<std::string>& warnings) {
   std::string text;
-  if (!read_text_file(path, text)) {
-    errors.push_back(path + ": error: cannot open the scenario");
+  if (std::string why = read_text_file(path, text); !why.empty()) {
+    errors.push_back(path + ": error: " + why);
     return std::nullopt;
   }
   return parse_pedsim(path, text, errors, warnings);

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "compiler/diag/printable.h"
 #include "compiler/diag/suggest.h"
 #include "sim/occupancy.h"
 #include "sim/text_file.h"
@@ -32,8 +33,9 @@ class Reader {
     error_at(n.line, n.col, path, msg);
   }
   void error_at(int line, int col, const std::string& path, const std::string& msg) {
-    errors_.push_back(file_ + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: " +
-                      (path.empty() ? "" : path + ": ") + msg);
+    // printable: the message may quote the file's text (an unknown key)
+    errors_.push_back(printable(file_ + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: " +
+                                (path.empty() ? "" : path + ": ") + msg, false));
   }
   bool ok() const { return errors_.empty(); }
   std::vector<std::string>& errors() { return errors_; }
@@ -165,7 +167,8 @@ class ScenarioReader {
       if (auto f = r_.text(*map, "map")) {
         std::string path = (std::filesystem::path(dir) / *f).string(), text;
         YamlError error;
-        if (!read_text_file(path, text)) r_.error(*map, "map", "cannot open `" + path + "`");
+        if (std::string why = read_text_file(path, text); !why.empty())
+          r_.error(*map, "map", "`" + path + "`: " + why);
         else if (!parse_yaml(text, map_root, error))
           r_.errors().push_back(path + ":" + std::to_string(error.line) + ":" + std::to_string(error.col) +
                                 ": error: " + error.message);
@@ -179,13 +182,24 @@ class ScenarioReader {
       mr->walls(map_root);
     }
     if (const YamlNode* n = Reader::find(root, "name"))
-      if (auto t = r_.text(*n, "name")) s_.name = *t;
+      if (auto t = r_.text(*n, "name")) {
+        // it names files and table rows, and goes into one-line records
+        if (std::any_of(t->begin(), t->end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+          r_.error(*n, "name", "the name must not hold control characters (a newline, a tab, ...)");
+        s_.name = *t;
+      }
     r_.number_into(root, "", "duration", s_.duration, 1, 24 * 3600, " s");
     r_.number_into(root, "", "time_step", s_.time_step, 0.001, 1, " s");
     r_.number_into(root, "", "body_radius", s_.body_radius, 0.05, 1, " m");
     if (const YamlNode* n = Reader::find(root, "seed"))
       if (auto v = r_.number(*n, "seed", 0, 9.0e15)) s_.seed = static_cast<std::uint64_t>(*v);
     walls(root);
+    if (s_.world.walls.size() > InputLimits::kWalls) {  // before the distance field is built over them
+      const YamlNode* at = Reader::find(root, "walls");
+      r_.error(at ? *at : root, "walls", "the scenario has " + std::to_string(s_.world.walls.size()) +
+                                  " wall segments, over the limit of " + std::to_string(InputLimits::kWalls));
+      s_.world.walls.clear();
+    }
     s_.world.finish();
     if (mr) {
       mr->regions(map_root);
@@ -339,6 +353,8 @@ class ScenarioReader {
   void pedestrians(const YamlNode& root) {
     const YamlNode* ps = r_.sequence(root, "", "pedestrians");
     if (!ps) return;
+    if (ps->items.size() > InputLimits::kPeople)
+      return r_.error(*ps, "pedestrians", "more than the limit of " + std::to_string(InputLimits::kPeople) + " people");
     for (std::size_t i = 0; i < ps->items.size(); ++i) {
       const YamlNode& n = ps->items[i];
       std::string path = Reader::index("pedestrians", i);
@@ -412,8 +428,8 @@ std::optional<Scenario> parse_scenario(const std::string& file, const std::strin
 
 std::optional<Scenario> load_scenario(const std::string& path, std::vector<std::string>& errors) {
   std::string text;
-  if (!read_text_file(path, text)) {
-    errors.push_back(path + ": error: cannot open the scenario");
+  if (std::string why = read_text_file(path, text); !why.empty()) {
+    errors.push_back(path + ": error: " + why);
     return std::nullopt;
   }
   std::optional<Scenario> s = parse_scenario(path, text, errors);

@@ -1,20 +1,18 @@
-// Reading a whole text file (scenarios, maps).
+// Reading a whole text file (scenarios, maps) within the simulator's
+// input limits (sim/limits.h).
 #pragma once
 
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "compiler/diag/input_file.h"
+#include "sim/limits.h"
 
 namespace norm::sim {
 
-// False when the file cannot be opened.
-inline bool read_text_file(const std::string& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  out = ss.str();
-  return true;
+// "" with the text in `out`, or why not ("it is a directory (give a regular file)").
+inline std::string read_text_file(const std::string& path, std::string& out,
+                                  std::size_t max_bytes = InputLimits::kTextFileBytes) {
+  return read_input_file(path, max_bytes, out);
 }
 
 }  // namespace norm::sim

@@ -3,6 +3,10 @@
 #include <yaml.h>
 
 #include <memory>
+#include <string_view>
+#include <unordered_set>
+
+#include "sim/limits.h"
 
 namespace norm::sim {
 namespace {
@@ -11,6 +15,7 @@ struct Parser {
   yaml_parser_t p;
   yaml_event_t ev;
   bool have = false;
+  std::size_t nodes = 0;
   YamlError error;
 
   explicit Parser(const std::string& text) {
@@ -42,6 +47,8 @@ struct Parser {
   // Reads the node that starts at the current event.
   bool node(YamlNode& out, int depth) {
     if (depth > 64) return fail(line(), col(), "nested too deeply");
+    if (++nodes > InputLimits::kYamlNodes)
+      return fail(line(), col(), "more than the limit of " + std::to_string(InputLimits::kYamlNodes) + " YAML nodes");
     out.line = line();
     out.col = col();
     switch (ev.type) {
@@ -61,20 +68,21 @@ struct Parser {
           out.items.emplace_back();
           if (!node(out.items.back(), depth + 1)) return false;
         }
-      case YAML_MAPPING_START_EVENT:
+      case YAML_MAPPING_START_EVENT: {
         out.kind = YamlNode::Kind::Mapping;
+        std::unordered_set<std::string> seen;  // a hash set: a mapping may have many keys
         while (true) {
           if (!next()) return false;
           if (ev.type == YAML_MAPPING_END_EVENT) return true;
           if (ev.type != YAML_SCALAR_EVENT) return fail(line(), col(), "a key must be a plain word");
           std::string key(reinterpret_cast<const char*>(ev.data.scalar.value), ev.data.scalar.length);
-          for (const auto& [k, v] : out.members)
-            if (k == key) return fail(line(), col(), "`" + key + "` is given twice");
+          if (!seen.insert(key).second) return fail(line(), col(), "`" + key + "` is given twice");
           out.key_marks.emplace_back(line(), col());
           if (!next()) return false;
           out.members.push_back(YamlMember{key, YamlNode{}});
           if (!node(out.members.back().second, depth + 1)) return false;
         }
+      }
       default: return fail(line(), col(), "unexpected YAML event");
     }
   }

@@ -5,9 +5,11 @@ file(GLOB_RECURSE NORM_UNIT_TESTS CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/compiler/*_test.cc ${PROJECT_SOURCE_DIR}/runtime/*_test.cc
      ${PROJECT_SOURCE_DIR}/sim/*_test.cc ${PROJECT_SOURCE_DIR}/nav/*_test.cc
      ${PROJECT_SOURCE_DIR}/experiment/*_test.cc
+     ${PROJECT_SOURCE_DIR}/tools/norm/*_test.cc
      ${PROJECT_SOURCE_DIR}/tests/unit/*_test.cc)
 add_executable(norm_unit_tests unit/main.cc ${NORM_UNIT_TESTS})
-target_link_libraries(norm_unit_tests PRIVATE norm_analysis norm_rete norm_sim norm_nav norm_experiment doctest::doctest)
+target_link_libraries(norm_unit_tests PRIVATE norm_analysis norm_rete norm_sim norm_nav norm_experiment norm_cli_io
+                      doctest::doctest)
 target_compile_definitions(norm_unit_tests PRIVATE
   NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NORM_BINARY="$<TARGET_FILE:norm>")
 norm_warnings(norm_unit_tests)
@@ -50,20 +52,28 @@ foreach(f ${NORM_SHIPPED})
   add_test(NAME test/${rel} COMMAND norm test ${f})
 endforeach()
 
-# Short fuzz runs of all three targets, when clang's libFuzzer is available:
+# Short fuzz runs of all five targets, when clang's libFuzzer is available:
 # a fixed seed, a fresh corpus and no old artifacts each time, and a minimum
 # number of executed inputs (tools/fuzz.sh fails on a crash, on the
 # fuzzer's own failure, and on a run that executed fewer inputs). They share
 # one instrumented build, so they run one after another (RESOURCE_LOCK).
 find_program(NORM_CLANGXX clang++-14)
 if(NORM_CLANGXX AND EXISTS /usr/lib/llvm-14/lib/clang/14.0.6/lib/linux/libclang_rt.fuzzer-x86_64.a)
-  foreach(target front_end normc scenario)
+  foreach(target front_end normc scenario json pgm)
     string(REPLACE "_" "-" name ${target})
     add_test(NAME fuzz/${name}-smoke
              COMMAND ${CMAKE_COMMAND} -E env TARGET=${target}
                      ${PROJECT_SOURCE_DIR}/tools/fuzz.sh 120 ${CMAKE_BINARY_DIR}/fuzz-build 4000)
     set_tests_properties(fuzz/${name}-smoke PROPERTIES TIMEOUT 1200 LABELS fuzz RESOURCE_LOCK fuzz-build)
   endforeach()
+endif()
+
+# The golden bad-input cases and the readers' worst cases through a norm
+# built with ASan + UBSan (float-cast-overflow included), in the fuzz
+# targets' instrumented build: any sanitizer report fails it.
+if(NORM_CLANGXX)
+  add_test(NAME sanitize/bad-input COMMAND ${PROJECT_SOURCE_DIR}/tools/sanitize.sh ${CMAKE_BINARY_DIR}/fuzz-build)
+  set_tests_properties(sanitize/bad-input PROPERTIES TIMEOUT 2400 LABELS fuzz RESOURCE_LOCK fuzz-build)
 endif()
 
 # The embedding example runs and decides as the norms say.
@@ -76,6 +86,24 @@ add_test(NAME report/chromium
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh $<TARGET_FILE:norm> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/report-test)
 set_tests_properties(report/chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Every reader's worst case under a 1 GiB memory cap gets a clear error
+# naming its limit; and the readers are linear (100 k elements each <= 2 s).
+add_test(NAME readers/limits
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/limits_test.py $<TARGET_FILE:norm> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/limits-test)
+set_tests_properties(readers/limits PROPERTIES TIMEOUT 900)
+add_test(NAME readers/growth
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/reader_growth.py $<TARGET_FILE:norm> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/growth-test)
+# alone on the machine: it times the readers
+set_tests_properties(readers/growth PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# An interrupted sweep keeps its finished records and resumes from them.
+add_test(NAME experiment/interrupt
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh $<TARGET_FILE:norm> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/interrupt-test)
+set_tests_properties(experiment/interrupt PROPERTIES TIMEOUT 600 PROCESSORS 2)
 
 # Sweeps on a cluster engine: a one-node Slurm cluster brought up on this
 # machine (job array + dependent merge), and GNU parallel on the local

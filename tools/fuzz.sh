@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Fuzzes the front end (and, through it, lowering and the runtime) with
 # libFuzzer for a bounded time; TARGET=normc fuzzes the .normc reader,
-# TARGET=scenario the scenario readers (YAML and pedsim XML) and the crowd.
-# Usage: [TARGET=front_end|normc|scenario] tools/fuzz.sh [SECONDS=60] [BUILD_DIR=build-fuzz] [RUNS] [MIN_RUNS]
+# TARGET=scenario the scenario readers (YAML and pedsim XML) and the crowd,
+# TARGET=json the JSON readers of frames and run records, TARGET=pgm the
+# map reader's PGM parser.
+# Usage: [TARGET=front_end|normc|scenario|json|pgm] tools/fuzz.sh [SECONDS=60] [BUILD_DIR=build-fuzz] [RUNS] [MIN_RUNS]
 # With RUNS, the run is reproducible: a fixed seed and that many inputs (the
 # test suite does this, so CI does not depend on luck); SECONDS is a bound,
 # and the run fails when it executed fewer than MIN_RUNS inputs (default:
@@ -44,6 +46,18 @@ elif [ "$target" = scenario ]; then
   for f in examples/office/*.yaml examples/pedsim/*.xml tests/golden/scenario-*/input.yaml tests/golden/pedsim-*/input.xml; do
     [ -f "$f" ] && cp "$f" "$dir/seeds-$target/seed-$i" && i=$((i + 1))
   done
+elif [ "$target" = json ]; then
+  # one line a seed: the golden tests' perception frames and run records
+  for f in tests/golden/run-*/*.jsonl tests/golden/experiment-merge*/*.jsonl; do
+    [ -f "$f" ] || continue
+    while IFS= read -r line; do
+      [ -n "$line" ] && printf '%s' "$line" > "$dir/seeds-$target/seed-$i" && i=$((i + 1))
+    done < "$f"
+  done
+elif [ "$target" = pgm ]; then
+  printf 'P5\n4 3\n255\n\0\377\0\377\377\0\377\0\0\0\377\377' > "$dir/seeds-$target/seed-0"
+  printf 'P2\n# a comment\n3 2\n255\n0 255 0\n255 0 255\n' > "$dir/seeds-$target/seed-1"
+  printf 'P5\n2 2\n1\n\0\1\1\0' > "$dir/seeds-$target/seed-2"
 else
   for f in tests/golden/*/input.norm tests/golden/*/*/*.norm norms/*.norm stdlib/std/*.norm; do
     [ -f "$f" ] && cp "$f" "$dir/seeds-$target/seed-$i.norm" && i=$((i + 1))

@@ -1,5 +1,6 @@
 #include "compiler/diag/render.h"
 
+#include "compiler/diag/printable.h"
 #include "compiler/diag/utf8.h"
 
 #include <fmt/format.h>
@@ -23,7 +24,8 @@ std::string printable_line(std::string_view s) {
     auto c = static_cast<unsigned char>(s[i]);
     std::size_t n = utf8_length(s, i);
     bool ok = n != 0;
-    if (!ok || (n == 1 && ((c < 0x20 && c != '\t') || c == 0x7f))) {
+    bool c1 = n == 2 && c == 0xc2 && static_cast<unsigned char>(s[i + 1]) < 0xa0;  // U+0080-U+009F
+    if (!ok || c1 || (n == 1 && ((c < 0x20 && c != '\t') || c == 0x7f))) {
       out += '?';
       i += ok ? n : 1;
       continue;
@@ -65,11 +67,11 @@ std::string render_text(const Diagnostic& d, const SourceManager& sm, bool color
                           : d.severity == Severity::Warning ? "\x1b[1;35m"
                                                             : "\x1b[1;36m";
   std::string out = fmt::format("{}: {}{}:{} {} [{}]\n", place(d.loc, sm), color ? sev_color : "",
-                                severity_name(d.severity), color ? "\x1b[0m" : "", d.message,
+                                severity_name(d.severity), color ? "\x1b[0m" : "", printable(d.message),
                                 d.code);
   out += excerpt(d.loc, sm);
   for (const Note& n : d.notes) {
-    out += fmt::format("{}: note: {}\n", place(n.loc, sm), n.message);
+    out += fmt::format("{}: note: {}\n", place(n.loc, sm), printable(n.message));
     out += excerpt(n.loc, sm);
   }
   if (!d.fixit.empty()) out += fmt::format("  fix: {}\n", d.fixit);

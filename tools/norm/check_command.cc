@@ -1,5 +1,7 @@
 #include "tools/norm/check_command.h"
 
+#include "compiler/diag/input_file.h"
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -80,15 +82,11 @@ int run_matrix(const MatrixArgs& args) {
   Matrix m = build_matrix(*program, a);
   std::string title = program->module.empty() ? args.file : program->module;
   if (!args.compare.empty()) {
-    std::ifstream in(args.compare);
-    if (!in) {
-      fmt::print(stderr, "norm: error: cannot open `{}`\n", args.compare);
-      return 1;
-    }
-    std::stringstream ss;
-    ss << in.rdbuf();
+    std::string text;
+    if (std::string why = read_input_file(args.compare, std::size_t{16} << 20, text); !why.empty())
+      return fmt::print(stderr, "norm: error: cannot read `{}`: {}\n", args.compare, why), 1;
     std::string error;
-    std::string md = matrix_compare_markdown(m, ss.str(), error);
+    std::string md = matrix_compare_markdown(m, text, error);
     if (!error.empty()) {
       fmt::print(stderr, "{}: error: {}\n", args.compare, error);
       return 1;

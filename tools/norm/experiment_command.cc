@@ -1,7 +1,12 @@
 #include "tools/norm/experiment_command.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 
 #include <charconv>
 #include <chrono>
@@ -9,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -23,8 +29,10 @@
 #include "norm/compile.h"
 #include "runtime/jit/jit.h"
 #include "sim/scenario.h"
+#include "tools/norm/interrupt.h"
 #include "tools/norm/json.h"
 #include "tools/norm/paths.h"
+#include "tools/norm/records.h"
 
 namespace norm::cli {
 namespace {
@@ -200,128 +208,50 @@ bool parse_shard(const std::string& flag, std::size_t& k, std::size_t& n, std::s
 }
 
 // The results file of a sweep or shard. Records go to PATH.partial as runs
-// finish, each a whole line, flushed, so a killed sweep keeps what it
-// finished; PATH itself appears only when the sweep ends, with every record
-// in the sweep's order, renamed over the old one in one step. So a reader
-// (merge) never sees half a shard under the shard's name, and a rerun
-// replaces only its own file.
+// finish, each a whole line written by one write(2), so a killed sweep
+// keeps what it finished (and --resume goes on from it); PATH itself
+// appears only when the sweep ends, with every record in the sweep's
+// order, renamed over the old one in one step. So a reader (merge) never
+// sees half a shard under the shard's name, and a rerun replaces only its
+// own file.
 class RecordFile {
  public:
-  bool open(const std::string& path, std::string& error) {
+  ~RecordFile() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  // `kept`: the records a resumed sweep already has, written first.
+  bool open(const std::string& path, const std::vector<std::string>& kept, std::string& error) {
     path_ = path;
-    partial_.open(path + ".partial", std::ios::trunc);
-    if (!partial_) return error = fmt::format("cannot write `{}.partial`", path), false;
+    fd_ = ::open((path + ".partial").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+    if (fd_ < 0) return error = fmt::format("cannot write `{}.partial`: {}", path, std::strerror(errno)), false;
+    for (const std::string& l : kept)
+      if (!add(l, error)) return false;
     return true;
   }
-  void add(const std::string& line) {
-    partial_ << line << '\n';
-    partial_.flush();
+  bool add(const std::string& line, std::string& error) {
+    std::string text = line + '\n';
+    for (std::size_t done = 0; done < text.size();) {
+      ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) return error = fmt::format("cannot write `{}.partial`: {}", path_, std::strerror(errno)), false;
+      done += static_cast<std::size_t>(n);
+    }
+    return true;
   }
   bool finish(const std::vector<std::string>& lines, std::string& error) {
-    std::string tmp = path_ + ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::trunc);
-      for (const std::string& l : lines) out << l << '\n';
-      out.flush();
-      if (!out) return error = fmt::format("cannot write `{}`", tmp), false;
-    }
+    std::string text;
+    for (const std::string& l : lines) text += l + '\n';
+    if (std::string e = write_atomically(path_, text); !e.empty()) return error = e, false;
+    ::close(fd_), fd_ = -1;
     std::error_code ec;
-    std::filesystem::rename(tmp, path_, ec);
-    if (ec) return error = fmt::format("cannot rename `{}` to `{}`: {}", tmp, path_, ec.message()), false;
-    partial_.close();
     std::filesystem::remove(path_ + ".partial", ec);
     return true;
   }
 
  private:
   std::string path_;
-  std::ofstream partial_;
+  int fd_ = -1;
 };
-
-bool read_provenance(const Json& v, exp::Provenance& p) {
-  auto num = [&](const Json& o, const char* key, std::size_t& out) {
-    for (const auto& [k, x] : o.members)
-      if (k == key && x.kind == Json::Kind::Number && x.number >= 0 && x.number < 1e15)
-        return out = static_cast<std::size_t>(x.number), true;
-    return false;
-  };
-  auto str = [&](const Json& o, const char* key, std::string& out) {
-    for (const auto& [k, x] : o.members)
-      if (k == key && x.kind == Json::Kind::String) return out = x.text, true;
-    return false;
-  };
-  if (v.kind != Json::Kind::Object) return false;
-  for (const auto& [k, x] : v.members) {
-    if (x.kind != Json::Kind::Object) continue;
-    if (k == "sweep" && !(num(x, "run", p.run) && num(x, "runs", p.runs) && num(x, "shard", p.shard) &&
-                          num(x, "shards", p.shards) && str(x, "digest", p.sweep)))
-      return false;
-    if (k == "digests" && !(str(x, "build", p.build) && str(x, "norms", p.norms) && str(x, "scenario", p.scenario)))
-      return false;
-  }
-  return p.sweep.empty() == p.build.empty();
-}
-
-bool read_records(const std::string& path, std::vector<exp::RunRecord>& out) {
-  std::ifstream in(path);
-  if (!in) return fmt::print(stderr, "norm: error: cannot read `{}`\n", path), false;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    Json j;
-    std::string err;
-    auto fail = [&](const std::string& why) {
-      fmt::print(stderr, "{}:{}: error: {}\n", path, n, why);
-      return false;
-    };
-    if (!parse_json(line, j, err)) return fail(err);
-    if (j.kind != Json::Kind::Object) return fail("a run record is a JSON object");
-    if (std::none_of(j.members.begin(), j.members.end(), [](const auto& m) { return m.first == "sweep"; }))
-      return fail(
-          "the record has no digests (`sweep`, `digests`): it was written by an older norm, whose build, norm "
-          "base and scenario cannot be checked, and whose metrics may differ; rerun it");
-    exp::RunRecord r;
-    bool metrics = false;
-    for (const auto& [k, v] : j.members) {
-      if (k == "scenario" && v.kind == Json::Kind::String)
-        r.scenario = v.text;
-      else if (k == "system" && v.kind == Json::Kind::String)
-        r.system = v.text;
-      else if (k == "norms" && v.kind == Json::Kind::String)
-        r.norms = v.text;
-      else if (k == "calibration" && v.kind == Json::Kind::String)
-        r.calibration = v.text;
-      else if (k == "nav_perception" && v.kind == Json::Kind::String)
-        r.nav_perception = v.text;
-      else if (k == "seed" && v.kind == Json::Kind::Number) {
-        if (!(v.number >= 0 && v.number <= 9007199254740992.0) || v.number != std::floor(v.number))
-          return fail(fmt::format("`seed` must be a whole number from 0 to 2^53, not {}", v.number));
-        r.seed = static_cast<std::uint64_t>(v.number);
-      }
-      else if (k == "simulated" && v.kind == Json::Kind::Number)
-        r.simulated = v.number;
-      else if (k == "wall" && v.kind == Json::Kind::Number)
-        r.wall = v.number;
-      else if (k == "metrics" && v.kind == Json::Kind::Object) {
-        metrics = true;
-        for (const exp::MetricInfo& m : exp::metric_infos()) {
-          auto it = std::find_if(v.members.begin(), v.members.end(),
-                                 [&](const auto& p) { return p.first == m.name; });
-          if (it == v.members.end() || it->second.kind != Json::Kind::Number)
-            return fail(fmt::format("metric `{}` is missing or not a number", m.name));
-          r.metrics.*m.field = it->second.number;
-        }
-      }
-    }
-    if (r.scenario.empty() || r.system.empty() || !metrics)
-      return fail("a run record needs `scenario`, `system` and `metrics`");
-    if (!read_provenance(j, r.from))
-      return fail("`sweep` needs run, runs, shard, shards and digest, and `digests` build, norms and scenario");
-    r.where = fmt::format("{}:{}", path, n);
-    out.push_back(std::move(r));
-  }
-  return true;
-}
 
 using Scenarios = std::vector<std::unique_ptr<sim::Scenario>>;
 
@@ -444,28 +374,28 @@ int plan_runs(const ExperimentArgs& a, const Scenarios& scenarios, const std::ve
   return 0;
 }
 
-// OUT-DIR/traces/SCENARIO-SYSTEM-SEED.csv per run; "" or the error.
-std::string write_traces(const std::string& out_dir, const std::vector<exp::RunResult>& results) {
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir + "/traces", ec);
-  for (const exp::RunResult& r : results) {
-    // the scenario's name is input data: one safe file name, inside traces/
-    std::string path = fmt::format("{}/traces/{}.csv", out_dir,
-                                   safe_file_name(fmt::format("{}-{}-{}", r.scenario, r.system, r.seed)));
-    std::ofstream csv(path);
-    if (!csv) return fmt::format("cannot write `{}`", path);
-    csv << "t,x,y,heading,v,w,cmd_v,ess,limit,admissible,norm_limit,target_distance,nearest,"
-           "goal_x,goal_y,operator,outcome\n";
-    for (const exp::Sample& q : r.trace.samples)
-      csv << fmt::format(
-          "{:.2f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.1f},{:.3f},{:.4f},{:.3f},{:.4f},"
-          "{:.4f},{:.3f},{:.3f},{},{}\n",
-          q.t, q.x, q.y, q.heading, q.v, q.w, q.cmd_v, q.ess, q.limit, q.admissible, q.norm_limit,
-          q.target_distance, std::min(q.nearest, 99.0), q.goal_x, q.goal_y,
-          q.op < 0 ? std::string() : r.trace.operators[static_cast<std::size_t>(q.op)],
-          r.trace.outcomes[q.outcome]);
-  }
-  return {};
+// OUT-DIR/traces/SCENARIO-SYSTEM-SEED.csv of one run, written as the run
+// ends (so an interrupted sweep keeps the traces of its finished runs);
+// "" or the error.
+std::string write_trace(const std::string& out_dir, const exp::RunResult& r) {
+  // the scenario's name is input data: one safe file name, inside traces/
+  std::string path = fmt::format("{}/traces/{}.csv", out_dir,
+                                 safe_file_name(fmt::format("{}-{}-{}", r.scenario, r.system, r.seed)));
+  std::string text =
+      "t,x,y,heading,v,w,cmd_v,ess,limit,admissible,norm_limit,target_distance,nearest,"
+      "goal_x,goal_y,operator,outcome\n";
+  for (const exp::Sample& q : r.trace.samples)
+    text += fmt::format(
+        "{:.2f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.1f},{:.3f},{:.4f},{:.3f},{:.4f},"
+        "{:.4f},{:.3f},{:.3f},{},{}\n",
+        q.t, q.x, q.y, q.heading, q.v, q.w, q.cmd_v, q.ess, q.limit, q.admissible, q.norm_limit, q.target_distance,
+        std::min(q.nearest, 99.0), q.goal_x, q.goal_y,
+        q.op < 0 ? std::string() : r.trace.operators[static_cast<std::size_t>(q.op)], r.trace.outcomes[q.outcome]);
+  return write_atomically(path, text);
+}
+
+std::string report_path(const ExperimentArgs& a, std::size_t shard_k, std::size_t shard_n) {
+  return a.out_dir + "/" + (shard_n > 1 ? fmt::format("report-{}-of-{}.html", shard_k, shard_n) : "report.html");
 }
 
 // The report and the Markdown tables, when asked for; 0 or the exit code.
@@ -476,18 +406,128 @@ int write_documents(const ExperimentArgs& a, const Scenarios& scenarios, const s
     std::vector<const sim::Scenario*> list;
     std::vector<std::string> names;
     for (const auto& sc : scenarios) list.push_back(sc.get()), names.push_back(sc->name);
-    std::string report =
-        a.out_dir + "/" + (shard_n > 1 ? fmt::format("report-{}-of-{}.html", shard_k, shard_n) : "report.html");
-    if (std::string err = exp::write_report(report, results, records, list, names, command_line); !err.empty())
+    std::string report = report_path(a, shard_k, shard_n);
+    // written beside it, then renamed: a reader sees the old report or the new one
+    if (std::string err = exp::write_report(report + ".tmp", results, records, list, names, command_line);
+        !err.empty())
       return fmt::print(stderr, "norm: error: {}\n", err), 1;
+    if (std::error_code ec; std::filesystem::rename(report + ".tmp", report, ec), ec)
+      return fmt::print(stderr, "norm: error: cannot rename `{}.tmp` to `{}`: {}\n", report, report, ec.message()), 1;
     fmt::print(stderr, "norm: report in {}\n", report);
   }
   if (!a.results_md.empty()) {
-    std::ofstream md(a.results_md);
-    if (!md) return fmt::print(stderr, "norm: error: cannot write `{}`\n", a.results_md), 1;
-    md << "<!-- Generated by `" << command_line << "`; do not edit by hand. -->\n\n";
-    md << print_tables(records, exp::TableFormat::Markdown, thesis);
+    std::string md = "<!-- Generated by `" + command_line + "`; do not edit by hand. -->\n\n" +
+                     print_tables(records, exp::TableFormat::Markdown, thesis);
+    if (std::string e = write_atomically(a.results_md, md); !e.empty())
+      return fmt::print(stderr, "norm: error: {}\n", e), 1;
   }
+  return 0;
+}
+
+// One run's record: its result, the sweep's settings and its provenance.
+exp::RunRecord record_of(const ExperimentArgs& a, const RunPlan& plan, std::size_t i, const exp::RunResult& r) {
+  exp::RunRecord rec;
+  rec.scenario = r.scenario, rec.system = r.system, rec.norms = r.norms, rec.calibration = a.calibration;
+  rec.nav_perception = a.nav_perception;
+  rec.seed = r.seed, rec.metrics = r.metrics, rec.simulated = r.simulated, rec.wall = r.wall;
+  rec.from = plan.origins[i];
+  return rec;
+}
+
+// --resume: the records that an earlier attempt at this very sweep (the
+// same build, norms, scenarios and options: the same sweep digest) left in
+// PATH.partial (killed or interrupted) or PATH (finished), by run index.
+// Records of another sweep in PATH.partial are refused: mixing them would
+// make a table of two experiments. 0 or the exit code.
+int resume_from(const std::string& path, const RunPlan& plan, std::map<std::size_t, exp::RunRecord>& kept) {
+  if (plan.origins.empty()) return 0;
+  const exp::Provenance& now = plan.origins[0];
+  std::map<std::size_t, std::size_t> mine;  // run index -> spec
+  for (std::size_t i = 0; i < plan.origins.size(); ++i) mine[plan.origins[i].run] = i;
+  for (const std::string& file : {path + ".partial", path}) {
+    if (std::error_code ec; !std::filesystem::exists(file, ec)) continue;
+    std::vector<exp::RunRecord> records;
+    std::size_t torn = 0;
+    if (std::string e = read_records(file, records, {}, &torn); !e.empty())
+      return fmt::print(stderr, "{}norm: error: --resume: `{}` cannot be read; move it away to start afresh\n", e,
+                        file),
+             1;
+    if (torn)
+      fmt::print(stderr, "norm: --resume: the last line of `{}` is a record cut short (the sweep was killed while "
+                         "writing it): that run is run again\n", file);
+    bool partial = file != path;
+    for (exp::RunRecord& r : records) {
+      bool same = r.from.sweep == now.sweep && r.from.build == now.build;
+      if (!same && partial)
+        return fmt::print(stderr,
+                          "{}: error: --resume: this record is of another sweep (another build of norm, norm base, "
+                          "scenario or option); move `{}` away or run without --resume\n",
+                          r.where, file),
+               1;
+      if (same && mine.count(r.from.run)) kept.emplace(r.from.run, std::move(r));
+    }
+  }
+  if (!kept.empty())
+    fmt::print(stderr, "norm: --resume: {} of this sweep's {} runs are done already\n", kept.size(),
+               plan.specs.size());
+  return 0;
+}
+
+struct SweepOutcome {
+  RecordFile file;
+  std::vector<exp::RunResult> results;  // by spec (empty for the resumed ones)
+  double wall = 0;                      // s
+  int jobs = 1;
+};
+
+// Runs the specs not in `kept`, each record and trace written as its run
+// ends; a signal stops the sweep and leaves the finished records in
+// PATH.partial. 0 or the exit code.
+int run_plan(const ExperimentArgs& a, const RunPlan& plan, const std::map<std::size_t, exp::RunRecord>& kept,
+             const std::string& results_path, SweepOutcome& out) {
+  std::vector<std::string> kept_lines;
+  for (const auto& [run, rec] : kept) kept_lines.push_back(exp::run_json(rec));
+  if (std::string e; !out.file.open(results_path, kept_lines, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
+  Interrupts interrupts;
+  std::vector<exp::RunSpec> specs;
+  std::vector<std::size_t> index;  // spec -> plan index
+  for (std::size_t i = 0; i < plan.specs.size(); ++i)
+    if (!kept.count(plan.origins[i].run)) {
+      specs.push_back(plan.specs[i]);
+      specs.back().cancel = &interrupts.flag();
+      index.push_back(i);
+    }
+  out.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  out.results.assign(plan.specs.size(), {});
+  auto t0 = std::chrono::steady_clock::now();
+  Progress progress(specs.size(), a.quiet);
+  std::string run_error;
+  std::size_t finished = 0;
+  exp::run_sweep(
+      specs, out.jobs,
+      [&](std::size_t j, exp::RunResult&& r) {
+        if (r.cancelled) return;
+        progress.done(r);
+        std::string e = r.error;
+        if (e.empty() && !out.file.add(exp::run_json(record_of(a, plan, index[j], r)), e)) e = "norm: error: " + e + "\n";
+        if (e.empty() && a.traces && !(e = write_trace(a.out_dir, r)).empty()) e = "norm: error: " + e + "\n";
+        if (!e.empty() && run_error.empty()) run_error = e;
+        if (e.empty()) ++finished;
+        if (!a.report) r.trace = {};  // the report is their only reader now
+        out.results[index[j]] = std::move(r);
+      },
+      &interrupts.flag());
+  out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (interrupts.raised()) {
+    int sig = interrupts.signal();
+    fmt::print(stderr,
+               "\nnorm: interrupted by {} after {} of {} runs: their records are in `{}.partial`; the same command "
+               "with --resume runs the rest\n",
+               sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP", finished + kept.size(),
+               plan.specs.size(), results_path);
+    return 128 + sig;
+  }
+  if (!run_error.empty()) return fmt::print(stderr, "{}", run_error), 1;
   return 0;
 }
 
@@ -525,68 +565,65 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   RunPlan plan;
   if (int rc = plan_runs(a, scenarios, systems, net, cfg, shard_k, shard_n, plan)) return rc;
 
-  int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::error_code ec;
-  std::filesystem::create_directories(a.out_dir, ec);
   std::string results_path =
       a.out_dir + "/" + (shard_n > 1 ? fmt::format("results-{}-of-{}.jsonl", shard_k, shard_n) : "results.jsonl");
   // No output may overwrite an input: the norms, the scenarios and their maps, the thesis's table.
   std::vector<std::string> inputs = {a.norms, a.thesis};
   for (const auto& sc : scenarios) inputs.insert(inputs.end(), sc->sources.begin(), sc->sources.end());
   for (const auto& [path, option] : {std::pair{results_path, "-o (results)"}, std::pair{a.results_md, "--results-md"},
-                                     std::pair{a.out_dir + "/report.html", "-o (report)"}})
+                                     std::pair{report_path(a, shard_k, shard_n), "-o (report)"}})
     if (std::string e = refuse_overwrite(path, option, inputs); !e.empty()) return fmt::print(stderr, "{}", e), 1;
-  RecordFile out;
-  if (std::string e; !out.open(results_path, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
-  auto record_of = [&](std::size_t i, const exp::RunResult& r) {
-    exp::RunRecord rec;
-    rec.scenario = r.scenario, rec.system = r.system, rec.norms = r.norms, rec.calibration = a.calibration;
-    rec.nav_perception = a.nav_perception;
-    rec.seed = r.seed, rec.metrics = r.metrics, rec.simulated = r.simulated, rec.wall = r.wall;
-    rec.from = plan.origins[i];
-    return rec;
-  };
-
-  auto t0 = std::chrono::steady_clock::now();
-  std::vector<exp::RunResult> results(plan.specs.size());
-  Progress progress(plan.specs.size(), a.quiet);
-  std::string run_error;
-  exp::run_sweep(plan.specs, jobs, [&](std::size_t i, exp::RunResult&& r) {
-    progress.done(r);
-    if (!r.error.empty() && run_error.empty()) run_error = r.error;
-    if (r.error.empty()) out.add(exp::run_json(record_of(i, r)));
-    if (!a.traces && !a.report) r.trace = {};  // the CSV files and the report are their only readers
-    results[i] = std::move(r);
-  });
-  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!run_error.empty()) return fmt::print(stderr, "{}", run_error), 1;
+  std::map<std::size_t, exp::RunRecord> kept;  // by run index: records of an earlier attempt (--resume)
+  if (a.resume)
+    if (int rc = resume_from(results_path, plan, kept)) return rc;
+  std::error_code ec;
+  std::filesystem::create_directories(a.out_dir, ec);
+  if (a.traces) std::filesystem::create_directories(a.out_dir + "/traces", ec);
+  // This sweep's results replace the folder's: an earlier report would
+  // describe other runs, so it goes now, and the new one (if any) comes
+  // when the sweep ends.
+  std::filesystem::remove(report_path(a, shard_k, shard_n), ec);
+  SweepOutcome done;
+  if (int rc = run_plan(a, plan, kept, results_path, done)) return rc;
 
   std::vector<exp::RunRecord> records;
   std::vector<std::string> lines;
   double simulated = 0, computing = 0;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const exp::RunResult& r = results[i];
-    if (r.decision_errors)
-      fmt::print(stderr, "norm: warning: {} {} seed {}: {} decision{} reported an error; the first {}\n",
-                 r.scenario, r.system, r.seed, r.decision_errors, r.decision_errors == 1 ? "" : "s",
-                 r.first_decision_error);
-    records.push_back(record_of(i, r));
+  for (std::size_t i = 0; i < plan.specs.size(); ++i) {
+    if (auto k = kept.find(plan.origins[i].run); k != kept.end()) {
+      records.push_back(k->second);
+    } else {
+      const exp::RunResult& r = done.results[i];
+      if (r.decision_errors)
+        fmt::print(stderr, "norm: warning: {} {} seed {}: {} decision{} reported an error; the first {}\n",
+                   r.scenario, r.system, r.seed, r.decision_errors, r.decision_errors == 1 ? "" : "s",
+                   r.first_decision_error);
+      records.push_back(record_of(a, plan, i, r));
+      simulated += r.simulated;
+      computing += r.wall;
+    }
     lines.push_back(exp::run_json(records.back()));
-    simulated += r.simulated;
-    computing += r.wall;
   }
-  if (std::string e; !out.finish(lines, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
-  if (a.traces)
-    if (std::string e = write_traces(a.out_dir, results); !e.empty())
-      return fmt::print(stderr, "norm: error: {}\n", e), 1;
+  if (std::string e; !done.file.finish(lines, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
   fmt::print("{}", print_tables(records, format, thesis));
+  std::size_t ran = plan.specs.size() - kept.size();
   fmt::print(stderr,
-             "norm: {} runs, {:.0f} s simulated in {:.1f} s on {} job{}: {:.0f} simulated seconds per wall second "
+             "norm: {} runs{}, {:.0f} s simulated in {:.1f} s on {} job{}: {:.0f} simulated seconds per wall second "
              "({:.0f} per core-second)\n",
-             records.size(), simulated, wall, jobs, jobs == 1 ? "" : "s", simulated / std::max(wall, 1e-9),
+             ran, kept.empty() ? "" : fmt::format(" ({} more from the earlier attempt)", kept.size()), simulated,
+             done.wall, done.jobs, done.jobs == 1 ? "" : "s", simulated / std::max(done.wall, 1e-9),
              simulated / std::max(computing, 1e-9));
   fmt::print(stderr, "norm: results in {}\n", results_path);
-  return write_documents(a, scenarios, results, records, thesis, shard_k, shard_n, command_line);
+  ExperimentArgs docs = a;
+  if (a.report && !kept.empty()) {
+    // the report replays every run's trace, and the resumed ones have none here
+    docs.report = false;
+    fmt::print(stderr,
+               "norm: no report: {} of the runs were resumed from an earlier attempt, whose traces this one does "
+               "not have; run without --resume for a report\n",
+               kept.size());
+  }
+  return write_documents(docs, scenarios, done.results, records, thesis, shard_k, shard_n, command_line);
 }
 
 int run_merge(const MergeArgs& a) {
@@ -603,16 +640,15 @@ int run_merge(const MergeArgs& a) {
     for (std::size_t j = 0; j < i; ++j)
       if (a.files[i] == a.files[j] || std::filesystem::equivalent(a.files[i], a.files[j], ec))
         return fmt::print(stderr, "norm: error: `{}` is given twice\n", a.files[i]), 1;
-    if (!read_records(a.files[i], records)) return 1;
+    if (std::string e = read_records(a.files[i], records); !e.empty()) return fmt::print(stderr, "{}", e), 1;
   }
   // One sweep's shards, each whole and once (a run given twice would weigh double).
   if (std::string e = exp::join_shards(records); !e.empty()) return fmt::print(stderr, "{}", e), 1;
   if (!a.output.empty()) {
-    std::vector<std::string> lines;
-    for (const exp::RunRecord& r : records) lines.push_back(exp::run_json(r));
-    RecordFile file;
-    std::string e;
-    if (!file.open(a.output, e) || !file.finish(lines, e)) return fmt::print(stderr, "norm: error: {}\n", e), 1;
+    std::string text;
+    for (const exp::RunRecord& r : records) text += exp::run_json(r) + '\n';
+    if (std::string e = write_atomically(a.output, text); !e.empty())
+      return fmt::print(stderr, "norm: error: {}\n", e), 1;
   }
   fmt::print("{}", print_tables(records, format, thesis));
   return 0;

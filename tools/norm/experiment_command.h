@@ -25,6 +25,7 @@ struct ExperimentArgs {
   double noise = 0, miss = 0;  // perception: distance noise (m), miss rate
   bool quiet = false;
   bool jit = false;  // the norms in native code (the same results)
+  bool resume = false;  // skip the runs whose records an earlier attempt left in OUT-DIR
   std::string stdlib_dir;
   std::string results_md;  // write docs/results.md-style Markdown here
   // "brisk": the scenario files as they are (the followed person at 0.8 m/s,

@@ -1,6 +1,7 @@
 #include "tools/norm/json.h"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,9 +12,12 @@ namespace {
 
 class Parser {
  public:
-  explicit Parser(const std::string& t) : t_(t) {}
+  Parser(const std::string& t, const JsonLimits& limits) : t_(t), limits_(limits) {}
   bool run(Json& out, std::string& error) {
-    bool ok = value(out, 0) && (ws(), at_ == t_.size() || fail("unexpected text after the value"));
+    bool ok = t_.size() <= limits_.max_bytes ||
+              fail("the text is " + std::to_string(t_.size()) + " bytes, over the limit of " +
+                   std::to_string(limits_.max_bytes));
+    ok = ok && value(out, 0) && (ws(), at_ == t_.size() || fail("unexpected text after the value"));
     if (!ok) error = "column " + std::to_string(err_at_ + 1) + ": " + err_;
     return ok;
   }
@@ -26,6 +30,8 @@ class Parser {
     }
     return false;
   }
+  // not std::isdigit: that asks the locale, once a character
+  static bool digit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
   void ws() {
     while (at_ < t_.size() && (t_[at_] == ' ' || t_[at_] == '\t' || t_[at_] == '\r' || t_[at_] == '\n')) ++at_;
   }
@@ -36,10 +42,19 @@ class Parser {
     return true;
   }
   bool value(Json& v, int depth) {
-    if (depth > 64) return fail("nested too deeply");
+    if (depth > limits_.max_depth)
+      return fail("nested deeper than the limit of " + std::to_string(limits_.max_depth));
+    if (++values_ > limits_.max_values)
+      return fail("more than the limit of " + std::to_string(limits_.max_values) + " values");
     ws();
     if (at_ >= t_.size()) return fail("expected a value, found the end of the line");
     char c = t_[at_];
+    // `v` may hold an earlier line's value: its storage is reused, its contents not
+    v.text.clear();
+    if (c != '[') v.items.clear();
+    if (c != '{') v.members.clear();
+    v.integral = false;
+    if ((c >= '0' && c <= '9') || (c == '-' && !(at_ + 1 < t_.size() && t_[at_ + 1] == 'I'))) return number(v);
     if (c == '{') return object(v, depth);
     if (c == '[') return array(v, depth);
     if (c == '"') {
@@ -52,24 +67,23 @@ class Parser {
     if (word("NaN")) return v.kind = Json::Kind::Number, v.number = std::numeric_limits<double>::quiet_NaN(), true;
     if (word("Infinity")) return v.kind = Json::Kind::Number, v.number = HUGE_VAL, true;
     if (word("-Infinity")) return v.kind = Json::Kind::Number, v.number = -HUGE_VAL, true;
-    if (c == '-' || (c >= '0' && c <= '9')) return number(v);
     return fail(std::string("expected a value, found `") + c + "`");
   }
   bool number(Json& v) {
     std::size_t start = at_;
     if (t_[at_] == '-') ++at_;
     bool digits = false, integral = true;
-    while (at_ < t_.size() && std::isdigit(static_cast<unsigned char>(t_[at_]))) ++at_, digits = true;
+    while (at_ < t_.size() && digit(t_[at_])) ++at_, digits = true;
     if (at_ < t_.size() && t_[at_] == '.') {
       integral = false;
       ++at_;
-      while (at_ < t_.size() && std::isdigit(static_cast<unsigned char>(t_[at_]))) ++at_;
+      while (at_ < t_.size() && digit(t_[at_])) ++at_;
     }
     if (at_ < t_.size() && (t_[at_] == 'e' || t_[at_] == 'E')) {
       integral = false;
       ++at_;
       if (at_ < t_.size() && (t_[at_] == '+' || t_[at_] == '-')) ++at_;
-      while (at_ < t_.size() && std::isdigit(static_cast<unsigned char>(t_[at_]))) ++at_;
+      while (at_ < t_.size() && digit(t_[at_])) ++at_;
     }
     if (!digits) {
       at_ = start;
@@ -77,12 +91,27 @@ class Parser {
     }
     v.kind = Json::Kind::Number;
     v.integral = integral;
-    v.number = std::strtod(t_.substr(start, at_ - start).c_str(), nullptr);
+    // from_chars: no copy of the digits, no locale; out of range gives
+    // errc::result_out_of_range, which strtod would have made +-HUGE_VAL or 0
+    auto [end, ec] = std::from_chars(t_.data() + start, t_.data() + at_, v.number);
+    if (ec == std::errc::result_out_of_range)
+      v.number = std::strtod(std::string(t_, start, at_ - start).c_str(), nullptr);
+    else if (ec != std::errc() || end != t_.data() + at_)
+      return at_ = start, fail("bad number");
     return true;
   }
   bool string(std::string& out) {
     ++at_;  // "
     while (at_ < t_.size() && t_[at_] != '"') {
+      // a run of plain characters at once
+      std::size_t run = at_;
+      while (run < t_.size() && t_[run] != '"' && t_[run] != '\\' && static_cast<unsigned char>(t_[run]) >= 0x20)
+        ++run;
+      if (run > at_) {
+        out.append(t_, at_, run - at_);
+        at_ = run;
+        continue;
+      }
       char c = t_[at_++];
       if (static_cast<unsigned char>(c) < 0x20) return fail("control character in a string");
       if (c != '\\') {
@@ -100,17 +129,9 @@ class Parser {
         case 'n': out += '\n'; break;
         case 'r': out += '\r'; break;
         case 't': out += '\t'; break;
-        case 'u': {
-          if (at_ + 4 > t_.size()) return fail("bad \\u escape");
-          unsigned cp = static_cast<unsigned>(std::strtoul(t_.substr(at_, 4).c_str(), nullptr, 16));
-          at_ += 4;
-          if (cp < 0x80) out += static_cast<char>(cp);
-          else if (cp < 0x800) out += static_cast<char>(0xc0 | (cp >> 6)), out += static_cast<char>(0x80 | (cp & 0x3f));
-          else
-            out += static_cast<char>(0xe0 | (cp >> 12)), out += static_cast<char>(0x80 | ((cp >> 6) & 0x3f)),
-                out += static_cast<char>(0x80 | (cp & 0x3f));
+        case 'u':
+          if (!unicode_escape(out)) return false;
           break;
-        }
         default: return fail(std::string("bad escape \\") + e);
       }
     }
@@ -118,20 +139,61 @@ class Parser {
     ++at_;
     return true;
   }
+  // Four hex digits after `\u`; -1 when they are not.
+  long hex4() {
+    if (at_ + 4 > t_.size()) return -1;
+    long cp = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      char h = t_[at_ + i];
+      int d = h >= '0' && h <= '9' ? h - '0' : h >= 'a' && h <= 'f' ? h - 'a' + 10 : h >= 'A' && h <= 'F' ? h - 'A' + 10 : -1;
+      if (d < 0) return -1;
+      cp = cp * 16 + d;
+    }
+    at_ += 4;
+    return cp;
+  }
+  // `\u` XXXX (at_ just after the `u`) as UTF-8; a high surrogate must be
+  // followed by `\u` and a low one.
+  bool unicode_escape(std::string& out) {
+    std::size_t start = at_ - 2;
+    long cp = hex4();
+    if (cp < 0) return at_ = start, fail("a \\u escape needs four hex digits");
+    if (cp == 0) return at_ = start, fail("\\u0000 (a NUL character) is not allowed in a string");
+    if (cp >= 0xdc00 && cp <= 0xdfff) return at_ = start, fail("a lone low surrogate in a \\u escape");
+    if (cp >= 0xd800 && cp <= 0xdbff) {
+      long lo = t_.compare(at_, 2, "\\u") == 0 ? (at_ += 2, hex4()) : -1;
+      if (lo < 0xdc00 || lo > 0xdfff)
+        return at_ = start, fail("a high surrogate in a \\u escape must be followed by a low one");
+      cp = 0x10000 + ((cp - 0xd800) << 10) + (lo - 0xdc00);
+    }
+    auto byte = [&](long b) { out += static_cast<char>(b); };
+    if (cp < 0x80) {
+      byte(cp);
+    } else if (cp < 0x800) {
+      byte(0xc0 | (cp >> 6)), byte(0x80 | (cp & 0x3f));
+    } else if (cp < 0x10000) {
+      byte(0xe0 | (cp >> 12)), byte(0x80 | ((cp >> 6) & 0x3f)), byte(0x80 | (cp & 0x3f));
+    } else {
+      byte(0xf0 | (cp >> 18)), byte(0x80 | ((cp >> 12) & 0x3f)), byte(0x80 | ((cp >> 6) & 0x3f)),
+          byte(0x80 | (cp & 0x3f));
+    }
+    return true;
+  }
   bool array(Json& v, int depth) {
     v.kind = Json::Kind::Array;
     ++at_;
     ws();
-    if (at_ < t_.size() && t_[at_] == ']') return ++at_, true;
+    std::size_t n = 0;
+    if (at_ < t_.size() && t_[at_] == ']') return v.items.clear(), ++at_, true;
     while (true) {
-      v.items.emplace_back();
-      if (!value(v.items.back(), depth + 1)) return false;
+      if (n == v.items.size()) v.items.emplace_back();
+      if (!value(v.items[n++], depth + 1)) return false;
       ws();
       if (at_ < t_.size() && t_[at_] == ',') {
         ++at_;
         continue;
       }
-      if (at_ < t_.size() && t_[at_] == ']') return ++at_, true;
+      if (at_ < t_.size() && t_[at_] == ']') return v.items.resize(n), ++at_, true;
       return fail("expected `,` or `]` in an array");
     }
   }
@@ -139,37 +201,39 @@ class Parser {
     v.kind = Json::Kind::Object;
     ++at_;
     ws();
-    if (at_ < t_.size() && t_[at_] == '}') return ++at_, true;
+    std::size_t n = 0;
+    if (at_ < t_.size() && t_[at_] == '}') return v.members.clear(), ++at_, true;
     while (true) {
       ws();
       if (at_ >= t_.size() || t_[at_] != '"') return fail("expected a key (a string) in an object");
-      std::string key;
-      if (!string(key)) return false;
+      if (n == v.members.size()) v.members.emplace_back();
+      JsonMember& m = v.members[n++];
+      m.first.clear();
+      if (!string(m.first)) return false;
       ws();
       if (at_ >= t_.size() || t_[at_] != ':') return fail("expected `:` after an object key");
       ++at_;
-      v.members.emplace_back(std::move(key), Json{});
-      if (!value(v.members.back().second, depth + 1)) return false;
+      if (!value(m.second, depth + 1)) return false;
       ws();
       if (at_ < t_.size() && t_[at_] == ',') {
         ++at_;
         continue;
       }
-      if (at_ < t_.size() && t_[at_] == '}') return ++at_, true;
+      if (at_ < t_.size() && t_[at_] == '}') return v.members.resize(n), ++at_, true;
       return fail("expected `,` or `}` in an object");
     }
   }
 
   const std::string& t_;
-  std::size_t at_ = 0, err_at_ = 0;
+  const JsonLimits& limits_;
+  std::size_t at_ = 0, err_at_ = 0, values_ = 0;
   std::string err_;
 };
 
 }  // namespace
 
-bool parse_json(const std::string& text, Json& out, std::string& error) {
-  out = Json{};
-  return Parser(text).run(out, error);
+bool parse_json(const std::string& text, Json& out, std::string& error, const JsonLimits& limits) {
+  return Parser(text, limits).run(out, error);
 }
 
 std::string json_quote(const std::string& s) {

@@ -168,6 +168,9 @@ int main(int argc, char** argv) {
   cmd_exp->add_option("--miss", experiment.miss,
                       "perception: chance a person is missed in a frame");
   cmd_exp->add_flag("-q,--quiet", experiment.quiet, "No progress");
+  cmd_exp->add_flag("--resume", experiment.resume,
+                    "Skip the runs whose records an interrupted (or finished) attempt at the same sweep left in "
+                    "OUT-DIR/results.jsonl.partial (or results.jsonl)");
   cmd_exp->add_flag("--jit", experiment.jit,
                     "The norms' network in native code (LLVM): the same results");
   cmd_exp->add_option("--calibration", experiment.calibration,

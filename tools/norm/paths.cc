@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <fstream>
 
 namespace norm::cli {
 
@@ -32,6 +33,28 @@ std::string safe_file_name(const std::string& name) {
     if (out.size() >= 100) break;
   }
   return out.empty() ? "_" : out;
+}
+
+}  // namespace norm::cli
+
+namespace norm::cli {
+
+std::string write_atomically(const std::string& path, const std::string& text) {
+  std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      return fmt::format("cannot write `{}`", tmp);
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) return fmt::format("cannot rename `{}` to `{}`: {}", tmp, path, ec.message());
+  return {};
 }
 
 }  // namespace norm::cli

@@ -22,4 +22,8 @@ std::string refuse_overwrite(const std::string& out, const std::string& option,
 // never empty, at most 100 bytes.
 std::string safe_file_name(const std::string& name);
 
+// Writes `text` to PATH.tmp and renames it to `path` in one step, so that
+// `path` is the old file or the whole new one, never a part; "" or the error.
+std::string write_atomically(const std::string& path, const std::string& text);
+
 }  // namespace norm::cli

@@ -9,13 +9,16 @@
 #include <fstream>
 #include <iostream>
 
+#include "compiler/diag/printable.h"
 #include "compiler/diag/render.h"
 #include "compiler/rete/build_network.h"
 #include "compiler/rete/norm_tests.h"
 #include "runtime/dump.h"
 #include "runtime/network.h"
 #include "runtime/normc.h"
+#include "tools/norm/facts.h"
 #include "tools/norm/json.h"
+#include "tools/norm/line_reader.h"
 
 namespace norm::cli {
 namespace {
@@ -57,64 +60,6 @@ std::string json_val(const rt::Agent& a, const rt::Val& v) {
     }
     default: return "null";
   }
-}
-
-// One JSON object of the facts file into a frame.
-bool to_frame(const Json& j, rt::Agent& agent, rt::Frame& f, std::string& error) {
-  if (j.kind != Json::Kind::Object) {
-    error = "a frame is a JSON object: {\"environment\": {...}, \"agent\": [{...}, ...]}";
-    return false;
-  }
-  auto add = [&](const std::string& input, const Json& o) {
-    if (o.kind != Json::Kind::Object) {
-      error = "`" + input + "` must be an object (or an array of objects)";
-      return false;
-    }
-    rt::Frame::Object fo;
-    fo.input = input;
-    for (const auto& [k, v] : o.members) {
-      switch (v.kind) {
-        case Json::Kind::Bool: fo.attrs.emplace_back(k, rt::Val::boolean(v.boolean)); break;
-        case Json::Kind::Number: {
-          rt::AttrRef r = agent.attr(input, k);
-          bool int_slot = r.valid() && agent.network().slots[r.slot].kind == rt::VKind::Int;
-          if (int_slot && v.integral && !(v.number >= -9.2e18 && v.number <= 9.2e18)) {
-            error = "^" + k + " of `" + input + "`: " + fmt::format("{}", v.number) + " is out of the integer range";
-            return false;
-          }
-          if (int_slot && v.integral) fo.attrs.emplace_back(k, rt::Val::int_(static_cast<std::int64_t>(v.number)));
-          else fo.attrs.emplace_back(k, rt::Val::real_(v.number));
-          break;
-        }
-        case Json::Kind::String: fo.symbols.emplace_back(k, v.text); break;
-        case Json::Kind::Null: break;  // absent
-        default: error = "^" + k + " of `" + input + "`: a value must be a number, a bool or a string"; return false;
-      }
-    }
-    f.objects.push_back(std::move(fo));
-    return true;
-  };
-  for (const auto& [k, v] : j.members) {
-    if (k == "time") {
-      if (v.kind != Json::Kind::Number || !std::isfinite(v.number)) {
-        error = "\"time\" must be a finite number of seconds";
-        return false;
-      }
-      f.time = v.number;
-      continue;
-    }
-    if (agent.input(k) == rt::kNoId) {
-      error = "unknown input `" + k + "`";
-      return false;
-    }
-    if (v.kind == Json::Kind::Array) {
-      for (const Json& o : v.items)
-        if (!add(k, o)) return false;
-    } else if (!add(k, v)) {
-      return false;
-    }
-  }
-  return true;
 }
 
 }  // namespace
@@ -169,29 +114,30 @@ int run_run(const RunArgs& args) {
       fmt::print(stderr, "norm: error: --explain: no operator or rule named `{}`\n", e);
       return 2;
     }
-  std::ifstream file;
-  std::istream* in = &std::cin;
-  if (args.facts != "-") {
-    file.open(args.facts);
-    if (!file) {
-      fmt::print(stderr, "norm: error: cannot open `{}`\n", args.facts);
-      return 1;
-    }
-    in = &file;
-  }
+  FactLimits limits;
+  LineReader in;
+  if (std::string e = in.open(args.facts, limits.max_line_bytes); !e.empty())
+    return fmt::print(stderr, "norm: error: {}\n", e), 1;
+  JsonLimits jl;
+  jl.max_bytes = limits.max_line_bytes;
   bool jsonl = args.format == "jsonl";
   std::string line;
-  int lineno = 0, frame_errors = 0, runtime_errors = 0;
-  while (std::getline(*in, line)) {
-    ++lineno;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    Json j;
+  Json j;  // reused from frame to frame
+  int frame_errors = 0, runtime_errors = 0;
+  while (true) {
+    LineReader::Next next = in.next(line);
+    if (next == LineReader::Next::End) break;
+    if (next == LineReader::Next::Error) return fmt::print(stderr, "norm: error: {}\n", in.error()), 1;
+    std::size_t lineno = in.line_number();
+    bool too_long = next == LineReader::Next::TooLong;
+    if (!too_long && line.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::string error;
     rt::Frame f;
-    bool ok = parse_json(line, j, error) && to_frame(j, agent, f, error);
+    bool ok = !too_long && parse_json(line, j, error, jl) && to_frame(j, agent, f, error, limits);
+    if (too_long) error = fmt::format("the line is over the limit of {} bytes for one frame", limits.max_line_bytes);
     if (ok) {
       rt::Status st = agent.set_frame(f);
-      if (!st.ok()) ok = false, error = st.error;
+      if (!st.ok()) ok = false, error = printable(st.error, false);
     }
     if (!ok) {
       ++frame_errors;
