@@ -133,7 +133,7 @@ rt::Status PerceptionBinding::write(rt::Agent& agent, const sim::Percept& p) {
   if (env_ != rt::kNoId) {
     if (topology_.attr.valid())
       if (rt::Status s =
-              agent.set(env_, topology_.attr, topology_.values[static_cast<int>(p.topology)]);
+              agent.set(env_, topology_.attr, topology_.values[static_cast<std::size_t>(p.topology)]);
           !s.ok())
         return s;
     if (density_.attr.valid())
@@ -168,7 +168,7 @@ rt::Status PerceptionBinding::write(rt::Agent& agent, const sim::Percept& p) {
       if (rt::Status s = agent.set(o, distance_, rt::Val::real_(a.distance)); !s.ok()) return s;
     if (interaction_.attr.valid())
       if (rt::Status s =
-              agent.set(o, interaction_.attr, interaction_.values[static_cast<int>(a.interaction)]);
+              agent.set(o, interaction_.attr, interaction_.values[static_cast<std::size_t>(a.interaction)]);
           !s.ok())
         return s;
   }

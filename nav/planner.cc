@@ -6,7 +6,7 @@
 
 namespace norm::nav {
 
-GlobalPlanner::GlobalPlanner(const sim::World& world, PlannerConfig cfg) : world_(world), cfg_(cfg) {
+GlobalPlanner::GlobalPlanner(const sim::World& world, PlannerConfig cfg) : cfg_(cfg) {
   double x0 = 0, y0 = 0, x1 = 1, y1 = 1;
   if (!world.walls.empty()) {
     x0 = y0 = std::numeric_limits<double>::max();

@@ -54,7 +54,6 @@ class GlobalPlanner {
   Vec2 center(long c) const;
   long snap_to_free(Vec2 p) const;
 
-  const sim::World& world_;
   PlannerConfig cfg_;
   Vec2 origin_;
   long nx_ = 0, ny_ = 0;

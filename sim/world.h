@@ -44,7 +44,7 @@ class DistanceField {
   float clearance_f(float x, float y) const {
     float fx = (x - fox_) * inv_res_, fy = (y - foy_) * inv_res_;
     if (!(fx >= 0 && fy >= 0 && fx < fnx_ && fy < fny_))
-      return static_cast<float>(clearance({x, y}));
+      return static_cast<float>(clearance({static_cast<double>(x), static_cast<double>(y)}));
     long ix = static_cast<long>(fx), iy = static_cast<long>(fy);
     float tx = fx - static_cast<float>(ix), ty = fy - static_cast<float>(iy);
     const float* r = d_.data() + iy * nx_ + ix;
