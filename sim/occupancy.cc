@@ -83,6 +83,10 @@ bool parse_pgm(const std::string& bytes, Pgm& img, std::string& error, std::size
   long w, h, mv;
   if (!in.number(w) || !in.number(h) || !in.number(mv) || w <= 0 || h <= 0 || mv <= 0 || mv > 255)
     return error = "a bad PGM header (width, height, 8-bit maximum)", false;
+  if (w > InputLimits::kMapSide || h > InputLimits::kMapSide)
+    return error = "the image is " + std::to_string(w) + " x " + std::to_string(h) + " cells, over the limit of " +
+                   std::to_string(InputLimits::kMapSide) + " a side",
+           false;
   if (static_cast<unsigned long long>(w) * static_cast<unsigned long long>(h) > max_cells)
     return error = "the image is " + std::to_string(w) + " x " + std::to_string(h) + " cells, over the limit of " +
                    std::to_string(max_cells),
@@ -95,7 +99,11 @@ bool parse_pgm(const std::string& bytes, Pgm& img, std::string& error, std::size
   img.width = w, img.height = h, img.maxval = static_cast<int>(mv);
   img.pixels.assign(cells, 0);
   if (binary) {
+    if (!std::isspace(static_cast<unsigned char>(bytes[at])))
+      return error = "a bad PGM header (no whitespace after the maximum)", false;
     std::copy_n(bytes.begin() + static_cast<std::ptrdiff_t>(at + 1), cells, img.pixels.begin());
+    if (std::any_of(img.pixels.begin(), img.pixels.end(), [&](std::uint8_t v) { return v > mv; }))
+      return error = "a pixel value is over the header's maximum", false;
     return true;
   }
   for (std::uint8_t& v : img.pixels) {
@@ -142,7 +150,7 @@ bool load_ros_map(const std::string& path, std::vector<Segment>& walls, std::str
   if (!number("resolution", 0, true, res) || !number("negate", 0, false, negate) ||
       !number("occupied_thresh", 0.65, false, occ_thresh))
     return false;
-  if (res <= 0) return error = path + ": `resolution` must be positive", false;
+  if (!(res > 0 && res <= 100)) return error = path + ": `resolution` must be more than 0 and at most 100 m a cell", false;
   Vec2 origin;
   if (const YamlNode* o = field("origin")) {
     if (o->kind != YamlNode::Kind::Sequence || o->items.size() < 2)

@@ -90,3 +90,28 @@ TEST_CASE("a map's resolution and origin must be finite: NaN and infinity are lo
   CHECK(load("image: map.pgm\nresolution: 0.5\norigin: [0, 1e300, 0]\n").find("`origin` must be") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("the PGM parser checks the header against the data before it allocates") {
+  Pgm img;
+  std::string e;
+  CHECK(parse_pgm(std::string("P5\n2 1\n255\n\x00\xff", 13), img, e, 100));
+  CHECK(img.pixels == std::vector<std::uint8_t>{0, 255});
+  CHECK_FALSE(parse_pgm(std::string("P5\n2 1\n255X\x00\xff", 13), img, e, 100));
+  CHECK(e == "a bad PGM header (no whitespace after the maximum)");
+  CHECK_FALSE(parse_pgm(std::string("P5\n2 1\n100\n\x00\xff", 13), img, e, 100));
+  CHECK(e == "a pixel value is over the header's maximum");
+  CHECK_FALSE(parse_pgm("P2\n2 1\n100\n0 101\n", img, e, 100));
+  CHECK(e == "a pixel value is over the header's maximum");
+  CHECK_FALSE(parse_pgm("P5\n11 10\n255\n", img, e, 100));
+  CHECK(e == "the image is 11 x 10 cells, over the limit of 100");
+  CHECK_FALSE(parse_pgm("P5\n30000 1\n255\n", img, e, 1 << 30));
+  CHECK(e == "the image is 30000 x 1 cells, over the limit of 20000 a side");
+  CHECK_FALSE(parse_pgm("P5\n10 10\n255\n" + std::string(99, 'x'), img, e, 100));
+  CHECK(e == "the image data is truncated");
+  CHECK_FALSE(parse_pgm("P2\n2 2\n255\n1 2 3", img, e, 100));
+  CHECK(e == "the image data is truncated");
+  CHECK(parse_pgm("P2\n# a comment\n2 2\n255\n1 2 3 4\n", img, e, 100));
+  CHECK(img.pixels == std::vector<std::uint8_t>{1, 2, 3, 4});
+  CHECK_FALSE(parse_pgm("P5\n99999999999 1\n255\n", img, e, 100));  // the digits stop before overflow
+  CHECK(e == "a bad PGM header (width, height, 8-bit maximum)");
+}

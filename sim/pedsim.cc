@@ -152,10 +152,23 @@ class Importer {
   Importer(const std::string& file, std::vector<std::string>& errors, std::vector<std::string>& warnings)
       : file_(file), errors_(errors), warnings_(warnings) {}
 
+  bool quiet() const { return errors_.size() >= InputLimits::kErrors; }
   void error(const Element& e, const std::string& m) {
+    if (quiet()) {  // enough: a broken file is fixed from its first errors
+      if (errors_.size() == InputLimits::kErrors)
+        errors_.push_back(file_ + ": error: more than " + std::to_string(InputLimits::kErrors) +
+                          " errors; the rest are not shown");
+      return;
+    }
     errors_.push_back(printable(file_ + ":" + std::to_string(e.line) + ":" + std::to_string(e.col) + ": error: <" + e.name + ">: " + m, false));
   }
   void warning(const Element& e, const std::string& m) {
+    if (warnings_.size() >= InputLimits::kErrors) {
+      if (warnings_.size() == InputLimits::kErrors)
+        warnings_.push_back(file_ + ": warning: more than " + std::to_string(InputLimits::kErrors) +
+                            " warnings; the rest are not shown");
+      return;
+    }
     warnings_.push_back(printable(file_ + ":" + std::to_string(e.line) + ":" + std::to_string(e.col) + ": warning: <" + e.name + ">: " + m, false));
   }
   std::optional<double> num(const Element& e, const char* key, bool required = true, double def = 0) {
@@ -246,11 +259,13 @@ class Importer {
         const std::string* id = c.attr("id");
         if (c.name == "addwaypoint") {
           if (!id) error(c, "attribute `id` is missing");
-          else if (!waypoints.count(*id)) error(c, "no waypoint `" + *id + "`" + did_you_mean(*id, names));
+          else if (!waypoints.count(*id))
+            error(c, "no waypoint `" + *id + "`" + (quiet() ? std::string() : did_you_mean(*id, names)));
           else tmpl.waypoints.push_back(waypoints[*id]);
         } else if (c.name == "addqueue") {
           if (!id) error(c, "attribute `id` is missing");
-          else if (!queues.count(*id)) error(c, "no queue `" + *id + "`" + did_you_mean(*id, qnames));
+          else if (!queues.count(*id))
+            error(c, "no queue `" + *id + "`" + (quiet() ? std::string() : did_you_mean(*id, qnames)));
           else tmpl.queue = *id;
         } else {
           warning(c, "unknown element in <agent>: ignored");
@@ -269,20 +284,30 @@ class Importer {
     return s;
   }
 
-  // The people the <agent> groups ask for, summed before any is made.
+  // The people the <agent> groups ask for, and their waypoints (each
+  // person has the group's own copy), summed before any is made.
   bool people_within_limit(const Element& root) {
-    double total = 0;
+    double total = 0, waypoints = 0;
     for (const Element* e : agents_) {
       const std::string* n = e->attr("n");
       const std::string* type = e->attr("type");
       if (type && std::strtod(type->c_str(), nullptr) == 2) continue;  // the robot
       double k = n ? std::strtod(n->c_str(), nullptr) : 1;
-      if (k >= 1 && k <= 1e15) total += std::floor(k);
+      if (!(k >= 1 && k <= 1e15)) continue;  // refused with its place later
+      total += std::floor(k);
+      waypoints += std::floor(k) * static_cast<double>(e->children.size());
     }
-    if (total <= static_cast<double>(InputLimits::kPeople)) return true;
-    error(root, "the <agent> groups ask for " + std::to_string(static_cast<long long>(total)) +
-                    " people, over the limit of " + std::to_string(InputLimits::kPeople));
-    return false;
+    if (total > static_cast<double>(InputLimits::kPeople)) {
+      error(root, "the <agent> groups ask for " + std::to_string(static_cast<long long>(total)) +
+                      " people, over the limit of " + std::to_string(InputLimits::kPeople));
+      return false;
+    }
+    if (waypoints > static_cast<double>(InputLimits::kPeopleWaypoints)) {
+      error(root, "the <agent> groups give their people " + std::to_string(static_cast<long long>(waypoints)) +
+                      " waypoints in all, over the limit of " + std::to_string(InputLimits::kPeopleWaypoints));
+      return false;
+    }
+    return true;
   }
 
  private:

@@ -7,9 +7,11 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <unordered_set>
 
 #include "compiler/diag/printable.h"
 #include "compiler/diag/suggest.h"
+#include "sim/limits.h"
 #include "sim/occupancy.h"
 #include "sim/text_file.h"
 #include "sim/yaml.h"
@@ -33,11 +35,20 @@ class Reader {
     error_at(n.line, n.col, path, msg);
   }
   void error_at(int line, int col, const std::string& path, const std::string& msg) {
+    if (quiet()) {  // enough: a broken file is fixed from its first errors
+      if (errors_.size() == InputLimits::kErrors)
+        errors_.push_back(file_ + ": error: more than " + std::to_string(InputLimits::kErrors) +
+                          " errors; the rest are not shown");
+      return;
+    }
     // printable: the message may quote the file's text (an unknown key)
     errors_.push_back(printable(file_ + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: " +
                                 (path.empty() ? "" : path + ": ") + msg, false));
   }
   bool ok() const { return errors_.empty(); }
+  // Whether further errors are no longer shown (so a caller can skip
+  // working out a "did you mean").
+  bool quiet() const { return errors_.size() >= InputLimits::kErrors; }
   std::vector<std::string>& errors() { return errors_; }
 
   // A mapping with only the given keys; the required ones must be there.
@@ -397,15 +408,21 @@ class ScenarioReader {
     if (!v) return;
     auto q = r_.text(*v, path + ".queue");
     if (!q) return;
-    std::vector<std::string> names;
-    for (const QueueSpec& qs : s_.queues) names.push_back(qs.name);
-    if (std::find(names.begin(), names.end(), *q) == names.end())
-      r_.error(*v, path + ".queue", "no queue named `" + *q + "`" + did_you_mean(*q, names));
+    if (queue_names_.size() != s_.queues.size()) {  // the names once, not once a person
+      queue_names_.clear();
+      for (const QueueSpec& qs : s_.queues) queue_names_.push_back(qs.name);
+      known_queues_ = {queue_names_.begin(), queue_names_.end()};
+    }
+    if (!known_queues_.count(*q))
+      r_.error(*v, path + ".queue",
+               "no queue named `" + *q + "`" + (r_.quiet() ? std::string() : did_you_mean(*q, queue_names_)));
     out = *q;
   }
 
   Reader& r_;
   Scenario& s_;
+  std::vector<std::string> queue_names_;
+  std::unordered_set<std::string> known_queues_;
 };
 
 }  // namespace

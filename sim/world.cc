@@ -29,10 +29,28 @@ DistanceField::DistanceField(const std::vector<Segment>& walls, const DistanceFi
   for (const Segment& s : walls)
     for (Vec2 p : {s.a, s.b}) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
   origin_ = {x0 - cfg.margin, y0 - cfg.margin};
+  lo_ = {x0, y0}, hi_ = {x1, y1};
   // A huge map gets coarser cells rather than gigabytes: at most 16 M cells.
   double w = x1 - x0 + 2 * cfg.margin, h = y1 - y0 + 2 * cfg.margin;
   const double max_cells = 16e6;
   if (!(w / cfg_.resolution * (h / cfg_.resolution) <= max_cells)) cfg_.resolution = std::sqrt(w * h / max_cells);
+  // Building updates every cell within max_distance of each wall: a map of
+  // very many walls gets coarser cells too, so that the build stays near
+  // max_updates cell updates (seconds, not minutes, for 100 k walls). The
+  // maps of the scenarios (tens to thousands of walls) keep their 5 cm.
+  const double max_updates = 4e8;
+  auto updates = [&](double res) {
+    double n = 0;
+    for (const Segment& s : walls)
+      n += ((std::fabs(s.a.x - s.b.x) + 2 * cfg.max_distance) / res + 2) *
+           ((std::fabs(s.a.y - s.b.y) + 2 * cfg.max_distance) / res + 2);
+    return n;
+  };
+  for (int k = 0; k < 8; ++k) {
+    double u = updates(cfg_.resolution);
+    if (!(u > max_updates)) break;
+    cfg_.resolution *= 1.05 * std::sqrt(u / max_updates);
+  }
   nx_ = static_cast<long>(std::ceil(w / cfg_.resolution)) + 1;
   ny_ = static_cast<long>(std::ceil(h / cfg_.resolution)) + 1;
   d_.assign(static_cast<std::size_t>(nx_ * ny_), static_cast<float>(cfg.max_distance));
@@ -64,7 +82,12 @@ double DistanceField::clearance(Vec2 p) const {
   if (walls_.empty()) return cfg_.max_distance;
   double fx = (p.x - origin_.x) / cfg_.resolution, fy = (p.y - origin_.y) / cfg_.resolution;
   if (!(fx >= 0 && fy >= 0 && fx < static_cast<double>(nx_ - 1) && fy < static_cast<double>(ny_ - 1))) {
-    double best = cfg_.max_distance;  // off the grid (or NaN): exact
+    // Off the grid (or NaN): exact. Farther than max_distance from the
+    // walls' bounding box, no wall can be nearer; so only the band just
+    // off the grid scans the walls.
+    double dx = std::max({lo_.x - p.x, 0.0, p.x - hi_.x}), dy = std::max({lo_.y - p.y, 0.0, p.y - hi_.y});
+    if (dx * dx + dy * dy >= cfg_.max_distance * cfg_.max_distance) return cfg_.max_distance;
+    double best = cfg_.max_distance;
     for (const Segment& s : walls_) best = std::min(best, distance(s, p));
     return best;
   }

@@ -69,6 +69,7 @@ class DistanceField {
   DistanceFieldConfig cfg_;
   std::vector<Segment> walls_;
   Vec2 origin_;
+  Vec2 lo_, hi_;  // the walls' bounding box
   long nx_ = 0, ny_ = 0;
   std::vector<float> d_;  // row-major, nx_ * ny_ corner samples
   // float copies for clearance_f (an empty field: everything off the grid)

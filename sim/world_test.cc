@@ -50,6 +50,31 @@ TEST_CASE("the distance field agrees with the exact distance") {
   CHECK(f.clearance({1e6, 1e6}) == doctest::Approx(cfg.max_distance));  // off the grid: exact, clamped
 }
 
+TEST_CASE("a field over very many walls is coarser but still within a cell of the exact distance") {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> at(-50, 50), len(0.1, 1.0);
+  std::vector<Segment> walls;
+  for (int i = 0; i < 100000; ++i) {
+    Vec2 a{at(rng), at(rng)};
+    walls.push_back({a, {a.x + len(rng), a.y + len(rng) - 0.5}});
+  }
+  DistanceFieldConfig cfg;
+  DistanceField f(walls, cfg);
+  CHECK(f.config().resolution > cfg.resolution);  // coarser: the build is bounded
+  CHECK(f.config().resolution < 0.2);
+  std::uniform_real_distribution<double> q(-45, 45);
+  double worst = 0;
+  for (int i = 0; i < 300; ++i) {
+    Vec2 p{q(rng), q(rng)};
+    double exact = cfg.max_distance;
+    for (const Segment& s : walls) exact = std::min(exact, distance(s, p));
+    worst = std::max(worst, std::fabs(f.clearance(p) - exact));
+  }
+  CHECK(worst < f.config().resolution);
+  // a map of a few walls keeps its resolution
+  CHECK(DistanceField({{{0, 0}, {20, 0}}}, cfg).config().resolution == cfg.resolution);
+}
+
 TEST_CASE("regions give the topology; walls block lines") {
   World w;
   w.walls = {{{0, 0}, {10, 0}}, {{5, -5}, {5, -1}}};

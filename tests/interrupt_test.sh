@@ -23,10 +23,14 @@ runs=$(grep -c . "$work/whole/results.jsonl")
 "$norm" experiment -q "${sweep[@]/6/5}" -o "$work/earlier" > /dev/null 2>&1
 
 # Starts the sweep into $1 and sends signal $2 once two runs have finished.
+# Job control on (set -m): a script's background job otherwise starts with
+# SIGINT ignored, and norm leaves an ignored signal ignored.
 interrupt() {
   local out=$1 sig=$2
+  set -m
   "$norm" experiment -q "${sweep[@]}" -o "$out" > /dev/null 2> "$out.err" &
   local pid=$!
+  set +m
   for _ in $(seq 600); do
     [ -f "$out/results.jsonl.partial" ] && [ "$(grep -c . "$out/results.jsonl.partial")" -ge 2 ] && break
     sleep 0.05
@@ -84,6 +88,24 @@ wait "$pid" 2>/dev/null || true
 head -c 300 "$work/whole/results.jsonl" >> "$out/results.jsonl.partial"  # as if killed mid-write
 "$norm" experiment -q "${sweep[@]}" -o "$out" --resume > /dev/null 2> "$out.resume"
 grep -q "is a record cut short" "$out.resume" || { cat "$out.resume"; fail "SIGKILL: the cut record was not named"; }
+python3 tests/same_records.py "$out/results.jsonl" "$work/whole/results.jsonl"
+
+# An ignored SIGHUP (nohup) stays ignored: the sweep goes on to the end.
+out=$work/nohup
+mkdir -p "$out"
+(
+  trap '' HUP
+  "$norm" experiment -q "${sweep[@]}" -o "$out" > /dev/null 2> "$out.err" &
+  pid=$!
+  for _ in $(seq 600); do
+    [ -f "$out/results.jsonl.partial" ] && [ "$(grep -c . "$out/results.jsonl.partial")" -ge 1 ] && break
+    sleep 0.05
+  done
+  kill -HUP "$pid"
+  rc=0
+  wait "$pid" || rc=$?
+  [ "$rc" = 0 ] || fail "an ignored SIGHUP stopped the sweep (exit $rc)"
+)
 python3 tests/same_records.py "$out/results.jsonl" "$work/whole/results.jsonl"
 
 # --resume with another sweep's .partial (other seeds): refused, the file kept.

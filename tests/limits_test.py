@@ -6,6 +6,10 @@ endless /dev/zero). Under `ulimit -v 1 GiB` and a 60 s bound, norm must
 refuse each with a clear error naming the limit and the file (exit 1 or 2),
 never crash, hang or run out of memory. The limits are in docs/limits.md.
 
+One input within the limits is read too: 99,999 walls, which must be
+accepted within the same bound (the distance field coarsens its cells
+rather than take minutes).
+
 Usage: limits_test.py NORM SOURCE-DIR WORK-DIR"""
 import os
 import subprocess
@@ -47,12 +51,20 @@ def cases():
     agents = "".join(f'  <agent x="1" y="1" n="100000" dx="4" dy="4"/>\n' for _ in range(100))
     yield ("pedsim: 100 groups of 100 k people", [norm, "sim", write("crowd.xml", f"<scenario>\n{agents}</scenario>\n")],
            "ask for 10000000 people, over the limit of 100000")
+    waypoints = "".join(f'<waypoint id="w{i}" x="{i}" y="0" r="1"/>' for i in range(50))
+    visits = "".join(f'<addwaypoint id="w{i}"/>' for i in range(50))
+    yield ("pedsim: 100 k people with 50 waypoints each",
+           [norm, "sim", write("visits.xml", f'<scenario>{waypoints}<agent x="1" y="1" n="100000" dx="4" dy="4">'
+                                             f'{visits}</agent></scenario>')],
+           "5000000 waypoints in all, over the limit of 4000000")
     yield ("pedsim: 1.1 M elements", [norm, "sim", write("elements.xml", "<scenario>" + "<a/>" * 1_100_000 + "</scenario>")],
            "more than the limit of 1000000 elements")
     yield ("pedsim: a 17 MiB file", [norm, "sim", write("big.xml", "<scenario>" + " " * (17 << 20) + "</scenario>")],
            "over the limit of 16777216")
     yield ("map: a 20000 x 20000 header in 19 bytes", [norm, "sim", map_scenario("huge", b"P5\n20000 20000\n255\n")],
            "the image is 20000 x 20000 cells, over the limit of 16777216")
+    yield ("map: a 1 x 16 M image", [norm, "sim", map_scenario("thin", b"P5\n1 16777216\n255\n" + bytes(16777216))],
+           "over the limit of 20000 a side")
     yield ("map: 4000 x 4000 with no pixels", [norm, "sim", map_scenario("empty", b"P5\n4000 4000\n255\n")],
            "the image data is truncated")
     yield ("map: a 1000 x 1000 checkerboard", [norm, "sim", map_scenario("checker", checkerboard(1000))],
@@ -61,6 +73,10 @@ def cases():
            "the image is 5000 x 5000 cells, over the limit of 16777216")
     yield ("scenario: 1.25 M YAML nodes", [norm, "sim", scenario_with("walls:\n" + "- [0, 0, 1, 1]\n" * 250_000, "nodes.yaml")],
            "more than the limit of 1000000 YAML nodes")
+    walls = "".join(f"- [{10 + (i % 300) * 0.17:.2f}, {10 + (i // 300) * 0.17:.2f}, "
+                    f"{10.1 + (i % 300) * 0.17:.2f}, {10 + (i // 300) * 0.17:.2f}]\n" for i in range(99_999))
+    yield ("scenario: 99,999 walls, within the limit, read in bounded time",
+           [norm, "sim", scenario_with("walls:\n" + walls, "many-walls.yaml"), "--duration", "0.001"], "", (0,))
     yield ("scenario: 150 k walls", [norm, "sim", scenario_with("walls:\n" + "- [0, 0, 1, 1]\n" * 150_000, "walls.yaml")],
            "150000 wall segments, over the limit of 100000")
     yield ("scenario: 150 k people", [norm, "sim", scenario_with("walls: [[-9, -9, 9, -9]]\npedestrians:\n" + "- {start: [3, 3]}\n" * 150_000, "people.yaml")],
@@ -92,7 +108,9 @@ def cases():
 
 def main():
     failed = []
-    for name, cmd, want in cases():
+    for case in cases():
+        name, cmd, want = case[:3]
+        ok_rc = case[3] if len(case) > 3 else (1, 2)
         # NORM_LIMITS_NO_CAP: a sanitizer build (tools/sanitize.sh), whose
         # shadow memory does not fit under the cap
         cap = "" if os.environ.get("NORM_LIMITS_NO_CAP") == "1" else f"ulimit -v {CAP_KB}; "
@@ -104,12 +122,12 @@ def main():
             failed.append(f"{name}: no answer in 60 s")
             continue
         err = p.stderr.decode(errors="replace")
-        if p.returncode not in (1, 2):
-            failed.append(f"{name}: exit {p.returncode} (want 1 or 2): {err[-500:]}")
+        if p.returncode not in ok_rc:
+            failed.append(f"{name}: exit {p.returncode} (want {' or '.join(map(str, ok_rc))}): {err[-500:]}")
         elif want not in err:
             failed.append(f"{name}: the error does not say `{want}`: {err[-500:]}")
         else:
-            print(f"ok   {name}: {err.strip().splitlines()[0][:150]}")
+            print(f"ok   {name}: {(err.strip().splitlines() or ['(no message)'])[0][:150]}")
     for f in failed:
         print("FAIL", f)
     sys.exit(1 if failed else 0)

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 #include <sys/wait.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,17 @@ int cli_status(const fs::path& p) {
   int st = std::system(cmd.c_str());
   if (WIFSIGNALED(st)) return -1;
   return WEXITSTATUS(st);
+}
+
+// What a name from input becomes as a file name (docs: letters, digits,
+// '.', '-' and '_' kept, anything else '_', no leading dot).
+std::string safe_name_of(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || (c == '.' && !out.empty());
+    out += keep ? c : '_';
+  }
+  return out;
 }
 
 }  // namespace
@@ -162,6 +174,17 @@ TEST_CASE("no command overwrites its own input, and names from input data stay i
   for (const auto& e : fs::recursive_directory_iterator(dir))
     csv += e.path().extension() == ".csv";
   CHECK(csv == 1);  // that one, and nothing written outside deep/out
+  // An absolute name: made a file name inside the folder too.
+  std::string absolute = (fs::temp_directory_path() / ("norm-abs-pwned-" + std::to_string(::getpid()))).string();
+  std::string abs_scenario = scenario;
+  abs_scenario.replace(at, 14, "name: \"" + absolute + "\"");
+  write(dir / "deep/er/abs.yaml", abs_scenario);
+  CHECK(run_cli(dir / "deep", "experiment -q --no-report --traces --seeds 1 --systems baseline-slow --samples 50 "
+                              "--norms ../n.norm er/abs.yaml -o abs-out",
+                out) == 0);
+  CHECK(fs::exists(dir / "deep/abs-out/traces" / (safe_name_of(absolute) + "-baseline-slow-1.csv")));
+  CHECK_FALSE(fs::exists(absolute + "-baseline-slow-1.csv"));
+  CHECK_FALSE(fs::exists(absolute));
   fs::remove_all(dir);
 }
 

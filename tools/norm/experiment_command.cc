@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -219,21 +220,27 @@ class RecordFile {
   ~RecordFile() {
     if (fd_ >= 0) ::close(fd_);
   }
-  // `kept`: the records a resumed sweep already has, written first.
+  // `kept`: the records a resumed sweep already has. They are written to
+  // PATH.partial.tmp, which then replaces PATH.partial in one step: a kill
+  // while they are written loses none of the old ones.
   bool open(const std::string& path, const std::vector<std::string>& kept, std::string& error) {
     path_ = path;
-    fd_ = ::open((path + ".partial").c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+    std::string text;
+    for (const std::string& l : kept) text += l + '\n';
+    if (std::string e = write_atomically(path + ".partial", text); !e.empty()) return error = e, false;
+    fd_ = ::open((path + ".partial").c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
     if (fd_ < 0) return error = fmt::format("cannot write `{}.partial`: {}", path, std::strerror(errno)), false;
-    for (const std::string& l : kept)
-      if (!add(l, error)) return false;
     return true;
   }
+  // One whole line. After a failed write nothing more is appended, so that
+  // a line the failure cut is the file's last (and --resume reruns it).
   bool add(const std::string& line, std::string& error) {
+    if (!failed_.empty()) return error = failed_, false;
     std::string text = line + '\n';
     for (std::size_t done = 0; done < text.size();) {
       ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
       if (n < 0 && errno == EINTR) continue;
-      if (n < 0) return error = fmt::format("cannot write `{}.partial`: {}", path_, std::strerror(errno)), false;
+      if (n < 0) return error = failed_ = fmt::format("cannot write `{}.partial`: {}", path_, std::strerror(errno)), false;
       done += static_cast<std::size_t>(n);
     }
     return true;
@@ -249,7 +256,7 @@ class RecordFile {
   }
 
  private:
-  std::string path_;
+  std::string path_, failed_;
   int fd_ = -1;
 };
 
@@ -446,16 +453,22 @@ int resume_from(const std::string& path, const RunPlan& plan, std::map<std::size
   for (std::size_t i = 0; i < plan.origins.size(); ++i) mine[plan.origins[i].run] = i;
   for (const std::string& file : {path + ".partial", path}) {
     if (std::error_code ec; !std::filesystem::exists(file, ec)) continue;
+    bool partial = file != path;
     std::vector<exp::RunRecord> records;
     std::size_t torn = 0;
-    if (std::string e = read_records(file, records, {}, &torn); !e.empty())
+    if (std::string e = read_records(file, records, {}, &torn); !e.empty()) {
+      if (!partial) {  // a finished file of another kind (an older norm's): not this sweep's, so not needed
+        fmt::print(stderr, "{}norm: --resume: `{}` is not read (the runs it may hold are run again)\n", e, file);
+        continue;
+      }
       return fmt::print(stderr, "{}norm: error: --resume: `{}` cannot be read; move it away to start afresh\n", e,
                         file),
              1;
+    }
     if (torn)
       fmt::print(stderr, "norm: --resume: the last line of `{}` is a record cut short (the sweep was killed while "
                          "writing it): that run is run again\n", file);
-    bool partial = file != path;
+    std::set<std::size_t> seen;
     for (exp::RunRecord& r : records) {
       bool same = r.from.sweep == now.sweep && r.from.build == now.build;
       if (!same && partial)
@@ -464,7 +477,22 @@ int resume_from(const std::string& path, const RunPlan& plan, std::map<std::size
                           "scenario or option); move `{}` away or run without --resume\n",
                           r.where, file),
                1;
-      if (same && mine.count(r.from.run)) kept.emplace(r.from.run, std::move(r));
+      if (!same) continue;
+      if (partial && !seen.insert(r.from.run).second)
+        return fmt::print(stderr, "{}: error: --resume: run {} of the sweep is recorded twice in `{}`\n", r.where,
+                          r.from.run, file),
+               1;
+      auto spec = mine.find(r.from.run);
+      if (spec == mine.end()) continue;  // another shard's run
+      const exp::RunSpec& s = plan.specs[spec->second];
+      if (r.scenario != s.scenario->name || r.system != exp::system_name(s.system) || r.seed != s.seed)
+        return fmt::print(stderr,
+                          "{}: error: --resume: the record of run {} is of {} {} seed {}, but this sweep's run {} is "
+                          "{} {} seed {}\n",
+                          r.where, r.from.run, r.scenario, r.system, r.seed, r.from.run, s.scenario->name,
+                          exp::system_name(s.system), s.seed),
+               1;
+      kept.emplace(r.from.run, std::move(r));
     }
   }
   if (!kept.empty())
@@ -574,8 +602,12 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
                                      std::pair{report_path(a, shard_k, shard_n), "-o (report)"}})
     if (std::string e = refuse_overwrite(path, option, inputs); !e.empty()) return fmt::print(stderr, "{}", e), 1;
   std::map<std::size_t, exp::RunRecord> kept;  // by run index: records of an earlier attempt (--resume)
-  if (a.resume)
+  if (a.resume) {
     if (int rc = resume_from(results_path, plan, kept)) return rc;
+  } else if (std::error_code e; std::filesystem::file_size(results_path + ".partial", e) > 0 && !e) {
+    fmt::print(stderr, "norm: note: `{}.partial` of an earlier, unfinished attempt is replaced (--resume would "
+                       "have kept its runs)\n", results_path);
+  }
   std::error_code ec;
   std::filesystem::create_directories(a.out_dir, ec);
   if (a.traces) std::filesystem::create_directories(a.out_dir + "/traces", ec);

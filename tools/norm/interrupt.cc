@@ -17,7 +17,8 @@ extern "C" void on_signal(int sig) {
   struct sigaction dfl {};
   dfl.sa_handler = SIG_DFL;
   sigemptyset(&dfl.sa_mask);
-  for (int s : kSignals) sigaction(s, &dfl, nullptr);
+  for (int i = 0; i < 3; ++i)
+    if (g_old[i].sa_handler != SIG_IGN) sigaction(kSignals[i], &dfl, nullptr);
 }
 
 }  // namespace
@@ -27,8 +28,14 @@ Interrupts::Interrupts() {
   g_signal = 0;
   struct sigaction sa {};
   sa.sa_handler = on_signal;
+  sa.sa_flags = SA_RESTART;  // the other threads' reads and writes go on
   sigemptyset(&sa.sa_mask);
-  for (int i = 0; i < 3; ++i) sigaction(kSignals[i], &sa, &g_old[i]);
+  for (int i = 0; i < 3; ++i) {
+    sigaction(kSignals[i], nullptr, &g_old[i]);
+    // an ignored signal stays ignored: `nohup norm experiment` must survive
+    // the hang-up, and a background job of a script its SIGINT
+    if (g_old[i].sa_handler != SIG_IGN) sigaction(kSignals[i], &sa, nullptr);
+  }
 }
 
 Interrupts::~Interrupts() {

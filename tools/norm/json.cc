@@ -1,5 +1,7 @@
 #include "tools/norm/json.h"
 
+#include "compiler/diag/printable.h"
+
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -67,7 +69,7 @@ class Parser {
     if (word("NaN")) return v.kind = Json::Kind::Number, v.number = std::numeric_limits<double>::quiet_NaN(), true;
     if (word("Infinity")) return v.kind = Json::Kind::Number, v.number = HUGE_VAL, true;
     if (word("-Infinity")) return v.kind = Json::Kind::Number, v.number = -HUGE_VAL, true;
-    return fail(std::string("expected a value, found `") + c + "`");
+    return fail("expected a value, found `" + printable(std::string(1, c), false) + "`");
   }
   bool number(Json& v) {
     std::size_t start = at_;
@@ -113,7 +115,7 @@ class Parser {
         continue;
       }
       char c = t_[at_++];
-      if (static_cast<unsigned char>(c) < 0x20) return fail("control character in a string");
+      if (static_cast<unsigned char>(c) < 0x20) return --at_, fail("control character in a string");
       if (c != '\\') {
         out += c;
         continue;
@@ -132,7 +134,7 @@ class Parser {
         case 'u':
           if (!unicode_escape(out)) return false;
           break;
-        default: return fail(std::string("bad escape \\") + e);
+        default: return at_ -= 2, fail(std::string("bad escape \\") + printable(std::string(1, e), false));
       }
     }
     if (at_ >= t_.size()) return fail("unterminated string");
@@ -234,6 +236,15 @@ class Parser {
 
 bool parse_json(const std::string& text, Json& out, std::string& error, const JsonLimits& limits) {
   return Parser(text, limits).run(out, error);
+}
+
+bool JsonLines::parse(const std::string& line, std::string& error) {
+  // A tree holds storage only for text parsed since it was last made anew:
+  // made anew every few MiB, its memory stays within a few times that
+  // however hostile the lines (each could grow another slot).
+  if (since_reset_ > kResetBytes) tree_ = Json{}, since_reset_ = 0;
+  since_reset_ += line.size();
+  return parse_json(line, tree_, error, limits_);
 }
 
 std::string json_quote(const std::string& s) {

@@ -46,6 +46,23 @@ struct JsonLimits {
 // `out` is overwritten; its storage is reused, so a reader of many lines
 // that passes the same Json each time allocates little after the first.
 bool parse_json(const std::string& text, Json& out, std::string& error, const JsonLimits& limits = {});
+// One line after another into one tree, which keeps its storage from line
+// to line (a reader of many similar lines allocates little after the
+// first) but is made anew after every kResetBytes of text, so that what it
+// keeps stays bounded.
+class JsonLines {
+ public:
+  explicit JsonLines(const JsonLimits& limits = {}) : limits_(limits) {}
+  bool parse(const std::string& line, std::string& error);
+  const Json& value() const { return tree_; }
+
+ private:
+  static constexpr std::size_t kResetBytes = std::size_t{4} << 20;
+  JsonLimits limits_;
+  Json tree_;
+  std::size_t since_reset_ = 0;
+};
+
 // JSON text of a string (quotes and escapes).
 std::string json_quote(const std::string& s);
 

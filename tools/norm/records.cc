@@ -106,7 +106,7 @@ std::string read_records(const std::string& path, std::vector<exp::RunRecord>& o
   JsonLimits jl;
   jl.max_bytes = limits.max_line_bytes;
   std::string line;
-  Json j;  // reused from line to line
+  JsonLines json(jl);
   while (true) {
     LineReader::Next n = in.next(line);
     if (n == LineReader::Next::End) return {};
@@ -121,7 +121,7 @@ std::string read_records(const std::string& path, std::vector<exp::RunRecord>& o
       return fail(fmt::format("more than the limit of {} records in one merge", limits.max_records));
     std::string err;
     exp::RunRecord r;
-    if (!parse_json(line, j, err, jl) || !(err = record_from_json(j, r)).empty()) {
+    if (!json.parse(line, err) || !(err = record_from_json(json.value(), r)).empty()) {
       if (torn_tail && in.unterminated()) return ++*torn_tail, std::string();
       return fail(err);
     }

@@ -122,7 +122,7 @@ int run_run(const RunArgs& args) {
   jl.max_bytes = limits.max_line_bytes;
   bool jsonl = args.format == "jsonl";
   std::string line;
-  Json j;  // reused from frame to frame
+  JsonLines frames(jl);
   int frame_errors = 0, runtime_errors = 0;
   while (true) {
     LineReader::Next next = in.next(line);
@@ -133,7 +133,7 @@ int run_run(const RunArgs& args) {
     if (!too_long && line.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::string error;
     rt::Frame f;
-    bool ok = !too_long && parse_json(line, j, error, jl) && to_frame(j, agent, f, error, limits);
+    bool ok = !too_long && frames.parse(line, error) && to_frame(frames.value(), agent, f, error, limits);
     if (too_long) error = fmt::format("the line is over the limit of {} bytes for one frame", limits.max_line_bytes);
     if (ok) {
       rt::Status st = agent.set_frame(f);
