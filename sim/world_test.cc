@@ -6,6 +6,25 @@
 
 using namespace norm::sim;
 
+namespace {
+
+// The largest gap between the field and the exact distance (every wall
+// scanned: the oracle) over `n` random points of the box [x0, x1] x [y0, y1].
+double worst_error(const DistanceField& f, const std::vector<Segment>& walls, int n, double x0, double x1, double y0,
+                   double y1, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> x(x0, x1), y(y0, y1);
+  double worst = 0;
+  for (int i = 0; i < n; ++i) {
+    Vec2 p{x(rng), y(rng)};
+    double exact = f.config().max_distance;
+    for (const Segment& s : walls) exact = std::min(exact, distance(s, p));
+    worst = std::max(worst, std::fabs(f.clearance(p) - exact));
+  }
+  return worst;
+}
+
+}  // namespace
+
 TEST_CASE("segment distance and intersection") {
   Segment s{{0, 0}, {4, 0}};
   CHECK(distance(s, {2, 3}) == doctest::Approx(3));
@@ -35,16 +54,8 @@ TEST_CASE("the distance field agrees with the exact distance") {
   DistanceFieldConfig cfg;
   DistanceField f(walls, cfg);
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> x(-3, 23), y(-3, 8);
-  double worst = 0;
-  for (int i = 0; i < 20000; ++i) {
-    Vec2 p{x(rng), y(rng)};
-    double exact = cfg.max_distance;
-    for (const Segment& s : walls) exact = std::min(exact, distance(s, p));
-    worst = std::max(worst, std::fabs(f.clearance(p) - exact));
-  }
   // Bilinear interpolation of a 1-Lipschitz function on 5 cm cells.
-  CHECK(worst < cfg.resolution);
+  CHECK(worst_error(f, walls, 20000, -3, 23, -3, 8, rng) < cfg.resolution);
   Vec2 g = f.gradient({5, 1});  // nearest wall: the floor at y = 0
   CHECK(g.y == doctest::Approx(1).epsilon(0.05));
   CHECK(f.clearance({1e6, 1e6}) == doctest::Approx(cfg.max_distance));  // off the grid: exact, clamped
@@ -62,15 +73,9 @@ TEST_CASE("a field over very many walls is coarser but still within a cell of th
   DistanceField f(walls, cfg);
   CHECK(f.config().resolution > cfg.resolution);  // coarser: the build is bounded
   CHECK(f.config().resolution < 0.2);
-  std::uniform_real_distribution<double> q(-45, 45);
-  double worst = 0;
-  for (int i = 0; i < 300; ++i) {
-    Vec2 p{q(rng), q(rng)};
-    double exact = cfg.max_distance;
-    for (const Segment& s : walls) exact = std::min(exact, distance(s, p));
-    worst = std::max(worst, std::fabs(f.clearance(p) - exact));
-  }
-  CHECK(worst < f.config().resolution);
+  CHECK(worst_error(f, walls, 300, -45, 45, -45, 45, rng) < f.config().resolution);
+  // and far off the grid, where it answers without scanning the walls
+  CHECK(worst_error(f, walls, 300, 60, 1e5, -1e5, 1e5, rng) == 0);
   // a map of a few walls keeps its resolution
   CHECK(DistanceField({{{0, 0}, {20, 0}}}, cfg).config().resolution == cfg.resolution);
 }
