@@ -24,7 +24,10 @@ std::string LineReader::open(const std::string& path, std::size_t max_line_bytes
   }
   struct stat st {};
   if (::fstat(fd_, &st) != 0) return "cannot read `" + path + "`: " + std::strerror(errno);
-  bool ok = S_ISREG(st.st_mode) || S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode) || ::isatty(fd_);
+  // /dev/null is an empty input; other devices (/dev/zero, /dev/urandom) never end
+  struct stat null {};
+  bool is_null = S_ISCHR(st.st_mode) && ::stat("/dev/null", &null) == 0 && st.st_rdev == null.st_rdev;
+  bool ok = S_ISREG(st.st_mode) || S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode) || ::isatty(fd_) || is_null;
   if (!ok) {
     const char* what = S_ISDIR(st.st_mode) ? "a directory" : S_ISCHR(st.st_mode) ? "a character device"
                        : S_ISBLK(st.st_mode) ? "a block device" : "not a regular file";

@@ -1,8 +1,9 @@
 // Lines of a facts or records file, read in bounded memory: a line longer
 // than the limit is skipped (reported, never held whole), a read failure
 // is an error with the OS's reason (not the end of the input), and only
-// regular files, pipes, sockets and terminals are read (/dev/zero, a
-// directory or a disk device are refused before the first byte).
+// regular files, pipes, sockets, terminals and /dev/null are read
+// (/dev/zero, a directory or a disk device are refused before the first
+// byte).
 #pragma once
 
 #include <cstddef>

@@ -43,6 +43,10 @@ TEST_CASE("line reader: devices and directories are refused before reading") {
   CHECK(a.open("/dev/zero", 100) == "cannot read `/dev/zero`: it is a character device (give a file, a pipe or a terminal)");
   CHECK(b.open("/", 100) == "cannot read `/`: it is a directory (give a file, a pipe or a terminal)");
   CHECK(c.open("/no/such/file", 100) == "cannot open `/no/such/file`: No such file or directory");
+  LineReader null;  // an empty input, not an endless device
+  REQUIRE(null.open("/dev/null", 100).empty());
+  std::string line;
+  CHECK(null.next(line) == LineReader::Next::End);
 }
 
 TEST_CASE("line reader: a line over the limit at the end of the input is skipped too") {
