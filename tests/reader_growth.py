@@ -75,7 +75,7 @@ def template_record():
     out = os.path.join(work, "one")
     subprocess.run([norm, "experiment", "-q", "--no-report", "--systems", "norms", "--seeds", "1", "--samples", "64",
                     os.path.join(src, "examples/office/scenario-3.yaml"), "-o", out],
-                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=src)
     with open(os.path.join(out, "results.jsonl")) as f:
         return json.loads(f.readline())
 

@@ -10,12 +10,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:-build-fuzz}
+case $dir in /*) ;; *) dir=$PWD/$dir ;; esac  # ctest gives an absolute one
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
   -DNORM_FUZZ=ON -DNORM_BUILD_TESTS=OFF -DNORM_BUILD_BENCH=OFF >/dev/null
 cmake --build "$dir" --target norm
-norm=$PWD/$dir/tools/norm/norm
-logs=$PWD/$dir/sanitize-logs
+norm=$dir/tools/norm/norm
+logs=$dir/sanitize-logs
 rm -rf "$logs"
 mkdir -p "$logs"
 # reports go to files as well as to stderr, so that none can be missed
