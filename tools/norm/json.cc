@@ -34,8 +34,46 @@ class Parser {
   }
   // not std::isdigit: that asks the locale, once a character
   static bool digit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
+  // The scanning loops work on local copies of the position and the text's
+  // bounds: the compiler keeps them in registers (a store through a char
+  // pointer could otherwise alias the members).
   void ws() {
-    while (at_ < t_.size() && (t_[at_] == ' ' || t_[at_] == '\t' || t_[at_] == '\r' || t_[at_] == '\n')) ++at_;
+    const char* s = t_.data();
+    std::size_t i = at_, n = t_.size();
+    while (i < n && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r' || s[i] == '\n')) ++i;
+    at_ = i;
+  }
+  // [-]digits[.digits] with at most 15 significant digits and 22 after the
+  // point, as the records' metrics are written: the digits as an integer
+  // (exact below 2^53) divided by an exact power of ten is the correctly
+  // rounded value (Clinger's fast path), so from_chars is not needed.
+  static bool exact_decimal(const char* p, const char* end, double& out) {
+    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                        1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    bool negative = p < end && *p == '-';
+    if (negative) ++p;
+    std::uint64_t m = 0;
+    int digits = 0, after = -1;  // after: digits after the point (-1: no point yet)
+    for (; p < end; ++p) {
+      if (*p == '.') {
+        if (after >= 0) return false;
+        after = 0;
+        continue;
+      }
+      if (!digit(*p)) return false;  // an exponent: the general path
+      if (m != 0 || *p != '0') ++digits;
+      m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+      if (after >= 0) ++after;
+      if (digits > 15 || after > 22) return false;
+    }
+    double value = static_cast<double>(m) / kPow10[after < 0 ? 0 : after];
+    out = negative ? -value : value;
+    return true;
+  }
+  // Past the digits from `i`.
+  static std::size_t digits_from(const char* s, std::size_t i, std::size_t n) {
+    while (i < n && digit(s[i])) ++i;
+    return i;
   }
   bool word(const char* w) {
     std::size_t n = std::char_traits<char>::length(w);
@@ -72,27 +110,27 @@ class Parser {
     return fail("expected a value, found `" + printable(std::string(1, c), false) + "`");
   }
   bool number(Json& v) {
-    std::size_t start = at_;
-    if (t_[at_] == '-') ++at_;
-    bool digits = false, integral = true;
-    while (at_ < t_.size() && digit(t_[at_])) ++at_, digits = true;
-    if (at_ < t_.size() && t_[at_] == '.') {
+    const char* s = t_.data();
+    std::size_t start = at_, i = at_, n = t_.size();
+    if (s[i] == '-') ++i;
+    std::size_t int_start = i;
+    i = digits_from(s, i, n);
+    bool digits = i > int_start, integral = true;
+    if (i < n && s[i] == '.') integral = false, i = digits_from(s, i + 1, n);
+    if (i < n && (s[i] == 'e' || s[i] == 'E')) {
       integral = false;
-      ++at_;
-      while (at_ < t_.size() && digit(t_[at_])) ++at_;
+      ++i;
+      if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+      i = digits_from(s, i, n);
     }
-    if (at_ < t_.size() && (t_[at_] == 'e' || t_[at_] == 'E')) {
-      integral = false;
-      ++at_;
-      if (at_ < t_.size() && (t_[at_] == '+' || t_[at_] == '-')) ++at_;
-      while (at_ < t_.size() && digit(t_[at_])) ++at_;
-    }
+    at_ = i;
     if (!digits) {
       at_ = start;
       return fail("bad number");
     }
     v.kind = Json::Kind::Number;
     v.integral = integral;
+    if (exact_decimal(s + start, s + i, v.number)) return true;
     // from_chars: no copy of the digits, no locale; out of range gives
     // errc::result_out_of_range, which strtod would have made +-HUGE_VAL or 0
     auto [end, ec] = std::from_chars(t_.data() + start, t_.data() + at_, v.number);
@@ -106,9 +144,9 @@ class Parser {
     ++at_;  // "
     while (at_ < t_.size() && t_[at_] != '"') {
       // a run of plain characters at once
-      std::size_t run = at_;
-      while (run < t_.size() && t_[run] != '"' && t_[run] != '\\' && static_cast<unsigned char>(t_[run]) >= 0x20)
-        ++run;
+      const char* s = t_.data();
+      std::size_t run = at_, n = t_.size();
+      while (run < n && s[run] != '"' && s[run] != '\\' && static_cast<unsigned char>(s[run]) >= 0x20) ++run;
       if (run > at_) {
         out.append(t_, at_, run - at_);
         at_ = run;

@@ -2,7 +2,9 @@
 
 #include <doctest/doctest.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 using norm::cli::Json;
@@ -76,6 +78,32 @@ TEST_CASE("json: numbers as JSON writes them; out of range becomes infinite") {
   CHECK(j.items[5].number == 0);
   CHECK(error_of("1e") == "column 1: bad number");
   CHECK(error_of("-") == "column 1: bad number");
+}
+
+// The fast path for plain decimals must give what from_chars (the general
+// path, and the oracle here) gives, to the bit.
+TEST_CASE("json: plain decimals read exactly as from_chars reads them") {
+  std::uint64_t rng = 99;
+  auto next = [&] {
+    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+    return rng >> 11;
+  };
+  for (int k = 0; k < 200000; ++k) {
+    std::string text = (next() % 4 == 0 ? "-" : "") + std::to_string(next() % 1000000);
+    int decimals = static_cast<int>(next() % 12);
+    if (decimals) {
+      std::string frac = std::to_string(next() % 1000000000000ull);
+      text += "." + std::string(static_cast<std::size_t>(std::max(0, decimals - static_cast<int>(frac.size()))), '0') +
+              frac.substr(0, static_cast<std::size_t>(decimals));
+    }
+    Json j;
+    std::string e;
+    REQUIRE(parse_json(text, j, e));
+    double want = 0;
+    std::from_chars(text.data(), text.data() + text.size(), want);
+    CAPTURE(text);
+    REQUIRE(std::memcmp(&j.number, &want, sizeof want) == 0);
+  }
 }
 
 TEST_CASE("json: a tree reused for the next line is that line's tree") {
