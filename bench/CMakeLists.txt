@@ -1,7 +1,6 @@
 find_package(benchmark REQUIRED)
 add_library(norm_bench_gen generate.cc)
 target_link_libraries(norm_bench_gen PUBLIC fmt::fmt)
-target_include_directories(norm_bench_gen PUBLIC ${PROJECT_SOURCE_DIR})
 norm_warnings(norm_bench_gen)
 
 add_executable(norm_gen_base gen_base_main.cc)

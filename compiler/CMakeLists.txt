@@ -1,6 +1,6 @@
 # The front end, one library per pipeline stage.
 add_library(norm_diag diag/source.cc diag/diagnostic.cc diag/suggest.cc diag/render.cc diag/input_file.cc)
-target_include_directories(norm_diag PUBLIC ${PROJECT_SOURCE_DIR})
+norm_public_library(norm_diag diag)
 target_link_libraries(norm_diag PUBLIC fmt::fmt)
 norm_warnings(norm_diag)
 
@@ -18,6 +18,7 @@ add_library(norm_syntax syntax/ast.cc syntax/parse.cc syntax/ast_builder.cc synt
             $<TARGET_OBJECTS:norm_syntax_gen>)
 target_include_directories(norm_syntax SYSTEM PRIVATE ${NORM_GEN_DIR} ${NORM_ANTLR_INCLUDE_DIRS})
 target_link_libraries(norm_syntax PUBLIC norm_diag PRIVATE antlr4_shared)
+norm_public_library(norm_syntax syntax)
 norm_warnings(norm_syntax)
 
 # The stdlib is written in the language and embedded into the binary.
@@ -34,6 +35,7 @@ add_library(norm_sema
   sema/conditions.cc sema/check_productions.cc sema/check_preferences.cc sema/check_tests.cc
   sema/lint.cc sema/pragmas.cc sema/dump.cc sema/pipeline.cc ${CMAKE_CURRENT_BINARY_DIR}/stdlib_files.cc)
 target_link_libraries(norm_sema PUBLIC norm_syntax)
+norm_public_library(norm_sema sema)
 norm_warnings(norm_sema)
 
 # The preference analysis: concrete matching, Soar's decision procedure, and
@@ -47,4 +49,6 @@ norm_warnings(norm_analysis)
 # Lowering to the runtime's RETE network.
 add_library(norm_rete rete/lower.cc rete/norm_tests.cc rete/build_network.cc)
 target_link_libraries(norm_rete PUBLIC norm_sema norm_runtime)
+# norm::compiler: compile_norm() and everything it needs.
+norm_public_library(norm_rete compiler)
 norm_warnings(norm_rete)

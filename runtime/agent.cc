@@ -275,6 +275,34 @@ Val Agent::enum_value(AttrRef a, std::string_view name) const {
   return Val::none();
 }
 
+VKind Agent::attr_kind(AttrRef a) const {
+  const Network& nw = *impl_->net;
+  return a.valid() && a.slot < nw.slots.size() ? nw.slots[a.slot].kind : VKind::None;
+}
+
+VKind Agent::output_kind(std::uint32_t out) const {
+  const Network& nw = *impl_->net;
+  return out < nw.outputs.size() ? nw.outputs[out].kind : VKind::None;
+}
+
+std::uint32_t Agent::operator_count() const {
+  return static_cast<std::uint32_t>(impl_->net->operators.size());
+}
+
+std::uint32_t Agent::output_count() const { return static_cast<std::uint32_t>(impl_->net->outputs.size()); }
+
+std::string Agent::symbol_text(const Val& v) const {
+  const Network& nw = *impl_->net;
+  if (v.kind == VKind::Enum && v.aux < nw.enums.size() && v.integer >= 0 &&
+      static_cast<std::uint64_t>(v.integer) < nw.enums[v.aux].n_values)
+    return nw.sym(nw.enum_values[nw.enums[v.aux].first_value + static_cast<std::uint32_t>(v.integer)]);
+  if (v.kind != VKind::String || v.integer < 0) return "";
+  auto i = static_cast<std::size_t>(v.integer);
+  if (i < nw.symbols.size()) return nw.symbols[i];
+  i -= nw.symbols.size();
+  return i < impl_->extra_symbols.size() ? impl_->extra_symbols[i] : "";
+}
+
 Val Agent::string_value(std::string_view text) {
   Impl& m = *impl_;
   std::uint32_t s = m.net->find_symbol(text);

@@ -77,9 +77,11 @@ if(NORM_CLANGXX)
 endif()
 
 # The embedding example runs and decides as the norms say.
-add_test(NAME example/embed COMMAND norm_embed_example ${PROJECT_SOURCE_DIR}/norms/social-speed-complete.norm)
-set_tests_properties(example/embed PROPERTIES PASS_REGULAR_EXPRESSION
-  "distance 1.0 m: follow .*max-speed 0.4 m/s.*distance 4.5 m: pursuit .*max-speed 1 m/s.*distance 6.5 m: corridor-pursuit")
+if(TARGET norm_embed_example)
+  add_test(NAME example/embed COMMAND norm_embed_example ${PROJECT_SOURCE_DIR}/norms/social-speed-complete.norm)
+  set_tests_properties(example/embed PROPERTIES PASS_REGULAR_EXPRESSION
+    "distance 1.0 m: follow .*max-speed 0.4 m/s.*distance 4.5 m: pursuit .*max-speed 1 m/s.*distance 6.5 m: corridor-pursuit")
+endif()
 
 # The experiment's HTML report, opened in headless Chromium.
 add_test(NAME report/chromium
@@ -121,3 +123,33 @@ endforeach()
 # regenerating it must give the same page (tools/results.sh --check).
 add_test(NAME results/drift COMMAND ${CMAKE_COMMAND} -E env NORM=$<TARGET_FILE:norm>
          ${PROJECT_SOURCE_DIR}/tools/results.sh --check)
+
+# The Python module, by pytest (python/tests), with Debian's interpreter.
+if(TARGET norm_python)
+  add_test(NAME python/pytest
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=$<TARGET_FILE_DIR:norm_python> NORM_ROOT=${PROJECT_SOURCE_DIR}
+                   NORM_BINARY=$<TARGET_FILE:norm>
+                   ${NORM_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python/pytest PROPERTIES TIMEOUT 300)
+endif()
+
+# The example at the top of include/norm/agent.h, compiled as it is written
+# (against the public headers only) and run from the source root.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/header_example.cc
+  COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/include/norm/agent.h
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/header_example.cc -P ${CMAKE_CURRENT_SOURCE_DIR}/header_example.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/include/norm/agent.h ${CMAKE_CURRENT_SOURCE_DIR}/header_example.cmake
+  COMMENT "Extracting the example of norm/agent.h")
+add_executable(norm_header_example ${CMAKE_CURRENT_BINARY_DIR}/header_example.cc)
+target_link_libraries(norm_header_example PRIVATE norm::compiler)
+norm_warnings(norm_header_example)
+add_test(NAME example/header COMMAND norm_header_example WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(example/header PROPERTIES PASS_REGULAR_EXPRESSION "^pursuit\n$")
+
+# Installed into a temporary prefix, norm is usable from outside: find_package,
+# pkg-config, the defaults from any directory, the Python module.
+add_test(NAME install/find-package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install-test ${NORM_PYTHON})
+set_tests_properties(install/find-package PROPERTIES TIMEOUT 900 PROCESSORS 2)

@@ -12,6 +12,7 @@ pkgs=(
   chromium                         # the report's test in a headless browser
   slurm-wlm munge parallel         # sweeps on a one-node Slurm cluster and under GNU parallel (tests/cluster/*)
   python3                          # the cluster tests' record comparison, tools/results.sh
+  python3-dev pybind11-dev python3-pytest   # the Python module (python/) and its tests
 )
 # npm brings the report's plotting library (experiment/report/package.json);
 # a machine that has npm from elsewhere keeps it.

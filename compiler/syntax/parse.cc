@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <mutex>
+
 #include "NormLexer.h"
 #include "NormParser.h"
 #include "compiler/diag/utf8.h"
@@ -195,6 +197,15 @@ std::optional<ast::File> parse_checked(const SourceManager& sm, FileId id, Diagn
 std::optional<ast::File> parse_file(const SourceManager& sm, FileId id, DiagnosticBag& diags,
                                     ParseLimits limits) {
   if (!check_text(sm, id, diags)) return std::nullopt;
+  // The generated lexer and parser share their DFA and prediction caches
+  // between all instances, and ANTLR 4.9's C++ runtime (Debian 12's)
+  // updates some of that shared state without synchronization (the DFA's
+  // start state, the lexer's match counter, the prediction contexts' node
+  // counter: data races, even where no output shows them). One parse at a
+  // time makes compiling safe from any number of threads; what follows the
+  // parse (checking, lowering) has no shared state and runs in parallel.
+  static std::mutex antlr_caches;
+  std::lock_guard<std::mutex> lock(antlr_caches);
   // The ANTLR runtime reports some failures by throwing; none may escape.
   try {
     return parse_checked(sm, id, diags, limits);

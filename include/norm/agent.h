@@ -2,14 +2,23 @@
 // perception, step the decision cycle, read the navigator settings and ask
 // why. No global state: agents are independent, each owns its working
 // memory; one agent is used by one thread at a time (thread-compatible).
+// Networks are immutable and shared by any number of agents and threads.
 //
-//   auto net = norm::rt::load_normc("social-speed.normc");   // or compile_norm()
-//   norm::rt::Agent agent(*net);
-//   auto target = agent.attr("agent", "distance");
-//   norm::rt::ObjectId person;
+// Example (compiled and run as a test: tests/header_example.cmake):
+//   std::string error;
+//   norm::rt::NetworkPtr net = norm::rt::compile_norm("norms/social-speed.norm", error);
+//   if (!net) return std::fprintf(stderr, "%s", error.c_str()), 1;  // or load_normc("x.normc", error)
+//   norm::rt::Agent agent(net);
+//   norm::rt::AttrRef distance = agent.attr("agent", "distance");
+//   norm::rt::AttrRef topology = agent.attr("environment", "topology");
+//   norm::rt::ObjectId env, person;
+//   agent.add_object("environment", &env);
 //   agent.add_object("agent", &person);
-//   agent.set(person, target, norm::rt::Val::real_(2.5));    // SI units
+//   agent.set(env, topology, agent.enum_value(topology, "open"));
+//   agent.set(person, agent.attr("agent", "target"), norm::rt::Val::boolean(true));
+//   agent.set(person, distance, norm::rt::Val::real_(6.0));  // SI units: metres
 //   const norm::rt::Decision& d = agent.step();
+//   std::printf("%s\n", d.selected == norm::rt::kNoId ? "impasse" : std::string(agent.operator_name(d.selected)).c_str());
 #pragma once
 
 #include <cstdint>
@@ -109,8 +118,16 @@ class Agent {
   std::uint32_t operator_number(std::string_view name) const;
   std::string_view operator_name(std::uint32_t op) const;
   std::string_view output_name(std::uint32_t out) const;
+  // What an attribute holds (VKind::None when `a` is invalid), and the
+  // kind of an output.
+  VKind attr_kind(AttrRef a) const;
+  VKind output_kind(std::uint32_t out) const;
+  std::uint32_t operator_count() const;
+  std::uint32_t output_count() const;
   // An enum value of an attribute by its name (Val::none() when unknown).
   Val enum_value(AttrRef a, std::string_view name) const;
+  // The name of an enum value or the text of a string; "" for other values.
+  std::string symbol_text(const Val& v) const;
   Val string_value(std::string_view text);
   std::string format(const Val& v, AttrRef a) const;
   std::string format_output(std::uint32_t out) const;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "norm/agent.h"
 
@@ -13,5 +14,20 @@ namespace norm::rt {
 // when the program does not check.
 NetworkPtr compile_norm(const std::string& path, std::string& error);
 NetworkPtr compile_norm_source(const std::string& name, const std::string& text, std::string& error);
+
+// The outcome of one `test` block of a .norm file.
+struct NormTest {
+  std::string name;
+  bool passed = true;
+  std::string failure;  // "file:line:col: expected `pursuit`, got ..." when it failed
+};
+// Runs the `test` blocks of a .norm file (not those of files it imports),
+// each against a fresh agent. False, with the errors in `error`, when the
+// file does not compile.
+bool test_norm(const std::string& path, std::vector<NormTest>& results, std::string& error);
+
+// Compiling is safe from several threads at once: the parser's shared
+// caches are locked inside the library (one file is parsed at a time; the
+// checks and the lowering run in parallel). Agents are not shared.
 
 }  // namespace norm::rt

@@ -1017,13 +1017,7 @@ Verdict check_program(const std::string& text, bool pairwise = false) {
   Verdict v;
   auto t0 = Clock::now();
   test::Result res;
-  {
-    // ANTLR's runtime shares its prediction caches between parsers: the
-    // workers parse one at a time.
-    static std::mutex compile_mu;
-    std::lock_guard<std::mutex> lock(compile_mu);
-    res = test::compile(text);
-  }
+  res = test::compile(text);  // thread-safe: the parser's lock is inside the library
   v.t_compile = since(t0);
   if (!res.program) {
     v.kind = Verdict::Kind::NoCompile;

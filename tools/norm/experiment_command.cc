@@ -30,6 +30,7 @@
 #include "norm/compile.h"
 #include "runtime/jit/jit.h"
 #include "sim/scenario.h"
+#include "tools/norm/data_dir.h"
 #include "tools/norm/interrupt.h"
 #include "tools/norm/json.h"
 #include "tools/norm/paths.h"
@@ -264,13 +265,24 @@ using Scenarios = std::vector<std::unique_ptr<sim::Scenario>>;
 
 // The scenarios (the calibration applied) and the norms, every problem
 // reported before the first run starts; 0, or 1 when any input is bad.
+// The norms' file: as named, or the default found from any directory.
+std::string norms_file(const ExperimentArgs& a, std::string& error) {
+  return a.norms_default ? find_data(a.norms, error) : a.norms;
+}
+
 int load_inputs(const ExperimentArgs& a, Scenarios& scenarios, rt::NetworkPtr& net) {
   std::vector<std::string> files = a.scenarios;
-  if (files.empty())
-    for (int k = 0; k <= 5; ++k)
-      files.push_back(fmt::format("examples/office/scenario-{}.yaml", k));
-
   int bad = 0;
+  std::string error;
+  if (files.empty())
+    for (int k = 0; k <= 5; ++k) {
+      std::string f = find_data(fmt::format("examples/office/scenario-{}.yaml", k), error);
+      if (f.empty()) return fmt::print(stderr, "{}", error), 1;
+      files.push_back(f);
+    }
+  std::string norms = norms_file(a, error);
+  if (norms.empty()) return fmt::print(stderr, "{}", error), 1;
+
   for (const std::string& f : files) {
     std::vector<std::string> errors;
     std::optional<sim::Scenario> sc = sim::load_scenario(f, errors);
@@ -289,12 +301,11 @@ int load_inputs(const ExperimentArgs& a, Scenarios& scenarios, rt::NetworkPtr& n
     if (a.calibration == "thesis") thesis_calibration(*sc);
     scenarios.push_back(std::make_unique<sim::Scenario>(std::move(*sc)));
   }
-  std::string error;
-  net = rt::compile_norm(a.norms, error);
+  net = rt::compile_norm(norms, error);
   if (!net) {
     fmt::print(stderr, "{}", error);
     ++bad;
-  } else if (std::string e = exp::check_norms(net, a.norms); !e.empty()) {
+  } else if (std::string e = exp::check_norms(net, norms); !e.empty()) {
     fmt::print(stderr, "{}", e);
     ++bad;
   }
@@ -596,7 +607,8 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   std::string results_path =
       a.out_dir + "/" + (shard_n > 1 ? fmt::format("results-{}-of-{}.jsonl", shard_k, shard_n) : "results.jsonl");
   // No output may overwrite an input: the norms, the scenarios and their maps, the thesis's table.
-  std::vector<std::string> inputs = {a.norms, a.thesis};
+  std::string unused;
+  std::vector<std::string> inputs = {norms_file(a, unused), a.thesis};
   for (const auto& sc : scenarios) inputs.insert(inputs.end(), sc->sources.begin(), sc->sources.end());
   for (const auto& [path, option] : {std::pair{results_path, "-o (results)"}, std::pair{a.results_md, "--results-md"},
                                      std::pair{report_path(a, shard_k, shard_n), "-o (report)"}})

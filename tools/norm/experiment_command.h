@@ -13,6 +13,7 @@ struct ExperimentArgs {
   std::string systems = "baseline-slow,baseline-fast,norms,norms-smooth";
   int seeds = 3;
   std::string norms = "norms/social-speed.norm";
+  bool norms_default = true;  // not named: looked for in the data folders too (data_dir.h)
   int jobs = 0;                          // 0: one per core
   std::string shard;                     // "K/N": only runs K, K+N, ... (1-based); "auto" or "": Slurm's array task, if any
   std::string out_dir = "norm-results";  // results.jsonl, report.html (and traces/)

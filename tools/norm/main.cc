@@ -230,6 +230,7 @@ int main(int argc, char** argv) {
   if (cmd_matrix->parsed()) return norm::cli::run_matrix(matrix);
   if (cmd_merge->parsed()) return norm::cli::run_merge(merge);
   if (cmd_exp->parsed()) {
+    experiment.norms_default = cmd_exp->count("--norms") == 0;
     std::string line = "norm";
     for (const std::string& a : args) line += " " + a;
     return norm::cli::run_experiment(experiment, line);
