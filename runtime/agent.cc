@@ -438,13 +438,18 @@ const Decision& Agent::step() {
         d.by_policy = true;
       } else if (nw.policies.tie == Policies::Tie::Error) {
         d.error = "tie impasse (on tie error)";
+      } else {
+        d.by_policy = true;  // keep-previous (the default): the outputs stay by the policy
       }
       break;
     case OutcomeKind::Conflict:
       if (nw.policies.conflict == Policies::Conflict::Error) d.error = "conflict impasse (on conflict error)";
+      else d.by_policy = true;  // keep-previous
       break;
     case OutcomeKind::None:
-      if (nw.policies.none_behavior) {
+      if (nw.policies.none_keep_previous) {
+        d.by_policy = true;
+      } else if (nw.policies.none_behavior) {
         for (std::size_t i = 0; i < m.outputs.size(); ++i) m.outputs[i] = nw.outputs[i].value;
         for (std::uint32_t a = nw.policies.none_first_action;
              a < nw.policies.none_first_action + nw.policies.none_n_actions; ++a)

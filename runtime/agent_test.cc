@@ -132,11 +132,28 @@ TEST_CASE("impasse policies") {
     CHECK(ag.operator_name(d->selected) == "a");
     CHECK(ag.format_output(ag.output("max-speed")) == "0.5 m/s");
   }
+  SUBCASE("on tie keep-previous, the default: the outputs stay, by the policy") {
+    for (const std::string& policy : {std::string(), std::string("on tie keep-previous\n")}) {
+      rt::Agent ag(net_of(base + policy));
+      const rt::Decision* d = one(ag);
+      CHECK(d->outcome == rt::OutcomeKind::Tie);
+      CHECK(d->selected == rt::kNoId);
+      CHECK(d->by_policy);
+      CHECK(d->error.empty());
+    }
+  }
+  SUBCASE("on none keep-previous") {
+    rt::Agent ag(net_of(base + "on none keep-previous\n"));
+    const rt::Decision& d = ag.step();
+    CHECK(d.outcome == rt::OutcomeKind::None);
+    CHECK(d.by_policy);
+  }
   SUBCASE("on tie error") {
     rt::Agent ag(net_of(base + "on tie error\n"));
     const rt::Decision* d = one(ag);
     CHECK(d->error == "tie impasse (on tie error)");
     CHECK(d->selected == rt::kNoId);
+    CHECK(!d->by_policy);
   }
   SUBCASE("on none BEHAVIOR") {
     rt::Agent ag(net_of(base + "on none slowed\n"));

@@ -78,7 +78,11 @@ struct Decision {
   std::uint64_t cycle = 0;
   OutcomeKind outcome{};
   std::uint32_t selected = kNoId;  // operator number applied this cycle, kNoId if none
-  bool by_policy = false;          // chosen or set by an impasse policy
+  // An impasse policy decided this cycle's outputs: `on tie first` chose,
+  // `on none BEHAVIOR` set them, or keep-previous (written, or the default
+  // of tie and conflict) kept them. False without an impasse, for a none
+  // impasse with no `on none`, for `error` policies and constraint failures.
+  bool by_policy = false;
   std::vector<std::uint32_t> candidates;  // operators proposed, by number
   std::vector<std::uint32_t> involved;    // impasse: the tied / conflicting / required ones
   std::vector<Binding> bindings;          // the selected instance's variables

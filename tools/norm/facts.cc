@@ -10,8 +10,38 @@
 namespace norm::cli {
 namespace {
 
+struct Context {
+  rt::Agent& agent;
+  const FrameOptions& options;
+  std::vector<std::string>* ignored;
+  void ignore(std::string key) const {
+    if (ignored) ignored->push_back(std::move(key));
+  }
+};
+
+const Json* member(const Json& j, const char* key) {
+  if (j.kind != Json::Kind::Object) return nullptr;
+  for (const auto& [k, v] : j.members)
+    if (k == key) return &v;
+  return nullptr;
+}
+
+// A ROS time stamp, {sec, nanosec} or {secs, nsecs}: seconds, or -1.
+double stamp_seconds(const Json* stamp) {
+  if (!stamp) return -1;
+  for (auto [s, ns] : {std::pair{"sec", "nanosec"}, std::pair{"secs", "nsecs"}}) {
+    const Json* a = member(*stamp, s);
+    const Json* b = member(*stamp, ns);
+    if (a && b && a->kind == Json::Kind::Number && b->kind == Json::Kind::Number && a->number >= 0 &&
+        b->number >= 0 && std::isfinite(a->number + b->number))
+      return a->number + b->number * 1e-9;
+  }
+  return -1;
+}
+
 // One input object's attributes; false with `error`.
-bool add_object(const std::string& input, const Json& o, rt::Agent& agent, rt::Frame& f, std::string& error) {
+bool add_object(const std::string& input, const Json& o, const Context& cx, rt::Frame& f, std::string& error) {
+  rt::Agent& agent = cx.agent;
   if (o.kind != Json::Kind::Object) {
     error = "`" + input + "` must be an object (or an array of objects)";
     return false;
@@ -19,6 +49,14 @@ bool add_object(const std::string& input, const Json& o, rt::Agent& agent, rt::F
   rt::Frame::Object fo;
   fo.input = input;
   for (const auto& [k, v] : o.members) {
+    if (!agent.attr(input, k).valid()) {
+      if (!cx.options.ignore_unknown) {
+        error = "`" + input + "` has no attribute ^" + k + " (--ignore-unknown leaves unknown keys out)";
+        return false;
+      }
+      cx.ignore(input + "." + k);
+      continue;
+    }
     switch (v.kind) {
       case Json::Kind::Bool: fo.attrs.emplace_back(k, rt::Val::boolean(v.boolean)); break;
       case Json::Kind::Number: {
@@ -42,7 +80,8 @@ bool add_object(const std::string& input, const Json& o, rt::Agent& agent, rt::F
   return true;
 }
 
-bool convert(const Json& j, rt::Agent& agent, rt::Frame& f, std::string& error, const FactLimits& limits) {
+bool convert(const Json& j, const Context& cx, rt::Frame& f, std::string& error, const FactLimits& limits) {
+  rt::Agent& agent = cx.agent;
   if (j.kind != Json::Kind::Object) {
     error = "a frame is a JSON object: {\"environment\": {...}, \"agent\": [{...}, ...]}";
     return false;
@@ -63,24 +102,36 @@ bool convert(const Json& j, rt::Agent& agent, rt::Frame& f, std::string& error, 
       f.time = v.number;
       continue;
     }
+    if (k == "header" || k == "stamp") continue;  // reserved: what a bridge adds
     if (agent.input(k) == rt::kNoId) {
-      error = "unknown input `" + k + "`";
+      if (cx.options.ignore_unknown) {
+        cx.ignore(k);
+        continue;
+      }
+      error = "unknown input `" + k + "` (--ignore-unknown leaves unknown keys out)";
       return false;
     }
     if (v.kind == Json::Kind::Array) {
       for (const Json& o : v.items)
-        if (!add_object(k, o, agent, f, error)) return false;
-    } else if (!add_object(k, v, agent, f, error)) {
+        if (!add_object(k, o, cx, f, error)) return false;
+    } else if (!add_object(k, v, cx, f, error)) {
       return false;
     }
+  }
+  if (f.time < 0) {
+    const Json* header = member(j, "header");
+    double t = stamp_seconds(member(j, "stamp"));
+    f.time = t >= 0 ? t : stamp_seconds(header ? member(*header, "stamp") : nullptr);
   }
   return true;
 }
 
 }  // namespace
 
-bool to_frame(const Json& j, rt::Agent& agent, rt::Frame& f, std::string& error, const FactLimits& limits) {
-  bool ok = convert(j, agent, f, error, limits);
+bool to_frame(const Json& j, rt::Agent& agent, rt::Frame& f, std::string& error, const FactLimits& limits,
+              const FrameOptions& options, std::vector<std::string>* ignored) {
+  Context cx{agent, options, ignored};
+  bool ok = convert(j, cx, f, error, limits);
   if (!ok) error = printable(error, false);
   return ok;
 }

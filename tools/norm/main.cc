@@ -108,6 +108,9 @@ int main(int argc, char** argv) {
   cmd_run->add_option("--seed", run.seed, "Seed of the selection among indifferent operators");
   cmd_run->add_flag("--jit", run.jit,
                     "Compile the network's alpha tests to native code (LLVM) first");
+  cmd_run->add_flag("--ignore-unknown", run.ignore_unknown,
+                    "Leave out inputs and attributes the schema does not have (a warning once per key) instead of "
+                    "refusing the frame; `header` and `stamp` (a bridge's) are always accepted");
   cmd_run->add_option("--stdlib", run.stdlib_dir, "Read std.* modules from this folder");
 
   norm::cli::TestArgs test;

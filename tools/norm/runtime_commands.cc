@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <set>
 
 #include "compiler/diag/printable.h"
 #include "compiler/diag/render.h"
@@ -124,6 +125,11 @@ int run_run(const RunArgs& args) {
   std::string line;
   JsonLines frames(jl);
   int frame_errors = 0, runtime_errors = 0;
+  FrameOptions fopts;
+  fopts.ignore_unknown = args.ignore_unknown;
+  std::vector<std::string> ignored;
+  std::set<std::string> warned;  // --ignore-unknown: each key once
+  double time = -1;              // the perception's time, once a frame gives one
   while (true) {
     LineReader::Next next = in.next(line);
     if (next == LineReader::Next::End) break;
@@ -133,12 +139,23 @@ int run_run(const RunArgs& args) {
     if (!too_long && line.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::string error;
     rt::Frame f;
-    bool ok = !too_long && frames.parse(line, error) && to_frame(frames.value(), agent, f, error, limits);
+    ignored.clear();
+    bool ok = !too_long && frames.parse(line, error) &&
+              to_frame(frames.value(), agent, f, error, limits, fopts, &ignored);
     if (too_long) error = fmt::format("the line is over the limit of {} bytes for one frame", limits.max_line_bytes);
+    for (const std::string& key : ignored)
+      if (warned.insert(key).second)
+        fmt::print(stderr, "{}:{}: warning: `{}` is not in the schema: ignored (--ignore-unknown; said once)\n",
+                   args.facts, lineno, printable(key, false));
+    if (ok && f.time >= 0 && f.time < time) {
+      ok = false;
+      error = fmt::format("the time goes back: {} s, after {} s in an earlier frame", f.time, time);
+    }
     if (ok) {
       rt::Status st = agent.set_frame(f);
       if (!st.ok()) ok = false, error = printable(st.error, false);
     }
+    if (ok && f.time >= 0) time = f.time;
     if (!ok) {
       ++frame_errors;
       fmt::print(stderr, "{}:{}: error: {} (the frame is skipped; the cycle runs on the previous perception)\n",
@@ -170,9 +187,9 @@ int run_run(const RunArgs& args) {
       std::string fired;
       for (std::uint32_t r : d.fired)
         fired += (fired.empty() ? "" : ",") + json_quote(agent.network().sym(agent.network().productions[r].name));
-      fmt::print("{{\"cycle\":{},\"outcome\":\"{}\",\"selected\":{},\"by_policy\":{},\"candidates\":[{}],"
-                 "\"impasse\":[{}],\"bindings\":{{{}}},\"outputs\":{{{}}},\"fired\":[{}]{}{}{}}}\n",
-                 d.cycle, rt::outcome_text(d.outcome),
+      fmt::print("{{\"cycle\":{},\"time\":{},\"outcome\":\"{}\",\"selected\":{},\"by_policy\":{},"
+                 "\"candidates\":[{}],\"impasse\":[{}],\"bindings\":{{{}}},\"outputs\":{{{}}},\"fired\":[{}]{}{}{}}}\n",
+                 d.cycle, time < 0 ? "null" : fmt::format("{}", time), rt::outcome_text(d.outcome),
                  d.selected == rt::kNoId ? "null" : json_quote(std::string(agent.operator_name(d.selected))),
                  d.by_policy, names(d.candidates, true), names(d.involved, true), binds, outs, fired,
                  ok ? "" : ",\"frame_error\":" + json_quote(error),
@@ -187,9 +204,12 @@ int run_run(const RunArgs& args) {
                            d.involved.empty() ? "" : " { " + names(d.involved, false) + " }");
       if (d.impasse())
         what += d.selected != rt::kNoId ? fmt::format(" -> {} (policy)", agent.operator_name(d.selected))
-                : d.by_policy           ? " -> on-none behavior"
-                                        : " (outputs kept)";
-      fmt::print("cycle {}: {:<28} {}\n", d.cycle, what, outputs_text(agent, d));
+                : !d.by_policy          ? " (outputs kept)"
+                : d.outcome == rt::OutcomeKind::None && !agent.network().policies.none_keep_previous
+                    ? " -> on-none behavior"
+                    : " (outputs kept: keep-previous)";
+      std::string when = time < 0 ? "" : fmt::format(" t={}s", time);
+      fmt::print("cycle {}{}: {:<28} {}\n", d.cycle, when, what, outputs_text(agent, d));
     }
     if (args.trace) {
       std::string wm = agent.working_memory();

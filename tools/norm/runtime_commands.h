@@ -22,6 +22,7 @@ struct RunArgs {
   std::uint64_t seed = 1;
   bool timing = false;  // jsonl: the time of each step (not reproducible, so off by default)
   bool jit = false;     // the network's tests in native code (runtime/jit)
+  bool ignore_unknown = false;  // unknown inputs and attributes: a warning once per key, not a frame error
   std::string stdlib_dir;
 };
 int run_run(const RunArgs& args);
