@@ -250,6 +250,10 @@ class Importer {
         robot = true;
         continue;
       }
+      if (const std::string* f = e->attr("followed"); f && *f != "false") {
+        followed(*e, *x, *y, *n, *f, waypoints, queues, s);
+        continue;
+      }
       if (*n < 1 || *n > 100000 || std::floor(*n) != *n) {
         error(*e, "attribute `n` must be a whole number of people (1 to 100000)");
         continue;
@@ -282,6 +286,38 @@ class Importer {
     if (!robot) s.robot.start = {0, 0};
     if (!errors_.empty()) return std::nullopt;
     return s;
+  }
+
+  // norm's own attribute: <agent followed="true" n="1"> is the person the
+  // robot follows (Scenario::person), along its waypoints from (x, y), at
+  // `speed` m/s (default PersonSpec's), joining its <addqueue> after the
+  // last waypoint; `wait_for_robot` as the scenario key of that name.
+  void followed(const Element& e, double x, double y, double n, const std::string& value,
+                const std::map<std::string, Waypoint>& waypoints, const std::map<std::string, std::size_t>& queues,
+                Scenario& s) {
+    if (value != "true") return error(e, "attribute `followed` must be true or false, not `" + value + "`");
+    if (n != 1) return error(e, "the followed person is one person: `n` must be 1");
+    if (s.person.path.size() >= 2) return error(e, "a second followed person: the robot follows one");
+    PersonSpec p;
+    p.path.push_back({x, y});
+    if (auto v = num(e, "speed", false, p.speed); v && (*v <= 0 || *v > 3))
+      return error(e, "attribute `speed` must be above 0 and at most 3 m/s");
+    else if (v)
+      p.speed = *v;
+    if (auto v = num(e, "wait_for_robot", false, 0); v && (*v < 0 || *v > 100))
+      return error(e, "attribute `wait_for_robot` must be from 0 to 100 m");
+    else if (v)
+      p.wait_for_robot = *v;
+    for (const Element& c : e.children) {
+      const std::string* id = c.attr("id");
+      if (c.name == "addwaypoint" && id && waypoints.count(*id)) p.path.push_back(waypoints.at(*id).at);
+      else if (c.name == "addqueue" && id && queues.count(*id)) p.queue = *id;
+      else error(c, c.name == "addwaypoint" || c.name == "addqueue"
+                        ? "no " + c.name.substr(3) + " `" + (id ? *id : std::string()) + "`"
+                        : "unknown element in <agent>");
+    }
+    if (p.path.size() < 2) return error(e, "the followed person needs an <addwaypoint> to walk to");
+    s.person = std::move(p);
   }
 
   // The people the <agent> groups ask for, and their waypoints (each
@@ -341,7 +377,9 @@ std::optional<Scenario> load_pedsim(const std::string& path, std::vector<std::st
     errors.push_back(path + ": error: " + why);
     return std::nullopt;
   }
-  return parse_pedsim(path, text, errors, warnings);
+  std::optional<Scenario> s = parse_pedsim(path, text, errors, warnings);
+  if (s) s->sources = {path};
+  return s;
 }
 
 }  // namespace norm::sim

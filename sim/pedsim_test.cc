@@ -41,3 +41,44 @@ TEST_CASE("broken pedsim files get located errors") {
   CHECK_FALSE(parse_pedsim("p.xml", "<scenario>\n  <obstacle x1=\"0\" y1=\"0\" x2=\"1\" y2=\"0\">\n", errors, warnings));
   CHECK(errors == std::vector<std::string>{"p.xml:3:1: error: <obstacle> is not closed"});
 }
+
+TEST_CASE("<agent followed=\"true\"> is the person the robot follows") {
+  std::vector<std::string> errors, warnings;
+  std::optional<Scenario> s =
+      load_pedsim(std::string(NORM_SOURCE_DIR) + "/examples/pedsim/corridor-follow.xml", errors, warnings);
+  REQUIRE(s.has_value());
+  CHECK(errors.empty());
+  CHECK(s->pedestrians.size() == 12);  // the followed person is not one of the crowd
+  REQUIRE(s->person.path.size() == 3);
+  CHECK(s->person.path[0] == Vec2{3, 3});
+  CHECK(s->person.path[1] == Vec2{15, 3});
+  CHECK(s->person.path[2] == Vec2{15, 14});
+  CHECK(s->person.speed == 0.8);
+  CHECK(s->person.wait_for_robot == 6);
+  CHECK(s->robot.start == Vec2{1, 3});
+  CHECK(s->sources.size() == 1);
+
+  auto one = [&](const std::string& agent) {
+    errors.clear();
+    std::string text = "<scenario>\n<waypoint id=\"a\" x=\"5\" y=\"0\"/><queue id=\"q\" x=\"9\" y=\"0\"/>\n" + agent +
+                       "\n</scenario>";
+    std::optional<Scenario> r = parse_pedsim("p.xml", text, errors, warnings);
+    return r ? std::string("ok ") + std::to_string(r->person.path.size()) + " " + r->person.queue : errors.at(0);
+  };
+  CHECK(one("<agent x=\"0\" y=\"0\" followed=\"true\"><addwaypoint id=\"a\"/><addqueue id=\"q\"/></agent>") ==
+        "ok 2 q");
+  CHECK(one("<agent x=\"0\" y=\"0\" followed=\"false\"><addwaypoint id=\"a\"/></agent>") == "ok 0 ");
+  CHECK(one("<agent x=\"0\" y=\"0\" n=\"2\" followed=\"true\"><addwaypoint id=\"a\"/></agent>") ==
+        "p.xml:3:1: error: <agent>: the followed person is one person: `n` must be 1");
+  CHECK(one("<agent x=\"0\" y=\"0\" followed=\"yes\"/>") ==
+        "p.xml:3:1: error: <agent>: attribute `followed` must be true or false, not `yes`");
+  CHECK(one("<agent x=\"0\" y=\"0\" followed=\"true\"/>") ==
+        "p.xml:3:1: error: <agent>: the followed person needs an <addwaypoint> to walk to");
+  CHECK(one("<agent x=\"0\" y=\"0\" followed=\"true\" speed=\"0\"><addwaypoint id=\"a\"/></agent>") ==
+        "p.xml:3:1: error: <agent>: attribute `speed` must be above 0 and at most 3 m/s");
+  CHECK(one("<agent x=\"0\" y=\"0\" followed=\"true\"><addwaypoint id=\"b\"/></agent>") ==
+        "p.xml:3:36: error: <addwaypoint>: no waypoint `b`");
+  CHECK(one("<agent x=\"0\" y=\"0\" followed=\"true\"><addwaypoint id=\"a\"/></agent>\n"
+            "<agent x=\"1\" y=\"0\" followed=\"true\"><addwaypoint id=\"a\"/></agent>") ==
+        "p.xml:4:1: error: <agent>: a second followed person: the robot follows one");
+}

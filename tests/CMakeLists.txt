@@ -153,3 +153,9 @@ add_test(NAME install/find-package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/install-test ${NORM_PYTHON})
 set_tests_properties(install/find-package PROPERTIES TIMEOUT 900 PROCESSORS 2)
+
+# A pedsim_ros scenario with a followed person runs in the experiment.
+add_test(NAME experiment/pedsim
+         COMMAND norm experiment -q --no-report --systems norms --seeds 1 --samples 300
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/pedsim-experiment ${PROJECT_SOURCE_DIR}/examples/pedsim/corridor-follow.xml)
+set_tests_properties(experiment/pedsim PROPERTIES PASS_REGULAR_EXPRESSION "corridor-follow.xml +norms +1 ")

@@ -29,6 +29,7 @@
 #include "experiment/table.h"
 #include "norm/compile.h"
 #include "runtime/jit/jit.h"
+#include "sim/pedsim.h"
 #include "sim/scenario.h"
 #include "tools/norm/data_dir.h"
 #include "tools/norm/interrupt.h"
@@ -284,17 +285,21 @@ int load_inputs(const ExperimentArgs& a, Scenarios& scenarios, rt::NetworkPtr& n
   if (norms.empty()) return fmt::print(stderr, "{}", error), 1;
 
   for (const std::string& f : files) {
-    std::vector<std::string> errors;
-    std::optional<sim::Scenario> sc = sim::load_scenario(f, errors);
+    std::vector<std::string> errors, warnings;
+    bool xml = f.size() > 4 && f.compare(f.size() - 4, 4, ".xml") == 0;
+    std::optional<sim::Scenario> sc = xml ? sim::load_pedsim(f, errors, warnings) : sim::load_scenario(f, errors);
     for (const std::string& e : errors) fmt::print(stderr, "{}\n", e);
+    for (const std::string& w : warnings) fmt::print(stderr, "{}\n", w);
     if (!sc) {
       ++bad;
       continue;
     }
     if (sc->person.path.size() < 2) {
-      fmt::print(stderr,
-                 "{}: error: the scenario has no followed person (`person:`): nothing to follow\n",
-                 f);
+      fmt::print(stderr, "{}\n",
+                 xml ? f + ": error: the pedsim scenario names no person to follow: mark one <agent n=\"1\" "
+                           "followed=\"true\"> with its <addwaypoint>s (docs/scenarios.md); `norm sim` runs it as "
+                           "it is"
+                     : f + ": error: the scenario has no followed person (`person:`): nothing to follow");
       ++bad;
       continue;
     }
