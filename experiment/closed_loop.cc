@@ -76,7 +76,7 @@ RunResult run_closed_loop(const RunSpec& spec) {
   nav::PlannerConfig plc;
   plc.robot_radius = lim.radius;
   nav::GlobalPlanner planner(sc.world, plc);
-  nav::MppiConfig mc;
+  nav::MppiConfig mc = cfg.mppi;
   mc.robot = lim;
   mc.samples = cfg.samples;
   mc.steps = cfg.steps;

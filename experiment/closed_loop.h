@@ -18,6 +18,7 @@
 #include "experiment/metrics.h"
 #include "experiment/system.h"
 #include "experiment/trace.h"
+#include "nav/mppi.h"
 #include "nav/velocity_smoother.h"
 #include "norm/agent.h"
 #include "sim/perception.h"
@@ -46,6 +47,10 @@ struct LoopConfig {
   bool nav_shares_perception = false;
   double snapshot_every = 0;      // s between the replay's snapshots (0: none)
   nav::SmootherConfig smoother;  // the velocity smoother, the same in every system
+  // MPPI's tuning: temperature, gamma, the noise and the critics (a Nav2
+  // parameter file's; the run sets the robot, samples, steps, period,
+  // threads and seed from the fields above and the scenario).
+  nav::MppiConfig mppi;
   bool jit = false;  // the norms' network in native code (runtime/jit; the same decisions)
   sim::PerceptionConfig perception;  // its seed is drawn from the run's seed
   MetricParams metrics;

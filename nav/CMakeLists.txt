@@ -1,7 +1,7 @@
 # The navigator: the global planner, the waypoint, the MPPI controller and
 # the velocity smoother (Eigen inside mppi.cc only: no header of it includes Eigen).
 find_package(Eigen3 REQUIRED NO_MODULE)
-add_library(norm_nav planner.cc waypoint.cc mppi.cc worker_pool.cc velocity_smoother.cc)
+add_library(norm_nav planner.cc waypoint.cc mppi.cc worker_pool.cc velocity_smoother.cc nav2_params.cc)
 target_link_libraries(norm_nav PUBLIC norm_sim PRIVATE Eigen3::Eigen)
 norm_warnings(norm_nav)
 # The kernel's loops vectorize only without trapping math (selects, float to

@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 
 #include <charconv>
@@ -27,10 +29,12 @@
 #include "experiment/report.h"
 #include "experiment/sweep.h"
 #include "experiment/table.h"
+#include "nav/nav2_params.h"
 #include "norm/compile.h"
 #include "runtime/jit/jit.h"
 #include "sim/pedsim.h"
 #include "sim/scenario.h"
+#include "sim/text_file.h"
 #include "tools/norm/data_dir.h"
 #include "tools/norm/interrupt.h"
 #include "tools/norm/json.h"
@@ -319,8 +323,46 @@ int load_inputs(const ExperimentArgs& a, Scenarios& scenarios, rt::NetworkPtr& n
 }
 
 // The loop's settings from the options; 0 or the exit code.
-int make_config(const ExperimentArgs& a, exp::LoopConfig& cfg) {
-  cfg.samples = a.samples;
+// "FILE:LINE:COL: ..." messages of one file, errors and warnings together,
+// in the order of the file.
+void print_by_position(const std::string& file, std::vector<std::string> errors,
+                       const std::vector<std::string>& warnings) {
+  errors.insert(errors.end(), warnings.begin(), warnings.end());
+  auto where = [&](const std::string& m) {
+    long line = 0, col = 0;
+    if (m.compare(0, file.size() + 1, file + ":") == 0)
+      std::sscanf(m.c_str() + file.size() + 1, "%ld:%ld", &line, &col);
+    return std::pair{line, col};
+  };
+  std::stable_sort(errors.begin(), errors.end(),
+                   [&](const std::string& x, const std::string& y) { return where(x) < where(y); });
+  for (const std::string& m : errors) fmt::print(stderr, "{}\n", m);
+}
+
+// The navigator's parameters: the Nav2 parameter file, then the flags given
+// over it. `text` gets the file's text, for the sweep's digest.
+int nav_config(const ExperimentArgs& a, exp::LoopConfig& cfg, std::string& text) {
+  std::string error;
+  std::string path = a.nav_params_default ? find_data(a.nav_params, error) : a.nav_params;
+  if (path.empty()) return fmt::print(stderr, "{}", error), 1;
+  std::vector<std::string> errors, warnings;
+  nav::NavParams p = nav::default_nav_params();
+  bool ok = nav::load_nav2_params(path, p, errors, warnings);
+  print_by_position(path, errors, warnings);
+  if (!ok) return 1;
+  if (std::string e = sim::read_text_file(path, text); !e.empty()) return fmt::print(stderr, "{}: {}\n", path, e), 1;
+  cfg.mppi = p.mppi;
+  cfg.samples = a.samples_given ? a.samples : p.mppi.samples;
+  cfg.steps = p.mppi.steps;
+  cfg.control_period = 1.0 / (a.control_rate_given ? a.control_rate : p.control_rate);
+  bool enabled = cfg.smoother.enabled;
+  cfg.smoother = p.smoother;
+  cfg.smoother.enabled = enabled;
+  return 0;
+}
+
+int make_config(const ExperimentArgs& a, exp::LoopConfig& cfg, std::string& nav_text) {
+  if (int rc = nav_config(a, cfg, nav_text)) return rc;
   cfg.decision_every = a.decision_every;
   if (!(a.control_rate >= 1 && a.control_rate <= 1000))
     return fmt::print(stderr, "norm: error: --control-rate must be between 1 and 1000 Hz, not {}\n", a.control_rate), 2;
@@ -329,7 +371,6 @@ int make_config(const ExperimentArgs& a, exp::LoopConfig& cfg) {
     return fmt::print(stderr, "norm: error: --samples must be between 16 and 100000, not {}\n", a.samples), 2;
   if (!(a.noise >= 0 && a.noise <= 10) || !(a.miss >= 0 && a.miss <= 1))
     return fmt::print(stderr, "norm: error: --noise must be in [0, 10] m and --miss in [0, 1]\n"), 2;
-  cfg.control_period = 1.0 / a.control_rate;
   cfg.jit = a.jit;
   if (a.jit && !rt::jit_available())
     return fmt::print(
@@ -355,8 +396,8 @@ struct RunPlan {
   std::vector<exp::Provenance> origins;  // by spec
 };
 int plan_runs(const ExperimentArgs& a, const Scenarios& scenarios, const std::vector<exp::System>& systems,
-              const rt::NetworkPtr& net, const exp::LoopConfig& cfg, std::size_t shard_k, std::size_t shard_n,
-              RunPlan& plan) {
+              const rt::NetworkPtr& net, const exp::LoopConfig& cfg, const std::string& nav_text, std::size_t shard_k,
+              std::size_t shard_n, RunPlan& plan) {
   // Where every record comes from (experiment/provenance.h).
   exp::Provenance from;
   from.build = exp::build_digest();
@@ -365,7 +406,8 @@ int plan_runs(const ExperimentArgs& a, const Scenarios& scenarios, const std::ve
   from.shard = shard_k, from.shards = shard_n;
   std::vector<std::string> scenario_digests;
   exp::Digest sweep;
-  sweep.add(from.norms).add(static_cast<std::uint64_t>(a.seeds)).add(static_cast<std::uint64_t>(a.samples));
+  sweep.add(from.norms).add(static_cast<std::uint64_t>(a.seeds)).add(static_cast<std::uint64_t>(cfg.samples));
+  sweep.add(nav_text);  // the navigator's parameter file
   sweep.add(static_cast<std::uint64_t>(a.decision_every)).add(cfg.control_period).add(a.noise).add(a.miss);
   sweep.add(static_cast<std::uint64_t>(a.jit)).add(a.calibration).add(a.nav_perception);
   for (exp::System s : systems) sweep.add(exp::system_name(s));
@@ -605,15 +647,17 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   rt::NetworkPtr net;
   if (int rc = load_inputs(a, scenarios, net)) return rc;
   exp::LoopConfig cfg;
-  if (int rc = make_config(a, cfg)) return rc;
+  std::string nav_text;
+  if (int rc = make_config(a, cfg, nav_text)) return rc;
   RunPlan plan;
-  if (int rc = plan_runs(a, scenarios, systems, net, cfg, shard_k, shard_n, plan)) return rc;
+  if (int rc = plan_runs(a, scenarios, systems, net, cfg, nav_text, shard_k, shard_n, plan)) return rc;
 
   std::string results_path =
       a.out_dir + "/" + (shard_n > 1 ? fmt::format("results-{}-of-{}.jsonl", shard_k, shard_n) : "results.jsonl");
   // No output may overwrite an input: the norms, the scenarios and their maps, the thesis's table.
   std::string unused;
-  std::vector<std::string> inputs = {norms_file(a, unused), a.thesis};
+  std::vector<std::string> inputs = {norms_file(a, unused), a.thesis,
+                                     a.nav_params_default ? find_data(a.nav_params, unused) : a.nav_params};
   for (const auto& sc : scenarios) inputs.insert(inputs.end(), sc->sources.begin(), sc->sources.end());
   for (const auto& [path, option] : {std::pair{results_path, "-o (results)"}, std::pair{a.results_md, "--results-md"},
                                      std::pair{report_path(a, shard_k, shard_n), "-o (report)"}})

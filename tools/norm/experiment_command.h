@@ -20,9 +20,13 @@ struct ExperimentArgs {
   std::string format = "text";           // text, markdown, csv, json
   bool report = true;           // write DIR/report.html
   bool traces = false;                   // write DIR/traces/SCENARIO-SYSTEM-SEED.csv
-  int samples = 1000;                    // MPPI samples
+  std::string nav_params = "examples/office/nav2_params.yaml";  // the navigator's Nav2 parameter file
+  bool nav_params_default = true;  // not named: looked for in the data folders too
+  int samples = 1000;                    // MPPI samples (when given: over the parameter file's batch_size)
+  bool samples_given = false;
   int decision_every = 1;
-  double control_rate = 20;     // Hz: MPPI and the base's commands (Nav2: 20-30)
+  double control_rate = 20;     // Hz: MPPI and the base's commands (Nav2: 20-30); when given, over the file's
+  bool control_rate_given = false;
   double noise = 0, miss = 0;  // perception: distance noise (m), miss rate
   bool quiet = false;
   bool jit = false;  // the norms in native code (the same results)

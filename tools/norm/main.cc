@@ -159,12 +159,16 @@ int main(int argc, char** argv) {
   cmd_exp->add_flag("!--no-report", experiment.report, "Do not write OUT-DIR/report.html (plots and replay of every run)");
   cmd_exp->add_flag("--traces", experiment.traces,
                     "Write each run's control cycles as CSV in OUT-DIR/traces/");
+  cmd_exp->add_option("--nav-params", experiment.nav_params,
+                      "the navigator's parameters as a Nav2 parameter file (controller_server's MPPI block, its "
+                      "critics, velocity_smoother; docs/navigation.md); default examples/office/nav2_params.yaml");
   cmd_exp->add_option("--samples", experiment.samples,
-                      "MPPI samples per cycle (default 1000, as Nav2)");
+                      "MPPI samples per cycle (default: the parameter file's batch_size, 1000 as Nav2)");
   cmd_exp->add_option("--decision-every", experiment.decision_every,
                       "control cycles per decision (default 1)");
   cmd_exp->add_option("--control-rate", experiment.control_rate,
-                      "Hz of the controller and the base's commands (default 20, Nav2's); the simulation steps at "
+                      "Hz of the controller and the base's commands (default: the parameter file's "
+                      "controller_frequency, 20 as Nav2's); the simulation steps at "
                       "the scenario's time_step, so a period shorter than it is rounded up to it");
   cmd_exp->add_option("--noise", experiment.noise,
                       "perception: standard deviation of distance errors, m");
@@ -234,6 +238,9 @@ int main(int argc, char** argv) {
   if (cmd_merge->parsed()) return norm::cli::run_merge(merge);
   if (cmd_exp->parsed()) {
     experiment.norms_default = cmd_exp->count("--norms") == 0;
+    experiment.nav_params_default = cmd_exp->count("--nav-params") == 0;
+    experiment.samples_given = cmd_exp->count("--samples") > 0;
+    experiment.control_rate_given = cmd_exp->count("--control-rate") > 0;
     std::string line = "norm";
     for (const std::string& a : args) line += " " + a;
     return norm::cli::run_experiment(experiment, line);
