@@ -265,3 +265,17 @@ def test_closed_loop_from_python_frames():
     after = [g for (_, g, s, _, _) in log if s == "corridor-pursuit"]
     assert after and after[-1] < after[0]
     assert min(g for (_, g, _, _, _) in log) >= 1.2 - 1e-9  # the follow distance is kept
+
+
+def test_the_readme_example_runs_and_prints_what_the_readme_says(capsys, monkeypatch):
+    readme = open(os.path.join(ROOT, "README.md")).read()
+    block = re.search(r"```python\n(.*?)```", readme, re.S).group(1)
+    assert len([line for line in block.splitlines() if line.strip()]) <= 10
+    monkeypatch.chdir(ROOT)
+    exec(compile(block, "README.md", "exec"), {})
+    out = capsys.readouterr().out.splitlines()
+    assert out[0] == "pursuit 1.0 ['pursuit']"
+    assert out[1].startswith("crowded-environment 0.4 ")
+    assert out[2] == "follow 0.4 ['follow']"
+    assert "`pursuit` does not match" in out[3]
+    assert "<- the first condition that fails" in "\n".join(out)
