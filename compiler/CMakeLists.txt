@@ -1,5 +1,5 @@
 # The front end, one library per pipeline stage.
-add_library(norm_diag diag/source.cc diag/diagnostic.cc diag/suggest.cc diag/render.cc diag/input_file.cc)
+add_library(norm_diag diag/source.cc diag/diagnostic.cc diag/suggest.cc diag/render.cc diag/input_file.cc diag/codes.cc)
 norm_public_library(norm_diag diag)
 target_link_libraries(norm_diag PUBLIC fmt::fmt)
 norm_warnings(norm_diag)

@@ -1,5 +1,7 @@
 #include "sim/occupancy.h"
 
+#include <png.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -171,7 +173,8 @@ bool load_ros_map(const std::string& path, std::vector<Segment>& walls, std::str
   Pgm px;
   if (std::string why = read_text_file(img, bytes, InputLimits::kImageBytes); !why.empty())
     return error = path + ": image `" + image->scalar + "`: " + why, false;
-  if (!parse_pgm(bytes, px, e, InputLimits::kMapCells))
+  bool png = bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+  if (!(png ? parse_png(bytes, px, e, InputLimits::kMapCells) : parse_pgm(bytes, px, e, InputLimits::kMapCells)))
     return error = path + ": image `" + image->scalar + "`: " + e, false;
   bytes = {};
   std::vector<std::vector<bool>> occ(static_cast<std::size_t>(px.height));
@@ -189,6 +192,36 @@ bool load_ros_map(const std::string& path, std::vector<Segment>& walls, std::str
     return walls.clear(), error = path + ": image `" + image->scalar + "`: its occupied cells make more than the limit of " +
                                   std::to_string(InputLimits::kWalls) + " wall segments",
            false;
+  return true;
+}
+
+bool parse_png(const std::string& bytes, Pgm& img, std::string& error, std::size_t max_cells) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  // The simplified API reports failures in png.message (no longjmp here).
+  if (!png_image_begin_read_from_memory(&png, bytes.data(), bytes.size())) {
+    error = std::string("not a PNG file libpng can read: ") + png.message;
+    return false;
+  }
+  if (png.width == 0 || png.height == 0 || png.width > static_cast<png_uint_32>(InputLimits::kMapSide) ||
+      png.height > static_cast<png_uint_32>(InputLimits::kMapSide) ||
+      static_cast<std::size_t>(png.width) * png.height > max_cells) {
+    error = "the image is " + std::to_string(png.width) + " x " + std::to_string(png.height) +
+            " pixels, over the limit of " + std::to_string(InputLimits::kMapSide) + " a side and " +
+            std::to_string(max_cells) + " in all";
+    png_image_free(&png);
+    return false;
+  }
+  png.format = PNG_FORMAT_GRAY;
+  img.width = png.width, img.height = png.height, img.maxval = 255;
+  img.pixels.assign(PNG_IMAGE_SIZE(png), 0);
+  png_color white{255, 255, 255};
+  if (!png_image_finish_read(&png, &white, img.pixels.data(), 0, nullptr)) {
+    error = std::string("a broken PNG file: ") + png.message;
+    img = {};
+    png_image_free(&png);
+    return false;
+  }
   return true;
 }
 

@@ -1,4 +1,4 @@
-// ROS map_server maps (a YAML file naming a PGM image), which users of Nav2
+// ROS map_server maps (a YAML file naming a PGM or PNG image), which users of Nav2
 // already have, as walls: the boundary between occupied and free cells,
 // merged into straight segments, so the distance field, line of sight and
 // collisions work as with hand-written walls.
@@ -35,5 +35,10 @@ struct Pgm {
 // size is checked against `max_cells` and against the bytes that follow it
 // before the pixels are allocated.
 bool parse_pgm(const std::string& bytes, Pgm& image, std::string& error, std::size_t max_cells);
+// A PNG image (libpng), as map_server takes one: any bit depth or colour
+// type, turned to 8-bit grey (colours averaged as libpng weighs them,
+// alpha composed over white); the size checked against `max_cells` before
+// the pixels are decoded.
+bool parse_png(const std::string& bytes, Pgm& image, std::string& error, std::size_t max_cells);
 
 }  // namespace norm::sim

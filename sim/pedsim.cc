@@ -12,140 +12,12 @@
 #include "sim/limits.h"
 #include "sim/random.h"
 #include "sim/text_file.h"
+#include "sim/xml.h"
 
 namespace norm::sim {
 namespace {
 
-struct Element {
-  std::string name;
-  std::vector<std::pair<std::string, std::string>> attrs;
-  std::vector<Element> children;
-  int line = 0, col = 0;
-  const std::string* attr(const std::string& k) const {
-    for (const auto& [a, v] : attrs)
-      if (a == k) return &v;
-    return nullptr;
-  }
-};
-
-// A small XML reader: elements, attributes, comments, the declaration.
-// Text content is skipped (pedsim files have none that matters).
-class Xml {
- public:
-  Xml(const std::string& t) : t_(t) {}
-  bool parse(Element& root, std::string& error, int& line, int& col) {
-    skip_misc();
-    if (!element(root, 0)) {
-      where(err_at_, line, col);
-      error = err_;
-      return false;
-    }
-    skip_misc();
-    if (at_ < t_.size()) {
-      where(at_, line, col);
-      error = "text after the root element";
-      return false;
-    }
-    return true;
-  }
-
- private:
-  // Line and column of `pos`, counted on from the last position asked
-  // for (elements are asked for in file order, so the whole file is
-  // scanned once, not once an element).
-  void where(std::size_t pos, int& line, int& col) {
-    if (pos < mark_) mark_ = 0, mark_line_ = 1, mark_col_ = 1;
-    for (; mark_ < pos && mark_ < t_.size(); ++mark_) {
-      if (t_[mark_] == '\n') ++mark_line_, mark_col_ = 1;
-      else ++mark_col_;
-    }
-    line = mark_line_, col = mark_col_;
-  }
-  bool fail(std::string m) {
-    if (err_.empty()) err_ = std::move(m), err_at_ = at_;
-    return false;
-  }
-  void ws() {
-    while (at_ < t_.size() && std::isspace(static_cast<unsigned char>(t_[at_]))) ++at_;
-  }
-  void skip_misc() {
-    while (true) {
-      ws();
-      if (t_.compare(at_, 4, "<!--") == 0) {
-        std::size_t e = t_.find("-->", at_ + 4);
-        at_ = e == std::string::npos ? t_.size() : e + 3;
-      } else if (t_.compare(at_, 2, "<?") == 0) {
-        std::size_t e = t_.find("?>", at_ + 2);
-        at_ = e == std::string::npos ? t_.size() : e + 2;
-      } else {
-        return;
-      }
-    }
-  }
-  std::string name() {
-    std::size_t s = at_;
-    while (at_ < t_.size() && (std::isalnum(static_cast<unsigned char>(t_[at_])) || t_[at_] == '_' || t_[at_] == '-' ||
-                               t_[at_] == ':' || t_[at_] == '.'))
-      ++at_;
-    return t_.substr(s, at_ - s);
-  }
-  bool element(Element& e, int depth) {
-    if (depth > 32) return fail("nested too deeply");
-    if (++elements_ > InputLimits::kXmlElements)
-      return fail("more than the limit of " + std::to_string(InputLimits::kXmlElements) + " elements");
-    if (at_ >= t_.size() || t_[at_] != '<') return fail("expected an element");
-    std::size_t start = at_;
-    ++at_;
-    e.name = name();
-    int l, c;
-    where(start, l, c);
-    e.line = l, e.col = c;
-    if (e.name.empty()) return fail("expected an element name after `<`");
-    while (true) {
-      ws();
-      if (at_ >= t_.size()) return fail("unterminated element <" + e.name + ">");
-      if (t_.compare(at_, 2, "/>") == 0) return at_ += 2, true;
-      if (t_[at_] == '>') break;
-      std::string a = name();
-      if (a.empty()) return fail("expected an attribute name in <" + e.name + ">");
-      ws();
-      if (at_ >= t_.size() || t_[at_] != '=') return fail("expected `=` after attribute " + a);
-      ++at_;
-      ws();
-      if (at_ >= t_.size() || (t_[at_] != '"' && t_[at_] != '\'')) return fail("expected a quoted value for " + a);
-      char q = t_[at_++];
-      std::size_t end = t_.find(q, at_);
-      if (end == std::string::npos) return fail("unterminated value of " + a);
-      e.attrs.emplace_back(a, t_.substr(at_, end - at_));
-      at_ = end + 1;
-    }
-    ++at_;  // >
-    while (true) {
-      skip_misc();
-      // skip text
-      while (at_ < t_.size() && t_[at_] != '<') ++at_;
-      if (at_ >= t_.size()) return fail("<" + e.name + "> is not closed");
-      if (t_.compare(at_, 4, "<!--") == 0 || t_.compare(at_, 2, "<?") == 0) continue;
-      if (t_.compare(at_, 2, "</") == 0) {
-        at_ += 2;
-        std::string n = name();
-        ws();
-        if (n != e.name) return fail("</" + n + "> closes <" + e.name + ">");
-        if (at_ >= t_.size() || t_[at_] != '>') return fail("expected `>`");
-        ++at_;
-        return true;
-      }
-      e.children.emplace_back();
-      if (!element(e.children.back(), depth + 1)) return false;
-    }
-  }
-
-  const std::string& t_;
-  std::size_t at_ = 0, err_at_ = 0, elements_ = 0;
-  std::size_t mark_ = 0;
-  int mark_line_ = 1, mark_col_ = 1;
-  std::string err_;
-};
+using Element = XmlElement;
 
 class Importer {
  public:
@@ -360,7 +232,7 @@ std::optional<Scenario> parse_pedsim(const std::string& file, const std::string&
   Element root;
   std::string error;
   int line = 0, col = 0;
-  if (!Xml(text).parse(root, error, line, col)) {
+  if (!parse_xml(text, root, error, line, col)) {
     errors.push_back(printable(file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: " + error, false));
     return std::nullopt;
   }

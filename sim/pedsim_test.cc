@@ -82,3 +82,22 @@ TEST_CASE("<agent followed=\"true\"> is the person the robot follows") {
             "<agent x=\"1\" y=\"0\" followed=\"true\"><addwaypoint id=\"a\"/></agent>") ==
         "p.xml:4:1: error: <agent>: a second followed person: the robot follows one");
 }
+
+TEST_CASE("the XML is read as XML: a DOCTYPE, entity and character references") {
+  std::vector<std::string> errors, warnings;
+  std::optional<Scenario> s = parse_pedsim(
+      "p.xml",
+      "<?xml version=\"1.0\"?>\n<!DOCTYPE scenario [ <!ENTITY far \"40\"> ]>\n<scenario>\n"
+      "  <waypoint id=\"a&amp;b\" x=\"&far;\" y=\"&#51;\" r=\"1\"/>\n"
+      "  <agent x=\"4\" y=\"3\"><addwaypoint id=\"a&amp;b\"/></agent>\n</scenario>\n",
+      errors, warnings);
+  REQUIRE(s.has_value());
+  CHECK(errors.empty());
+  REQUIRE(s->pedestrians.size() == 1);
+  REQUIRE(s->pedestrians[0].waypoints.size() == 1);
+  CHECK(s->pedestrians[0].waypoints[0].at == Vec2{40, 3});
+  // errors keep their line and column
+  errors.clear();
+  CHECK_FALSE(parse_pedsim("p.xml", "<scenario>\n  <agent x=\"1\" y=\"1\">\n</scenario>\n", errors, warnings));
+  CHECK(errors == std::vector<std::string>{"p.xml:3:3: error: this end tag does not close <agent>, opened at 2:3"});
+}

@@ -159,3 +159,16 @@ add_test(NAME experiment/pedsim
          COMMAND norm experiment -q --no-report --systems norms --seeds 1 --samples 300
                  -o ${CMAKE_CURRENT_BINARY_DIR}/pedsim-experiment ${PROJECT_SOURCE_DIR}/examples/pedsim/corridor-follow.xml)
 set_tests_properties(experiment/pedsim PROPERTIES PASS_REGULAR_EXPRESSION "corridor-follow.xml +norms +1 ")
+
+# `norm test --format=junit` against the JUnit XML schema (xmllint).
+add_test(NAME test/junit
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/junit_test.sh $<TARGET_FILE:norm> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/junit-test)
+
+# The documentation stands alone: links that resolve, no outside drafts.
+add_test(NAME docs/standalone COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py ${PROJECT_SOURCE_DIR})
+
+# The robot in `norm sim --record`; everyone's position with --trace-people.
+add_test(NAME sim/record-robot-and-people
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/record_test.sh $<TARGET_FILE:norm> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/record-test)

@@ -59,6 +59,11 @@ def cases():
            "5000000 waypoints in all, over the limit of 4000000")
     yield ("pedsim: 1.1 M elements", [norm, "sim", write("elements.xml", "<scenario>" + "<a/>" * 1_100_000 + "</scenario>")],
            "more than the limit of 1000000 elements")
+    laughs = "".join(f'<!ENTITY l{i} "' + f"&l{i - 1};" * 10 + '">' for i in range(1, 12))
+    yield ("pedsim: entities that expand to 10^11 bytes",
+           [norm, "sim", write("laughs.xml", f'<?xml version="1.0"?><!DOCTYPE s [<!ENTITY l0 "lol">{laughs}]>'
+                                             f'<scenario><waypoint id="&l11;" x="1" y="1"/></scenario>')],
+           "amplification")
     yield ("pedsim: a 17 MiB file", [norm, "sim", write("big.xml", "<scenario>" + " " * (17 << 20) + "</scenario>")],
            "over the limit of 16777216")
     yield ("map: a 20000 x 20000 header in 19 bytes", [norm, "sim", map_scenario("huge", b"P5\n20000 20000\n255\n")],

@@ -6,6 +6,7 @@ pkgs=(
   antlr4 libantlr4-runtime-dev     # the parser generator and its C++ runtime
   libfmt-dev libcli11-dev nlohmann-json3-dev libeigen3-dev
   libyaml-dev                      # scenario files
+  libexpat1-dev libpng-dev         # pedsim XML scenarios; PNG maps (as map_server reads them)
   doctest-dev libbenchmark-dev     # tests and benchmarks
   clang-14 libclang-rt-14-dev      # the libFuzzer target
   llvm-14-dev                      # the optional JIT (NORM_ENABLE_JIT: on when found)
@@ -13,6 +14,7 @@ pkgs=(
   slurm-wlm munge parallel         # sweeps on a one-node Slurm cluster and under GNU parallel (tests/cluster/*)
   python3                          # the cluster tests' record comparison, tools/results.sh
   python3-dev pybind11-dev python3-pytest   # the Python module (python/) and its tests
+  libxml2-utils                    # xmllint: `norm test --format=junit` checked against tests/junit.xsd
 )
 # npm brings the report's plotting library (experiment/report/package.json);
 # a machine that has npm from elsewhere keeps it.

@@ -208,13 +208,34 @@ X never proposed together (computed), ? proposed together without a preference,
 
 namespace {
 
+// One CSV record's fields (RFC 4180: a field in double quotes may hold
+// commas, and "" stands for one quote); spaces around a field are dropped.
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out(1);
-  for (char c : line) {
-    if (c == ',') out.emplace_back();
-    else if (c != '\r') out.back() += c;
+  std::vector<bool> quoted(1, false);
+  bool in_quotes = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    char c = line[i];
+    if (in_quotes) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
+      else if (c == '"') in_quotes = false;
+      else out.back() += c;
+    } else if (c == '"' && out.back().find_first_not_of(' ') == std::string::npos) {
+      out.back().clear();
+      in_quotes = true;
+      quoted.back() = true;
+    } else if (c == ',') {
+      out.emplace_back();
+      quoted.push_back(false);
+    } else if (c != '\r') {
+      out.back() += c;
+    }
   }
-  for (auto& f : out) {
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    std::string& f = out[k];
+    if (quoted[k]) {  // what follows the closing quote (spaces) is dropped; the inside is kept as it is
+      continue;
+    }
     while (!f.empty() && f.front() == ' ') f.erase(f.begin());
     while (!f.empty() && f.back() == ' ') f.pop_back();
   }
@@ -230,6 +251,12 @@ std::string mirror(std::string c) {
 }  // namespace
 
 std::string matrix_compare_markdown(const Matrix& m, const std::string& csv, std::string& error) {
+  std::size_t differ = 0;
+  return matrix_compare_markdown(m, csv, error, differ);
+}
+
+std::string matrix_compare_markdown(const Matrix& m, const std::string& csv, std::string& error,
+                                    std::size_t& differ) {
   std::vector<std::vector<std::string>> rows;
   std::string line;
   for (char c : csv + "\n") {
@@ -295,6 +322,7 @@ std::string matrix_compare_markdown(const Matrix& m, const std::string& csv, std
   out += "\nEach cell is the computed relation of the row to the column; where the given matrix "
          "differs, the computed cell is bold and the given one follows in parentheses.\n\n";
   out += fmt::format("{} of {} pairs differ.\n\n", diffs.size(), n * (n - 1) / 2);
+  differ = diffs.size();
   for (auto [i, j] : diffs) {
     const std::string &c = m.cell[i][j], &g = given[i][j];
     std::string why;

@@ -30,5 +30,8 @@ std::string matrix_html(const Matrix& m, const std::string& title);
 // they should). Returns Markdown: both matrices cell by cell and every
 // difference explained with its witness; `error` is set on a bad CSV.
 std::string matrix_compare_markdown(const Matrix& m, const std::string& csv, std::string& error);
+// The same, with the number of pairs that differ in `differ`.
+std::string matrix_compare_markdown(const Matrix& m, const std::string& csv, std::string& error,
+                                    std::size_t& differ);
 
 }  // namespace norm

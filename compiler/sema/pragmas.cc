@@ -4,16 +4,15 @@
 
 #include <algorithm>
 
+#include "compiler/diag/codes.h"
 #include "compiler/diag/suggest.h"
 #include "compiler/sema/context.h"
 
 namespace norm::sema {
 
 void apply_pragmas(Context& cx) {
-  // The warnings a program can get (front end and analysis).
-  static const std::vector<std::string> codes = {
-      "unused-behavior", "no-actions", "shadowed-value", "conflict", "missing", "gap",
-      "unreachable", "dead", "redundant", "analysis-unknown", "tier-override"};
+  // The warnings (and notes) a program can get, front end and analysis.
+  static const std::vector<std::string> codes = adjustable_codes();
   cx.each<ast::Pragma>([&](const ast::Pragma& pr) {
     if (pr.kind.text != "warning") {
       cx.diags.error("unknown-pragma", pr.kind.loc,

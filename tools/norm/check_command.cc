@@ -14,6 +14,7 @@
 #include "compiler/analysis/findings.h"
 #include "compiler/analysis/matrix.h"
 #include "compiler/diag/render.h"
+#include "tools/norm/norm_source.h"
 #include "tools/norm/sarif.h"
 #include "compiler/sema/compile.h"
 #include "compiler/sema/dump.h"
@@ -29,7 +30,12 @@ int run_check(const CheckArgs& args) {
     DiagnosticBag diags(args.diag);
     CompileOptions opts;
     opts.stdlib_dir = args.stdlib_dir;
-    std::optional<Program> program = compile_file(file, sm, diags, opts);
+    if (std::string e = not_norm_source(file); !e.empty()) {
+      fmt::print(stderr, "{}", e);
+      status = 1;
+      continue;
+    }
+    std::optional<Program> program = compile_arg(file, sm, diags, opts);
     if (program && args.analysis) {
       auto t0 = std::chrono::steady_clock::now();
       AnalysisOptions aopts;
@@ -56,7 +62,7 @@ int run_check(const CheckArgs& args) {
     }
     if (args.format == "text") {
       std::string summary = render_summary(diags);
-      if (!summary.empty()) fmt::print(stderr, "{}: {}\n", file, summary);
+      if (!summary.empty()) fmt::print(stderr, "{}: {}\n", is_stdin(file) ? "<stdin>" : file, summary);
     }
     if (!program || diags.has_errors()) {
       status = 1;
@@ -73,7 +79,8 @@ int run_matrix(const MatrixArgs& args) {
   DiagnosticBag diags;
   CompileOptions opts;
   opts.stdlib_dir = args.stdlib_dir;
-  std::optional<Program> program = compile_file(args.file, sm, diags, opts);
+  if (std::string e = not_norm_source(args.file); !e.empty()) return fmt::print(stderr, "{}", e), 1;
+  std::optional<Program> program = compile_arg(args.file, sm, diags, opts);
   bool color = isatty(fileno(stderr)) && std::getenv("NO_COLOR") == nullptr;
   for (const Diagnostic& d : diags.all()) fmt::print(stderr, "{}", render_text(d, sm, color));
   if (!program) return 1;
@@ -86,13 +93,14 @@ int run_matrix(const MatrixArgs& args) {
     if (std::string why = read_input_file(args.compare, std::size_t{16} << 20, text); !why.empty())
       return fmt::print(stderr, "norm: error: cannot read `{}`: {}\n", args.compare, why), 1;
     std::string error;
-    std::string md = matrix_compare_markdown(m, text, error);
+    std::size_t differ = 0;
+    std::string md = matrix_compare_markdown(m, text, error, differ);
     if (!error.empty()) {
       fmt::print(stderr, "{}: error: {}\n", args.compare, error);
-      return 1;
+      return 2;
     }
     fmt::print("{}", md);
-    return 0;
+    return differ ? 1 : 0;  // as diff does: 1 when they differ
   }
   if (args.format == "markdown") fmt::print("{}", matrix_markdown(m));
   else if (args.format == "csv") fmt::print("{}", matrix_csv(m));

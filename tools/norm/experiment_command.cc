@@ -381,6 +381,7 @@ int make_config(const ExperimentArgs& a, exp::LoopConfig& cfg, std::string& nav_
   cfg.perception.distance_noise = a.noise;
   cfg.perception.miss_rate = a.miss;
   if (a.report) cfg.snapshot_every = 0.25;
+  if (a.trace_people) cfg.snapshot_every = cfg.control_period;  // everyone, every cycle
   if (a.report && !exp::report_available())
     return fmt::print(
                stderr,
@@ -442,7 +443,7 @@ int plan_runs(const ExperimentArgs& a, const Scenarios& scenarios, const std::ve
 // OUT-DIR/traces/SCENARIO-SYSTEM-SEED.csv of one run, written as the run
 // ends (so an interrupted sweep keeps the traces of its finished runs);
 // "" or the error.
-std::string write_trace(const std::string& out_dir, const exp::RunResult& r) {
+std::string write_trace(const std::string& out_dir, const exp::RunResult& r, bool people) {
   // the scenario's name is input data: one safe file name, inside traces/
   std::string path = fmt::format("{}/traces/{}.csv", out_dir,
                                  safe_file_name(fmt::format("{}-{}-{}", r.scenario, r.system, r.seed)));
@@ -456,7 +457,23 @@ std::string write_trace(const std::string& out_dir, const exp::RunResult& r) {
         q.t, q.x, q.y, q.heading, q.v, q.w, q.cmd_v, q.ess, q.limit, q.admissible, q.norm_limit, q.target_distance,
         std::min(q.nearest, 99.0), q.goal_x, q.goal_y,
         q.op < 0 ? std::string() : r.trace.operators[static_cast<std::size_t>(q.op)], r.trace.outcomes[q.outcome]);
-  return write_atomically(path, text);
+  if (std::string e = write_atomically(path, text); !e.empty() || r.trace.snapshots.empty() || !people) return e;
+  // --trace-people: everyone's position each control cycle, JSON Lines
+  // (the robot from the cycle's sample, the people from the snapshot).
+  std::string jsonl;
+  std::size_t k = 0;
+  for (const exp::Snapshot& sn : r.trace.snapshots) {
+    while (k + 1 < r.trace.samples.size() && r.trace.samples[k].t + 1e-9 < sn.t) ++k;
+    const exp::Sample& q = r.trace.samples[k];
+    jsonl += fmt::format("{{\"t\":{:.2f},\"robot\":{{\"x\":{:.4f},\"y\":{:.4f},\"heading\":{:.4f},\"v\":{:.4f}}},"
+                         "\"people\":[",
+                         sn.t, q.x, q.y, q.heading, q.v);
+    for (std::size_t i = 0; i < sn.people.size(); ++i)
+      jsonl += fmt::format("{}{{\"id\":{},\"x\":{:.4f},\"y\":{:.4f}{}}}", i ? "," : "", i + 1, sn.people[i].x,
+                           sn.people[i].y, i == r.trace.followed ? ",\"followed\":true" : "");
+    jsonl += "]}\n";
+  }
+  return write_atomically(path.substr(0, path.size() - 4) + "-people.jsonl", jsonl);
 }
 
 std::string report_path(const ExperimentArgs& a, std::size_t shard_k, std::size_t shard_n) {
@@ -596,7 +613,7 @@ int run_plan(const ExperimentArgs& a, const RunPlan& plan, const std::map<std::s
         progress.done(r);
         std::string e = r.error;
         if (e.empty() && !out.file.add(exp::run_json(record_of(a, plan, index[j], r)), e)) e = "norm: error: " + e + "\n";
-        if (e.empty() && a.traces && !(e = write_trace(a.out_dir, r)).empty()) e = "norm: error: " + e + "\n";
+        if (e.empty() && a.traces && !(e = write_trace(a.out_dir, r, a.trace_people)).empty()) e = "norm: error: " + e + "\n";
         if (!e.empty() && run_error.empty()) run_error = e;
         if (e.empty()) ++finished;
         if (!a.report) r.trace = {};  // the report is their only reader now

@@ -20,6 +20,7 @@ struct ExperimentArgs {
   std::string format = "text";           // text, markdown, csv, json
   bool report = true;           // write DIR/report.html
   bool traces = false;                   // write DIR/traces/SCENARIO-SYSTEM-SEED.csv
+  bool trace_people = false;             // and ...-people.jsonl: everyone's position each cycle
   std::string nav_params = "examples/office/nav2_params.yaml";  // the navigator's Nav2 parameter file
   bool nav_params_default = true;  // not named: looked for in the data folders too
   int samples = 1000;                    // MPPI samples (when given: over the parameter file's batch_size)

@@ -3,26 +3,34 @@
 
 #include <CLI/CLI.hpp>
 #include <cstring>
+#include <optional>
 
 #include "compiler/diag/diagnostic.h"
 #include "tools/norm/check_command.h"
+#include "tools/norm/cli_front.h"
 #include "tools/norm/experiment_command.h"
 #include "tools/norm/runtime_commands.h"
 #include "tools/norm/sim_command.h"
+#include "tools/norm/test_command.h"
 
 namespace {
 
 // Pulls the compiler-style warning flags (-Werror, -Werror=CODE, -Wno-CODE,
 // -WCODE) out of argv before CLI11 sees them.
 bool take_warning_flags(std::vector<std::string>& args, norm::DiagnosticOptions& opts,
-                        std::string& bad) {
+                        std::vector<std::string>& taken, std::string& bad) {
   std::vector<std::string> rest;
   for (const std::string& a : args) {
-    if (a.rfind("-W", 0) != 0 || a.size() < 3) {
+    if (a.rfind("-W", 0) != 0) {
       rest.push_back(a);
       continue;
     }
+    taken.push_back(a);
     std::string w = a.substr(2);
+    if (w.empty()) {
+      bad = a;
+      return false;
+    }
     if (w == "error") opts.warnings_as_errors = true;
     else if (w.rfind("error=", 0) == 0) opts.per_code[w.substr(6)] = norm::Severity::Error;
     else if (w.rfind("no-", 0) == 0) opts.per_code[w.substr(3)] = std::nullopt;
@@ -43,8 +51,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   norm::cli::CheckArgs check;
   std::string bad;
-  if (!take_warning_flags(args, check.diag, bad)) {
-    fmt::print(stderr, "norm: unknown warning flag `{}`\n", bad);
+  std::vector<std::string> warning_flags;
+  if (!take_warning_flags(args, check.diag, warning_flags, bad)) {
+    fmt::print(stderr, "{}", norm::cli::check_warning_flag(bad));
     return 2;
   }
 
@@ -59,7 +68,8 @@ int main(int argc, char** argv) {
   cmd_check->add_option("--format", check.format,
                         "Diagnostics as text (stderr), json (stdout, one object a line) or sarif (SARIF 2.1.0 on stdout)")
       ->check(CLI::IsMember({"text", "json", "sarif", "dot"}));
-  cmd_check->add_flag("!--no-analysis", check.analysis, "Skip the preference analysis (conflict, missing, gap, ...)");
+  cmd_check->add_flag_callback("--no-analysis", [&] { check.analysis = false; },
+                               "Skip the preference analysis (conflict, missing, gap, ...)");
   cmd_check->add_flag("--stats", check.stats, "Print the size and time of the preference analysis");
   cmd_check
       ->add_option(
@@ -115,7 +125,10 @@ int main(int argc, char** argv) {
 
   norm::cli::TestArgs test;
   CLI::App* cmd_test = app.add_subcommand("test", "Run the `test` blocks of .norm files");
-  cmd_test->add_option("files", test.files, ".norm files")->required();
+  cmd_test->add_option("files", test.files, ".norm files, or folders to search for them")->required();
+  cmd_test->add_option("-k", test.keywords, "Only the tests whose name contains this text (repeatable: any of them)");
+  cmd_test->add_option("--format", test.format, "text (default) or junit (JUnit XML on stdout, for CI servers)")
+      ->check(CLI::IsMember({"text", "junit"}));
   cmd_test->add_flag("-v,--verbose", test.verbose, "List the tests that pass too");
   cmd_test->add_option("--stdlib", test.stdlib_dir, "Read std.* modules from this folder");
 
@@ -156,9 +169,13 @@ int main(int argc, char** argv) {
                       "folder of results.jsonl, report.html and traces/ (default norm-results)");
   cmd_exp->add_option("--format", experiment.format, "tables as text, markdown, csv or json")
       ->check(CLI::IsMember({"text", "markdown", "csv", "json"}));
-  cmd_exp->add_flag("!--no-report", experiment.report, "Do not write OUT-DIR/report.html (plots and replay of every run)");
+  cmd_exp->add_flag_callback("--no-report", [&] { experiment.report = false; },
+                             "Do not write OUT-DIR/report.html (plots and replay of every run)");
   cmd_exp->add_flag("--traces", experiment.traces,
                     "Write each run's control cycles as CSV in OUT-DIR/traces/");
+  cmd_exp->add_flag("--trace-people", experiment.trace_people,
+                    "With --traces: also the robot's and every person's position each cycle, "
+                    "OUT-DIR/traces/RUN-people.jsonl");
   cmd_exp->add_option("--nav-params", experiment.nav_params,
                       "the navigator's parameters as a Nav2 parameter file (controller_server's MPPI block, its "
                       "critics, velocity_smoother; docs/navigation.md); default examples/office/nav2_params.yaml");
@@ -203,6 +220,7 @@ int main(int argc, char** argv) {
   cmd_merge->add_option("-o,--output", merge.output,
                         "Also write the joined records, in the sweep's order, to this JSON Lines file");
 
+  if (std::optional<int> rc = norm::cli::front(app, args, warning_flags)) return *rc;
   std::vector<const char*> cargv = {argv[0]};
   for (const std::string& a : args) cargv.push_back(a.c_str());
   try {
@@ -214,8 +232,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
+    return norm::cli::parse_error(app, args, e);
   }
   if (cmd_check->parsed()) {
     if (check.format == "dot" && check.dump != "rete") {
@@ -237,6 +254,8 @@ int main(int argc, char** argv) {
   if (cmd_matrix->parsed()) return norm::cli::run_matrix(matrix);
   if (cmd_merge->parsed()) return norm::cli::run_merge(merge);
   if (cmd_exp->parsed()) {
+    if (experiment.trace_people && !experiment.traces)
+      return fmt::print(stderr, "norm: error: --trace-people goes with --traces\n"), 2;
     experiment.norms_default = cmd_exp->count("--norms") == 0;
     experiment.nav_params_default = cmd_exp->count("--nav-params") == 0;
     experiment.samples_given = cmd_exp->count("--samples") > 0;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -42,13 +44,16 @@ namespace norm::cli {
 std::string write_atomically(const std::string& path, const std::string& text) {
   std::string tmp = path + ".tmp";
   {
+    errno = 0;
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    int open_errno = errno;
     out << text;
     out.flush();
     if (!out) {
+      int e = open_errno ? open_errno : errno;
       std::error_code ec;
       std::filesystem::remove(tmp, ec);
-      return fmt::format("cannot write `{}`", tmp);
+      return fmt::format("cannot write `{}`: {}", path, e ? std::strerror(e) : "the write failed");
     }
   }
   std::error_code ec;

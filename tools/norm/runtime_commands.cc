@@ -13,6 +13,7 @@
 #include "compiler/diag/printable.h"
 #include "compiler/diag/render.h"
 #include "compiler/rete/build_network.h"
+#include "compiler/rete/lower.h"
 #include "compiler/rete/norm_tests.h"
 #include "runtime/dump.h"
 #include "runtime/network.h"
@@ -20,6 +21,7 @@
 #include "tools/norm/facts.h"
 #include "tools/norm/json.h"
 #include "tools/norm/line_reader.h"
+#include "tools/norm/norm_source.h"
 
 namespace norm::cli {
 namespace {
@@ -31,7 +33,15 @@ BuiltNetwork load(const std::string& file, const std::string& stdlib_dir) {
   CompileOptions opts;
   opts.stdlib_dir = stdlib_dir;
   std::string error;
-  BuiltNetwork b = build_network(file, sm, diags, error, opts);
+  if (std::string e = not_norm_source(file, true); !e.empty()) return fmt::print(stderr, "{}", e), BuiltNetwork{};
+  BuiltNetwork b;
+  if (is_stdin(file)) {
+    b.program = compile_arg(file, sm, diags, opts);
+    if (b.program) b.network = std::make_shared<const rt::Network>(lower(*b.program, &sm));
+    else error = "<stdin>: the program has errors";
+  } else {
+    b = build_network(file, sm, diags, error, opts);
+  }
   bool color = isatty(fileno(stderr)) && std::getenv("NO_COLOR") == nullptr;
   for (const Diagnostic& d : diags.all())
     if (d.severity == Severity::Error) fmt::print(stderr, "{}", render_text(d, sm, color));
@@ -76,12 +86,10 @@ int run_build(const BuildArgs& args) {
     out += ".normc";
   }
   if (std::string e = refuse_overwrite(out, "-o", {args.file}); !e.empty()) return fmt::print(stderr, "{}", e), 1;
-  std::ofstream f(out, std::ios::binary);
-  f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (!f) {
-    fmt::print(stderr, "norm: error: cannot write `{}`\n", out);
-    return 1;
-  }
+  if (is_stdin(args.file) && args.out.empty())
+    return fmt::print(stderr, "norm: error: the source is standard input: name the .normc file with -o\n"), 2;
+  if (std::string e = write_atomically(out, std::string(bytes.begin(), bytes.end())); !e.empty())
+    return fmt::print(stderr, "norm: error: {}\n", e), 1;
   rt::NetworkStats s = rt::stats(*b.network);
   fmt::print("{}: {} bytes ({} productions, {} alpha memories, {} nodes of which {} shared)\n", out, bytes.size(),
              s.productions, s.alpha, s.nodes, s.shared);
@@ -96,6 +104,8 @@ int dump_rete(const std::string& file, const std::string& format, const std::str
 }
 
 int run_run(const RunArgs& args) {
+  if (is_stdin(args.file) && is_stdin(args.facts))
+    return fmt::print(stderr, "norm: error: the norm file and --facts cannot both be standard input\n"), 2;
   BuiltNetwork b = load(args.file, args.stdlib_dir);
   if (!b.network) return 1;
   rt::AgentOptions ao;
@@ -232,37 +242,6 @@ int run_run(const RunArgs& args) {
     fmt::print(stderr, "norm: {} frame error{}, {} runtime error{}\n", frame_errors, frame_errors == 1 ? "" : "s",
                runtime_errors, runtime_errors == 1 ? "" : "s");
   return frame_errors || runtime_errors ? 1 : 0;
-}
-
-int run_test(const TestArgs& args) {
-  int passed = 0, failed = 0, broken = 0;
-  for (const std::string& file : args.files) {
-    SourceManager sm;
-    DiagnosticBag diags;
-    CompileOptions opts;
-    opts.stdlib_dir = args.stdlib_dir;
-    std::string error;
-    BuiltNetwork b = build_network(file, sm, diags, error, opts);
-    if (!b.program) {
-      for (const Diagnostic& d : diags.all())
-        if (d.severity == Severity::Error) fmt::print(stderr, "{}", render_text(d, sm, false));
-      fmt::print(stderr, "norm: error: {}\n", error);
-      ++broken;
-      continue;
-    }
-    for (const NormTestResult& r : run_norm_tests(*b.program, b.network, sm)) {
-      if (r.passed) {
-        ++passed;
-        if (args.verbose) fmt::print("PASS {}: {}\n", file, r.name);
-      } else {
-        ++failed;
-        fmt::print("FAIL {}: {}\n  {}\n", file, r.name, r.failure);
-      }
-    }
-  }
-  fmt::print("{} passed, {} failed{}\n", passed, failed,
-             broken ? fmt::format(", {} file{} did not compile", broken, broken == 1 ? "" : "s") : "");
-  return failed || broken ? 1 : 0;
 }
 
 }  // namespace norm::cli

@@ -27,12 +27,7 @@ struct RunArgs {
 };
 int run_run(const RunArgs& args);
 
-struct TestArgs {
-  std::vector<std::string> files;
-  std::string stdlib_dir;
-  bool verbose = false;
-};
-int run_test(const TestArgs& args);
+
 
 // `norm check --dump=rete [--format=dot]` for one checked file.
 int dump_rete(const std::string& file, const std::string& format, const std::string& stdlib_dir);

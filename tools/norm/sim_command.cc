@@ -66,7 +66,12 @@ int run_sim(const SimArgs& args) {
         line += fmt::format("{}{{\"id\":{},\"x\":{:.4f},\"y\":{:.4f},\"vx\":{:.4f},\"vy\":{:.4f}{}}}", i ? "," : "", i + 1,
                             people[i].body.pos.x, people[i].body.pos.y, people[i].body.vel.x, people[i].body.vel.y,
                             people[i].followed ? ",\"followed\":true" : "");
-      record << line << "]}\n";
+      line += "]";
+      if (!args.no_robot)  // it stands at its start: `norm sim` has no navigator
+        line += fmt::format(",\"robot\":{{\"x\":{:.4f},\"y\":{:.4f},\"heading\":{:.4f},\"vx\":0,\"vy\":0,"
+                            "\"radius\":{:.3f}}}",
+                            robot.pos.x, robot.pos.y, sc->robot.heading, robot.radius);
+      record << line << "}\n";
     }
     if (frames.is_open() && !args.no_robot) {
       sim::Percept p = perception.perceive(sc->world, robot, crowd);
@@ -91,7 +96,13 @@ int run_sim(const SimArgs& args) {
                1000 * secs / static_cast<double>(steps));
   if (crowd.followed() < crowd.people().size())
     fmt::print(stderr, "{}: the followed person {}\n", sc->name,
-               arrived >= 0 ? fmt::format("arrived after {:.1f} s", arrived) : std::string("did not arrive"));
+               arrived >= 0 ? fmt::format("arrived after {:.1f} s", arrived)
+               : !args.no_robot && sc->person.wait_for_robot > 0
+                   ? fmt::format("did not arrive: in `norm sim` the robot stands at its start (no navigator), and "
+                                 "the person waits while it is over {} m behind (`norm experiment` drives the robot; "
+                                 "--no-robot leaves it out)",
+                                 sc->person.wait_for_robot)
+                   : std::string("did not arrive"));
   return 0;
 }
 
