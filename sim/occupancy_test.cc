@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 
@@ -114,4 +116,77 @@ TEST_CASE("the PGM parser checks the header against the data before it allocates
   CHECK(img.pixels == std::vector<std::uint8_t>{1, 2, 3, 4});
   CHECK_FALSE(parse_pgm("P5\n99999999999 1\n255\n", img, e, 100));  // the digits stop before overflow
   CHECK(e == "a bad PGM header (width, height, 8-bit maximum)");
+}
+
+namespace {
+
+// A PNG file written by hand from the format's definition (8-bit grey, no
+// filter, zlib "stored" blocks), so the reader is judged by bytes it did
+// not make.
+std::uint32_t crc32(const std::string& s) {
+  std::uint32_t c = 0xffffffffu;
+  for (char ch : s) {
+    c ^= static_cast<unsigned char>(ch);
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return ~c;
+}
+std::string be32(std::uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+}
+std::string chunk(const std::string& type, const std::string& data) {
+  return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32(type + data));
+}
+template <class Value>
+std::string png_gray(std::uint32_t w, std::uint32_t h, Value value) {
+  std::string raw;
+  for (std::uint32_t r = 0; r < h; ++r) {
+    raw += '\0';  // filter: none
+    for (std::uint32_t c = 0; c < w; ++c) raw += static_cast<char>(value(static_cast<int>(r), static_cast<int>(c)));
+  }
+  std::string z = "\x78\x01";
+  std::uint32_t a = 1, b = 0;
+  for (char ch : raw) a = (a + static_cast<unsigned char>(ch)) % 65521, b = (b + a) % 65521;
+  for (std::size_t at = 0; at < raw.size() || at == 0; at += 65535) {
+    std::size_t n = std::min<std::size_t>(65535, raw.size() - at);
+    bool last = at + n >= raw.size();
+    z += static_cast<char>(last ? 1 : 0);
+    z += static_cast<char>(n & 0xff), z += static_cast<char>(n >> 8);
+    z += static_cast<char>(~n & 0xff), z += static_cast<char>((~n >> 8) & 0xff);
+    z += raw.substr(at, n);
+    if (last) break;
+  }
+  z += be32((b << 16) | a);
+  std::string ihdr = be32(w) + be32(h) + std::string("\x08\x00\x00\x00\x00", 5);
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", z) + chunk("IEND", "");
+}
+
+}  // namespace
+
+TEST_CASE("a PNG map (map_server takes PNG too) gives the walls of the same PGM map") {
+  auto wall = [](int r, int c) { return c == 10 && r >= 3 ? 0 : 254; };
+  fs::path dir = map_folder("norm-png-test", 20, 10, wall);
+  std::ofstream(dir / "map.png", std::ios::binary) << png_gray(20, 10, wall);
+  for (const char* image : {"map.pgm", "map.png"}) {
+    std::ofstream yaml(dir / (std::string(image) + ".yaml"));
+    yaml << "image: " << image << "\nresolution: 0.5\norigin: [0.0, 0.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\n";
+  }
+  std::vector<Segment> from_pgm, from_png;
+  std::string error;
+  REQUIRE(load_ros_map((dir / "map.pgm.yaml").string(), from_pgm, error));
+  REQUIRE_MESSAGE(load_ros_map((dir / "map.png.yaml").string(), from_png, error), error);
+  REQUIRE(from_png.size() == from_pgm.size());
+  CHECK(from_png.size() == 4);
+  for (std::size_t i = 0; i < from_png.size(); ++i) {
+    CHECK(from_png[i].a == from_pgm[i].a);
+    CHECK(from_png[i].b == from_pgm[i].b);
+  }
+  // broken and oversized images are refused with the reason
+  Pgm img;
+  std::string png = png_gray(20, 10, wall);
+  CHECK_FALSE(parse_png(png.substr(0, png.size() / 2), img, error, 1 << 20));
+  CHECK(error.find("PNG") != std::string::npos);
+  CHECK_FALSE(parse_png(png_gray(300, 300, wall), img, error, 1000));
+  CHECK(error == "the image is 300 x 300 pixels, over the limit of 20000 a side and 1000 in all");
+  fs::remove_all(dir);
 }
