@@ -128,10 +128,15 @@ void check_tests(Context& cx) {
           }
           for (const ast::Name& c : s.candidates) {
             Index o = p.find_production(c.text, Production::Kind::Operator);
-            if (o == kNone)
-              cx.diags.error("unknown-operator", c.loc, fmt::format("unknown operator `{}`", c.text));
-            else
+            if (o == kNone) {
+              std::vector<std::string> ops;
+              for (Index op : p.operators()) ops.push_back(p.productions[op].name);
+              cx.diags.error("unknown-operator", c.loc,
+                             fmt::format("unknown operator `{}`{}", c.text, did_you_mean(c.text, ops)));
+            }
+            else {
               step.candidates.push_back(o);
+            }
           }
           break;
         }

@@ -9,7 +9,10 @@ std::optional<Program> run(const std::string& path, const std::string* text, Sou
                            DiagnosticBag& diags, const CompileOptions& opts) {
   sema::Context cx(sm, diags);
   sema::load_modules(cx, path, text, opts);
-  if (diags.has_errors() || cx.modules.empty()) return std::nullopt;
+  if (diags.has_errors() || cx.modules.empty()) {
+    diags.sort();  // by position, as after the checks
+    return std::nullopt;
+  }
   const sema::Module& root = cx.modules.back();
   cx.program.module = root.ast.module ? root.ast.module->text : "";
   cx.program.doc = root.ast.doc;

@@ -115,6 +115,31 @@ bool precheck(std::vector<std::unique_ptr<antlr4::Token>>& tokens, FileId file, 
   return ok;
 }
 
+// Soar's production syntax (`sp {...}`, `gp {...}`) at the start of a
+// line: one error that says what it is, instead of a cascade of bad
+// characters (`*`, `+`) and syntax errors.
+bool soar_syntax(const SourceManager& sm, FileId id, DiagnosticBag& diags) {
+  const std::string& s = sm.text(id);
+  std::uint32_t line = 1;
+  for (std::size_t at = 0; at < s.size(); ++line) {
+    std::size_t end = s.find('\n', at);
+    if (end == std::string::npos) end = s.size();
+    std::size_t i = s.find_first_not_of(" \t", at);
+    if (i < end && (s.compare(i, 2, "sp") == 0 || s.compare(i, 2, "gp") == 0)) {
+      std::size_t j = s.find_first_not_of(" \t\r\n", i + 2);
+      if (j != std::string::npos && s[j] == '{') {
+        diags.error("syntax", Loc{id, line, static_cast<std::uint32_t>(i - at + 1), 2},
+                    "this is Soar's production syntax (`" + s.substr(i, 2) +
+                        " {...}`): a norm file writes an operator as `operator NAME \"description\" "
+                        "(conditions) --> actions` and compares operators with `prefer` (docs/language.md)");
+        return true;
+      }
+    }
+    at = end + 1;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool check_text(const SourceManager& sm, FileId id, DiagnosticBag& diags) {
@@ -196,7 +221,7 @@ std::optional<ast::File> parse_checked(const SourceManager& sm, FileId id, Diagn
 
 std::optional<ast::File> parse_file(const SourceManager& sm, FileId id, DiagnosticBag& diags,
                                     ParseLimits limits) {
-  if (!check_text(sm, id, diags)) return std::nullopt;
+  if (!check_text(sm, id, diags) || soar_syntax(sm, id, diags)) return std::nullopt;
   // The generated lexer and parser share their DFA and prediction caches
   // between all instances, and ANTLR 4.9's C++ runtime (Debian 12's)
   // updates some of that shared state without synchronization (the DFA's

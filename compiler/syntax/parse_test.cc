@@ -113,5 +113,6 @@ operator z (state ^e b) --> slowed
                  bag);
   CHECK_FALSE(f);
   REQUIRE(bag.all().size() == 1);
-  CHECK(bag.all()[0].message == "expected `-->` after the conditions of operator `x`, found `slowed`");
+  CHECK(bag.all()[0].message == "expected `-->` after the conditions of operator `x`, found `slowed` (the actions follow `-->`: "
+        "`... ) --> slowed`)");
 }

@@ -178,12 +178,28 @@ void ErrorStrategy::emit(antlr4::Parser* p, antlr4::Token* found,
   std::string message;
   bool after_conditions = contains(expected, NormParser::ARROW) &&
                           (rule == NormParser::RuleOperatorDecl || rule == NormParser::RuleRuleDecl);
+  antlr4::TokenStream* ts = p->getTokenStream();
+  auto type_at = [&](ssize_t k) { antlr4::Token* t = ts->LT(k); return t ? t->getType() : antlr4::Token::EOF; };
+  auto text_at = [&](ssize_t k) { antlr4::Token* t = ts->LT(k); return t ? t->getText() : std::string(); };
+  std::size_t ft = found ? found->getType() : antlr4::Token::EOF;
+  bool relation = ft == NormParser::GT || ft == NormParser::LT || ft == NormParser::EQ;
   if (after_conditions) {
-    message = fmt::format("expected `-->` after the conditions of {}, found {}", what,
-                          found_display(found));
+    message = fmt::format("expected `-->` after the conditions of {}, found {} (the actions follow `-->`: "
+                          "`... ) --> {}`)",
+                          what, found_display(found), found ? found->getText() : "ACTIONS");
+  } else if (ft == NormParser::IN && rule == NormParser::RuleOperatorDecl) {
+    message = fmt::format("`in TIER` goes before the description: `operator NAME in TIER \"...\" (conditions) "
+                          "--> ...` ({})",
+                          what);
+  } else if (!decl && relation && type_at(-1) == NormParser::NAME && type_at(-3) == NormParser::NAME &&
+             type_at(-4) == NormParser::PREFER) {
+    message = fmt::format("a preference compares two operators: write `prefer {} {} {}` and `prefer {} {} {}` "
+                          "(or order them with `tiers`)",
+                          text_at(-3), text_at(-2), text_at(-1), text_at(-1), found->getText(), text_at(2));
   } else if (found && is_keyword(found->getType()) && contains(expected, NormParser::NAME)) {
     message = fmt::format("expected a name{}, found keyword `{}` (keywords cannot be names)",
                           what.empty() ? "" : " in " + what, found->getText());
+    skip_keyword_ = found->getTokenIndex();
   } else if (what.empty()) {
     message = fmt::format("expected {}, found {}", exp, found_display(found));
   } else {
@@ -240,6 +256,8 @@ antlr4::Token* ErrorStrategy::singleTokenDeletion(antlr4::Parser* p) {
 }
 
 void ErrorStrategy::consumeUntil(antlr4::Parser* p, const antlr4::misc::IntervalSet& set) {
+  if (p->getCurrentToken()->getTokenIndex() == skip_keyword_ && p->getInputStream()->LA(1) != antlr4::Token::EOF)
+    p->consume();  // the keyword that stood for a name
   for (std::size_t t = p->getInputStream()->LA(1); t != antlr4::Token::EOF && !set.contains(t);
        t = p->getInputStream()->LA(1)) {
     if (starts_declaration(t) && p->getContext() &&
@@ -252,6 +270,11 @@ void ErrorStrategy::consumeUntil(antlr4::Parser* p, const antlr4::misc::Interval
 void ErrorStrategy::reportMissingToken(antlr4::Parser* p) {
   if (inErrorRecoveryMode(p)) return;
   emit(p, p->getCurrentToken(), getExpectedTokens(p), true);
+  // A keyword written where a name goes: the recovery conjures the name;
+  // the keyword is that name, so it must not begin a declaration of its
+  // own (which would be a second error for one mistake).
+  if (p->getCurrentToken()->getTokenIndex() == skip_keyword_ && p->getCurrentToken()->getType() != antlr4::Token::EOF)
+    p->consume();
 }
 
 }  // namespace norm::syntax

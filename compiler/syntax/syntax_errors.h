@@ -39,6 +39,9 @@ class ErrorStrategy : public antlr4::DefaultErrorStrategy {
   FileId file_;
   std::size_t errors_ = 0;
   std::size_t last_decl_ = static_cast<std::size_t>(-1);
+  // A keyword used as a name: recovery steps over it instead of starting
+  // a new declaration there (one mistake, one error).
+  std::size_t skip_keyword_ = static_cast<std::size_t>(-1);
 };
 
 // How a token type reads in a message: "`-->`", "a name", "end of file".

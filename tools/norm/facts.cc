@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "compiler/diag/printable.h"
+#include "compiler/diag/suggest.h"
 #include "runtime/network.h"
 
 namespace norm::cli {
@@ -51,7 +52,13 @@ bool add_object(const std::string& input, const Json& o, const Context& cx, rt::
   for (const auto& [k, v] : o.members) {
     if (!agent.attr(input, k).valid()) {
       if (!cx.options.ignore_unknown) {
-        error = "`" + input + "` has no attribute ^" + k + " (--ignore-unknown leaves unknown keys out)";
+        const rt::Network& nw = agent.network();
+        std::vector<std::string> names;
+        for (const rt::Slot& sl : nw.slots)
+          if (sl.type == agent.input(input) && sl.origin == rt::Origin::Input) names.push_back(nw.sym(sl.name));
+        std::string dym = did_you_mean(k, names);
+        error = "`" + input + "` has no attribute ^" + k +
+                (dym.empty() ? " (--ignore-unknown leaves unknown keys out)" : dym);
         return false;
       }
       cx.ignore(input + "." + k);
@@ -108,7 +115,11 @@ bool convert(const Json& j, const Context& cx, rt::Frame& f, std::string& error,
         cx.ignore(k);
         continue;
       }
-      error = "unknown input `" + k + "` (--ignore-unknown leaves unknown keys out)";
+      std::vector<std::string> inputs;
+      for (const rt::ObjType& t : agent.network().types)
+        if (agent.input(agent.network().sym(t.name)) != rt::kNoId) inputs.push_back(agent.network().sym(t.name));
+      std::string dym = did_you_mean(k, inputs);
+      error = "unknown input `" + k + "`" + (dym.empty() ? " (--ignore-unknown leaves unknown keys out)" : dym);
       return false;
     }
     if (v.kind == Json::Kind::Array) {

@@ -12,6 +12,7 @@
 
 #include "compiler/diag/printable.h"
 #include "compiler/diag/render.h"
+#include "compiler/diag/suggest.h"
 #include "compiler/rete/build_network.h"
 #include "compiler/rete/lower.h"
 #include "compiler/rete/norm_tests.h"
@@ -122,7 +123,9 @@ int run_run(const RunArgs& args) {
                agent.jit_compile_ms());
   for (const std::string& e : args.explain)
     if (agent.network().find_production(e) == rt::kNil) {
-      fmt::print(stderr, "norm: error: --explain: no operator or rule named `{}`\n", e);
+      std::vector<std::string> names;
+      for (const rt::Production& pr : agent.network().productions) names.push_back(agent.network().sym(pr.name));
+      fmt::print(stderr, "norm: error: --explain: no operator or rule named `{}`{}\n", e, did_you_mean(e, names));
       return 2;
     }
   FactLimits limits;
