@@ -37,6 +37,24 @@ std::string number(double v, int digits) {
   return s == fmt::format("-{:.{}f}", 0.0, digits) ? s.substr(1) : s;
 }
 
+// A terminal table's column label: short, with the unit on a line of its
+// own beneath (docs/metrics.md has the full names).
+std::string short_label(const MetricInfo& m) {
+  static const std::vector<std::pair<std::string, std::string>> labels = {
+      {"distance", "distance"}, {"duration", "duration"}, {"violation", "violation"},
+      {"violation_peak", "viol. peak"}, {"violation_share", "viol. time"}, {"accel_energy", "accel. energy"},
+      {"min_distance", "min. distance"}, {"path_length", "path"}, {"intimate", "intimate"}, {"personal", "personal"},
+      {"social", "social"}, {"mean_speed", "speed"}, {"peak_jerk", "peak jerk"}, {"not_moving", "stopped"},
+      {"tie_share", "ties"}, {"conflict_share", "conflicts"}, {"none_share", "no-change"},
+      {"constraint_share", "constraint"}, {"window_jerk", "switch jerk"}, {"window_jerk_energy", "switch jerk E"},
+      {"accel_mean_square", "mean accel.²"}, {"jerk_mean_square", "mean jerk²"}, {"speed_change", "Δv a cycle"},
+      {"contacts_robot_moving", "contacts (robot)"}, {"contacts_people_moving", "contacts (people)"},
+      {"norm_share", "norm applies"}, {"ess", "ESS"}};
+  for (const auto& [name, label] : labels)
+    if (name == m.name) return label;
+  return m.header;
+}
+
 }  // namespace
 
 const std::vector<std::string>& table3_columns() {
@@ -132,11 +150,15 @@ std::string render_table(const std::vector<TableRow>& rows, const std::vector<st
     }
     return out + "]\n";
   }
-  // Header cells and body cells as text, then laid out.
-  std::vector<std::string> header = {"scenario", "system", "runs"};
-  for (const MetricInfo* m : cols)
-    header.push_back(*m->unit ? fmt::format("{} ({})", m->header, m->unit)
-                              : std::string(m->header));
+  // Header cells and body cells as text, then laid out. CSV has the
+  // metrics' snake_case names (units: docs/metrics.md); a terminal table
+  // short labels over a row of units; Markdown "name (unit)".
+  std::vector<std::string> header = {"scenario", "system", "runs"}, units = {"", "", ""};
+  for (const MetricInfo* m : cols) {
+    if (format == TableFormat::Csv) header.push_back(m->name);
+    else if (format == TableFormat::Text) header.push_back(short_label(*m)), units.push_back(m->unit);
+    else header.push_back(*m->unit ? fmt::format("{} ({})", m->header, m->unit) : std::string(m->header));
+  }
   std::vector<std::vector<std::string>> body;
   for (const TableRow& row : rows) {
     std::vector<std::string> cells = {row.scenario, row.system, std::to_string(row.runs)};
@@ -150,7 +172,7 @@ std::string render_table(const std::vector<TableRow>& rows, const std::vector<st
     body.push_back(std::move(cells));
   }
   if (with_std && format == TableFormat::Csv)
-    for (const MetricInfo* m : cols) header.push_back(std::string(m->name) + " std");
+    for (const MetricInfo* m : cols) header.push_back(std::string(m->name) + "_std");
   std::string out;
   if (format == TableFormat::Csv) {
     auto line = [](const std::vector<std::string>& cells) {
@@ -173,6 +195,8 @@ std::string render_table(const std::vector<TableRow>& rows, const std::vector<st
   };
   std::vector<std::size_t> w(header.size(), 0);
   for (std::size_t i = 0; i < header.size(); ++i) w[i] = width(header[i]);
+  if (format == TableFormat::Text)
+    for (std::size_t i = 0; i < units.size(); ++i) w[i] = std::max(w[i], width(units[i]));
   for (const auto& b : body)
     for (std::size_t i = 0; i < b.size(); ++i) w[i] = std::max(w[i], width(b[i]));
   auto pad = [&](const std::string& s, std::size_t i, bool right) {
@@ -195,9 +219,12 @@ std::string render_table(const std::vector<TableRow>& rows, const std::vector<st
     }
     return out;
   }
-  std::string h;
+  std::string h, u;
   for (std::size_t i = 0; i < header.size(); ++i) h += (i ? "  " : "") + pad(header[i], i, i >= 2);
+  for (std::size_t i = 0; i < units.size(); ++i) u += (i ? "  " : "") + pad(units[i], i, i >= 2);
   out += h + "\n";
+  while (!u.empty() && u.back() == ' ') u.pop_back();
+  if (!u.empty()) out += u + "\n";
   std::size_t total = 0;
   for (std::size_t x : w) total += x + 2;
   out += std::string(total - 2, '-') + "\n";

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The robot is in `norm sim --record`, and `norm experiment --traces
-# --trace-people` writes everyone's position each cycle beside the CSV.
+# The robot is in `norm sim --record`; `norm experiment --traces
+# --trace-people` writes everyone's position each cycle beside the CSV; a
+# sweep writes one CSV per table with snake_case keys.
 # Usage: record_test.sh NORM SOURCE-DIR WORK-DIR
 set -euo pipefail
 norm=$1 src=$2 work=$3
@@ -33,6 +34,12 @@ assert moved > 1.0, moved
 last = rows[-1]
 assert abs(float(last["x"]) - frames[-1]["robot"]["x"]) < 0.5
 PY
+for t in table3 social decisions; do
+  head -1 "$work/exp/$t.csv" | grep -q '^scenario,system,runs,[a-z_]*,' || fail "$t.csv: snake_case keys"
+  [ "$(grep -c . "$work/exp/$t.csv")" = 2 ] || fail "$t.csv: one row"
+done
+grep -q ',violation_share,' "$work/exp/table3.csv" && grep -q ',violation_share_std' "$work/exp/table3.csv" ||
+  fail "table3.csv: means and their standard deviations"
 if "$norm" experiment -q --no-report --trace-people -o "$work/x" "$src/examples/office/scenario-3.yaml" 2> "$work/err"; then
   fail "--trace-people without --traces ran"
 fi

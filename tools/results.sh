@@ -4,6 +4,8 @@
 #   tools/results.sh          run the documented sweeps (about 25 minutes on
 #                             2 cores), keep their records in docs/runs/,
 #                             and write docs/results.md from them
+#   tools/results.sh --page   write docs/results.md from the committed records
+#                             in docs/runs/ (after a change to how tables read)
 #   tools/results.sh --check  write it again from the committed records in
 #                             docs/runs/ and fail if that differs from
 #                             docs/results.md (the drift test, in ctest)
@@ -148,6 +150,7 @@ EOF
 
 case ${1:-} in
   "") run_sweeps; generate > docs/results.md; echo "results: wrote docs/results.md" >&2 ;;
+  --page) generate > docs/results.md; echo "results: wrote docs/results.md from docs/runs/" >&2 ;;
   --check)
     tmp=$(mktemp)
     generate > "$tmp"
@@ -158,5 +161,5 @@ case ${1:-} in
     fi
     rm -f "$tmp"
     echo "results: docs/results.md agrees with docs/runs/" >&2 ;;
-  *) sed -n '2,14p' "$0" >&2; exit 2 ;;
+  *) sed -n '2,16p' "$0" >&2; exit 2 ;;
 esac

@@ -170,10 +170,15 @@ TEST_CASE("no command overwrites its own input, and names from input data stay i
                               "--norms ../n.norm er/evil.yaml -o out",
                 out) == 0);
   CHECK(fs::exists(dir / "deep/out/traces/_._.._.._pwned-baseline-slow-1.csv"));
-  std::size_t csv = 0;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    csv += e.path().extension() == ".csv";
-  CHECK(csv == 1);  // that one, and nothing written outside deep/out
+  std::size_t traces = 0, outside = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.path().extension() != ".csv") continue;
+    bool in_out = e.path().string().rfind((dir / "deep/out/").string(), 0) == 0;
+    outside += !in_out;
+    traces += e.path().parent_path() == dir / "deep/out/traces";
+  }
+  CHECK(traces == 1);   // that one trace
+  CHECK(outside == 0);  // and nothing written outside deep/out (its tables are in it)
   // An absolute name: made a file name inside the folder too.
   std::string absolute = (fs::temp_directory_path() / ("norm-abs-pwned-" + std::to_string(::getpid()))).string();
   std::string abs_scenario = scenario;

@@ -42,6 +42,19 @@ std::string safe_file_name(const std::string& name) {
 namespace norm::cli {
 
 std::string write_atomically(const std::string& path, const std::string& text) {
+  // A device or a pipe (`-o /dev/null`, `-o /dev/stdout`) is written to as it
+  // is: renaming a file over it would replace the device with that file.
+  std::error_code st_ec;
+  std::filesystem::file_status st = std::filesystem::status(path, st_ec);
+  if (!st_ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    if (std::filesystem::is_directory(st)) return fmt::format("cannot write `{}`: it is a directory", path);
+    errno = 0;
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) return fmt::format("cannot write `{}`: {}", path, errno ? std::strerror(errno) : "the write failed");
+    return {};
+  }
   std::string tmp = path + ".tmp";
   {
     errno = 0;

@@ -23,7 +23,9 @@ std::string refuse_overwrite(const std::string& out, const std::string& option,
 std::string safe_file_name(const std::string& name);
 
 // Writes `text` to PATH.tmp and renames it to `path` in one step, so that
-// `path` is the old file or the whole new one, never a part; "" or the error.
+// `path` is the old file or the whole new one, never a part; "" or the error
+// (with the system's reason). A path that is a device or a pipe
+// (/dev/null, /dev/stdout) is written to directly.
 std::string write_atomically(const std::string& path, const std::string& text);
 
 }  // namespace norm::cli
