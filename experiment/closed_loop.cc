@@ -216,6 +216,8 @@ RunResult run_closed_loop(const RunSpec& spec) {
     q.goal_x = goal.x, q.goal_y = goal.y;
     q.op = d.selected == rt::kNoId ? -1 : static_cast<std::int32_t>(d.selected);
     q.outcome = static_cast<std::uint8_t>(d.outcome);
+    for (std::uint32_t o : d.involved)
+      if (o < 64) q.involved |= std::uint64_t{1} << o;
     for (std::size_t i = 0; i < crowd.people().size(); ++i) {
       double dist = sim::length(crowd.people()[i].body.pos - after.pos);
       if (i == followed)

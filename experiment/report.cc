@@ -100,6 +100,8 @@ std::string run_data(const RunResult& r) {
   series(o, "jerk", s, 2, [&](const Sample&, std::size_t i) { return jerk[i]; });
   series(o, "op", s, 0, [](const Sample& q, std::size_t) { return static_cast<double>(q.op); });
   series(o, "oc", s, 0, [](const Sample& q, std::size_t) { return static_cast<double>(q.outcome); });
+  // an impasse's operators, as a bit mask (exact in a double up to 53 operators)
+  series(o, "inv", s, 0, [](const Sample& q, std::size_t) { return static_cast<double>(q.involved & ((std::uint64_t{1} << 53) - 1)); });
   series(o, "x", s, 2, [](const Sample& q, std::size_t) { return q.x; });
   series(o, "y", s, 2, [](const Sample& q, std::size_t) { return q.y; });
   series(o, "h", s, 2, [](const Sample& q, std::size_t) { return q.heading; });

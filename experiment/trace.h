@@ -27,6 +27,7 @@ struct Sample {
   double goal_x = 0, goal_y = 0;  // m, the waypoint
   std::int32_t op = -1;           // operator applied by the reference norms this cycle (-1: none)
   std::uint8_t outcome = 0;       // rt::OutcomeKind of that decision
+  std::uint64_t involved = 0;     // an impasse's tied / conflicting / required operators, bit k for operator k (< 64)
   bool person_arrived = false;
 };
 

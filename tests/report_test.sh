@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The report in a real browser (headless Chromium): a generated page renders
-# its plots and its replay, the slider moves the robot, no script error
+# its plots (speed, acceleration, jerk RMS), the x-y paths, the systems'
+# overlay and the replay (with its trail and 1 m scale bar), names the
+# operators of impasses, the slider moves the robot, no script error
 # happens (the page's own #selftest checks, read from the DOM), and a
 # screenshot is saved. Usage: report_test.sh NORM SOURCE_DIR OUT_DIR
 set -euo pipefail
@@ -22,7 +24,7 @@ flags=(--headless=new --no-sandbox --disable-gpu --hide-scrollbars --virtual-tim
 result=$(timeout 120 "$chromium" "${flags[@]}" --dump-dom "file://$out/report.html#selftest" 2>/dev/null |
   grep -o 'SELFTEST [A-Z]*[^<]*' | head -1 || true)
 echo "report test: ${result:-no self-test result in the page}"
-timeout 120 "$chromium" "${flags[@]}" --window-size=1400,2200 --screenshot="$out/report.png" \
+timeout 120 "$chromium" "${flags[@]}" --window-size=1400,3600 --screenshot="$out/report.png" \
   "file://$out/report.html" 2>/dev/null
 [ -s "$out/report.png" ] || { echo "report test: no screenshot"; exit 1; }
 echo "report test: screenshot in $out/report.png"
