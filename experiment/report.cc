@@ -1,5 +1,7 @@
 #include "experiment/report.h"
 
+#include <cstring>
+#include <cerrno>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -190,8 +192,9 @@ std::string write_report(const std::string& path, const std::vector<RunResult>& 
     return "this build has no report: the plotting library (uPlot) was not installed when it was "
            "built "
            "(tools/install-deps.sh installs it with npm)";
+  errno = 0;
   std::ofstream out(path, std::ios::binary);
-  if (!out) return "cannot write `" + path + "`";
+  if (!out) return "cannot write `" + path + "`: " + (errno ? std::strerror(errno) : "the open failed");
   std::vector<TableRow> rows = aggregate(records);
   out << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>norm "
          "experiment</title>\n";
@@ -214,8 +217,9 @@ std::string write_report(const std::string& path, const std::vector<RunResult>& 
   out << "<script>" << report_assets::uplot_js << "</script>\n<script>" << report_assets::page_js
       << "</script>\n";
   out << "</body></html>\n";
+  errno = 0;
   out.close();
-  if (!out) return "cannot write `" + path + "`";
+  if (!out) return "cannot write `" + path + "`: " + (errno ? std::strerror(errno) : "the write failed");
   return "";
 }
 

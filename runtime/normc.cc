@@ -1,5 +1,6 @@
 #include "runtime/normc.h"
 
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -239,7 +240,7 @@ NetworkPtr load_normc(const std::string& path, std::string& error) {
   std::error_code ec;
   std::filesystem::file_status st = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(st)) {
-    error = path + ": cannot open";
+    error = path + ": cannot open it: " + (ec ? ec.message() : std::string("No such file or directory"));
     return nullptr;
   }
   if (!std::filesystem::is_regular_file(st)) {
@@ -251,9 +252,10 @@ NetworkPtr load_normc(const std::string& path, std::string& error) {
                                                               std::to_string(kMaxNormcBytes));
     return nullptr;
   }
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    error = path + ": cannot open";
+    error = path + ": cannot open it: " + (errno ? std::strerror(errno) : "the open failed");
     return nullptr;
   }
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

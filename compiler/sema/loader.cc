@@ -2,6 +2,8 @@
 // missing modules and import cycles with the chain that closes them.
 #include "compiler/sema/loader.h"
 
+#include <cstring>
+#include <cerrno>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -44,7 +46,8 @@ class Loader {
     std::error_code ec;
     fs::file_status st = fs::status(path, ec);
     if (ec || !fs::exists(st)) {
-      cx_.diags.error("file-not-found", at, fmt::format("cannot open `{}`: no such file", path));
+      cx_.diags.error("file-not-found", at,
+                      fmt::format("cannot open `{}`: {}", path, ec ? ec.message() : "No such file or directory"));
       return std::nullopt;
     }
     if (fs::is_directory(st)) {
@@ -63,9 +66,11 @@ class Loader {
                                   static_cast<double>(opts_.max_file_bytes) / (1 << 20)));
       return std::nullopt;
     }
+    errno = 0;
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-      cx_.diags.error("file-not-found", at, fmt::format("cannot read `{}`", path));
+      cx_.diags.error("file-not-found", at,
+                      fmt::format("cannot read `{}`: {}", path, errno ? std::strerror(errno) : "the read failed"));
       return std::nullopt;
     }
     std::ostringstream ss;

@@ -1,5 +1,7 @@
 #include "tools/norm/sim_command.h"
 
+#include <cstring>
+#include <cerrno>
 #include <fmt/format.h>
 
 #include <chrono>
@@ -35,12 +37,14 @@ int run_sim(const SimArgs& args) {
     if (std::string e = refuse_overwrite(out, option, inputs); !e.empty()) return fmt::print(stderr, "{}", e), 1;
   std::ofstream record, frames;
   if (!args.record.empty()) {
+    errno = 0;
     record.open(args.record);
-    if (!record) return fmt::print(stderr, "norm: error: cannot write `{}`\n", args.record), 1;
+    if (!record) return fmt::print(stderr, "norm: error: cannot write `{}`: {}\n", args.record, std::strerror(errno)), 1;
   }
   if (!args.frames.empty()) {
+    errno = 0;
     frames.open(args.frames);
-    if (!frames) return fmt::print(stderr, "norm: error: cannot write `{}`\n", args.frames), 1;
+    if (!frames) return fmt::print(stderr, "norm: error: cannot write `{}`: {}\n", args.frames, std::strerror(errno)), 1;
   }
   sim::Crowd crowd(*sc);
   sim::PerceptionConfig pc;
