@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include "compiler/sema/context.h"
+#include "compiler/diag/suggest.h"
+#include "compiler/sema/units.h"
 
 namespace norm::sema {
 
@@ -50,6 +52,12 @@ void declare_names(Context& cx) {
   });
   cx.each<ast::Const>([&](const ast::Const& c) {
     if (declare(cx, cx.consts, "constant", c.name, kNone)) cx.const_decls[c.name.text] = &c;
+    // A constant is typed where it is used, but its unit must be one even
+    // when nothing uses it yet.
+    const ast::Quantity& q = c.value.number;
+    if (c.value.kind == ast::Value::Kind::Number && !q.unit.empty() && !parse_unit(q.unit))
+      cx.diags.error("unknown-unit", q.unit_loc,
+                     fmt::format("unknown unit `{}`{}", q.unit, did_you_mean(q.unit, unit_names())));
   });
   Index input = 1;
   cx.each<ast::Schema>([&](const ast::Schema& s) {

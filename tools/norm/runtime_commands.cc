@@ -91,6 +91,9 @@ int run_build(const BuildArgs& args) {
     return fmt::print(stderr, "norm: error: the source is standard input: name the .normc file with -o\n"), 2;
   if (std::string e = write_atomically(out, std::string(bytes.begin(), bytes.end())); !e.empty())
     return fmt::print(stderr, "norm: error: {}\n", e), 1;
+  if (b.network->operators.empty())
+    fmt::print(stderr, "norm: warning: {} has no operators: the network never selects anything (is it a "
+                       "module to import?)\n", args.file);
   rt::NetworkStats s = rt::stats(*b.network);
   fmt::print("{}: {} bytes ({} productions, {} alpha memories, {} nodes of which {} shared)\n", out, bytes.size(),
              s.productions, s.alpha, s.nodes, s.shared);
