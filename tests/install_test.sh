@@ -97,7 +97,8 @@ cmake -S "$work/parent" -B "$work/parent/build" -G Ninja -DCMAKE_DISABLE_FIND_PA
       -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON > "$work/parent.log" 2>&1 || { cat "$work/parent.log"; fail "subproject"; }
 cache=$work/parent/build/CMakeCache.txt
 grep -q "^CMAKE_BUILD_TYPE:STRING=$" "$cache" || fail "the subproject set the parent's build type"
-grep -q "^NORM_BUILD_TESTS:BOOL=OFF" "$cache" && grep -q "^NORM_BUILD_BENCH:BOOL=OFF" "$cache" || fail "tests on"
+for o in TESTS BENCH EXAMPLES PYTHON; do grep -q "^NORM_BUILD_$o:BOOL=OFF" "$cache" || fail "NORM_BUILD_$o is on in a subproject"; done
+grep -q "^NORM_INSTALL:BOOL=OFF" "$cache" || fail "install rules on in a subproject"
 app_flags=$(grep -A8 "^build CMakeFiles/app.dir/" "$work/parent/build/build.ninja" | grep "INCLUDES" || true)
 echo "$app_flags" | grep -q -- "-I$src/include" || fail "the parent's target does not see include/: $app_flags"
 echo "$app_flags" | grep -qE -- "-I$src( |\$)" && fail "the parent's target sees the source root: $app_flags"
