@@ -130,7 +130,8 @@ if(TARGET norm_python)
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=$<TARGET_FILE_DIR:norm_python> NORM_ROOT=${PROJECT_SOURCE_DIR}
                    NORM_BINARY=$<TARGET_FILE:norm>
                    ${NORM_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
-  set_tests_properties(python/pytest PROPERTIES TIMEOUT 300)
+  # alone on the machine: one case measures that compile() releases the GIL
+  set_tests_properties(python/pytest PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
 # The example at the top of include/norm/agent.h, compiled as it is written

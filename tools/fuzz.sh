@@ -23,7 +23,7 @@ extra=()
 [ -n "$runs" ] && extra=(-seed=1 -runs="$runs")
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
-  -DNORM_FUZZ=ON -DNORM_BUILD_TESTS=OFF -DNORM_BUILD_BENCH=OFF >/dev/null
+  -DNORM_FUZZ=ON -DNORM_BUILD_TESTS=OFF -DNORM_BUILD_BENCH=OFF -DNORM_BUILD_PYTHON=OFF -DNORM_BUILD_EXAMPLES=OFF >/dev/null
 target=${TARGET:-front_end}
 cmake --build "$dir" --target "norm_${target}_fuzz"
 [ "${KEEP_CORPUS:-0}" = 1 ] || rm -rf "$dir/corpus-$target"
@@ -35,7 +35,7 @@ if [ "$target" = normc ]; then
   # of norm (build/, as tools/build.sh makes it, or one made here)
   tool=build/tools/norm/norm
   if [ ! -x "$tool" ]; then
-    cmake -S . -B "$dir-tool" -G Ninja -DNORM_BUILD_TESTS=OFF -DNORM_BUILD_BENCH=OFF >/dev/null
+    cmake -S . -B "$dir-tool" -G Ninja -DNORM_BUILD_TESTS=OFF -DNORM_BUILD_BENCH=OFF -DNORM_BUILD_PYTHON=OFF >/dev/null
     cmake --build "$dir-tool" --target norm >/dev/null
     tool="$dir-tool/tools/norm/norm"
   fi

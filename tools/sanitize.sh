@@ -13,7 +13,7 @@ dir=${1:-build-fuzz}
 case $dir in /*) ;; *) dir=$PWD/$dir ;; esac  # ctest gives an absolute one
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
-  -DNORM_FUZZ=ON -DNORM_BUILD_TESTS=OFF -DNORM_BUILD_BENCH=OFF >/dev/null
+  -DNORM_FUZZ=ON -DNORM_BUILD_TESTS=OFF -DNORM_BUILD_BENCH=OFF -DNORM_BUILD_PYTHON=OFF -DNORM_BUILD_EXAMPLES=OFF >/dev/null
 cmake --build "$dir" --target norm
 norm=$dir/tools/norm/norm
 logs=$dir/sanitize-logs

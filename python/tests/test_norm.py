@@ -195,7 +195,9 @@ def test_compile_releases_the_gil():
     t.join()
     assert len(net.operators) == 400
     assert elapsed > 0.01, "the base compiles too fast to tell"
-    assert during > 0.2 * rate * elapsed, (during, rate * elapsed)
+    # Held, the counter gets a few percent (what runs before the call takes the GIL);
+    # released, most of its rate. 10 % keeps clear of both on a loaded machine.
+    assert during > 0.1 * rate * elapsed, (during, rate * elapsed)
 
 
 def test_agents_step_in_threads_as_they_do_alone(thesis):
