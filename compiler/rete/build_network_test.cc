@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <numeric>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -45,10 +47,10 @@ TEST_CASE("compile_norm from eight threads gives what a serial compile gives") {
   std::vector<std::thread> threads;
   for (std::size_t t = 0; t < kThreads; ++t)
     threads.emplace_back([&, t] {
-      for (std::size_t k = 0; k < files.size(); ++k) {
-        std::size_t i = (k * (2 * t + 1) + t * 7) % files.size();
-        got[t][i] = result_of(files[i]);
-      }
+      std::vector<std::size_t> order(files.size());
+      std::iota(order.begin(), order.end(), std::size_t{0});
+      std::shuffle(order.begin(), order.end(), std::mt19937(static_cast<unsigned>(t + 1)));
+      for (std::size_t i : order) got[t][i] = result_of(files[i]);
     });
   for (std::thread& th : threads) th.join();
   std::size_t compiled = 0;
