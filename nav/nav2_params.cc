@@ -457,8 +457,6 @@ class Reader {
 
 }  // namespace
 
-NavParams default_nav_params() { return NavParams{}; }
-
 bool parse_nav2_params(const std::string& file, const std::string& text, NavParams& into,
                        std::vector<std::string>& errors, std::vector<std::string>& warnings) {
   sim::YamlNode root;

@@ -16,14 +16,13 @@
 
 namespace norm::nav {
 
+// Default-constructed: this navigator's defaults, which
+// examples/office/nav2_params.yaml repeats key for key.
 struct NavParams {
   double control_rate = 20;  // Hz: controller_frequency (1 / model_dt)
   MppiConfig mppi;           // batch_size, time_steps, the noise, temperature, gamma, the critics
   SmootherConfig smoother;   // max_accel, max_decel, max_jerk (norm's own)
 };
-
-// The defaults of this navigator: what examples/office/nav2_params.yaml says.
-NavParams default_nav_params();
 
 // Reads `text` (the file `file`) over `into`; false when any error was
 // found. Messages read "file:line:col: error|warning: message".

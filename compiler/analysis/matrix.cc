@@ -250,11 +250,6 @@ std::string mirror(std::string c) {
 
 }  // namespace
 
-std::string matrix_compare_markdown(const Matrix& m, const std::string& csv, std::string& error) {
-  std::size_t differ = 0;
-  return matrix_compare_markdown(m, csv, error, differ);
-}
-
 std::string matrix_compare_markdown(const Matrix& m, const std::string& csv, std::string& error,
                                     std::size_t& differ) {
   std::vector<std::vector<std::string>> rows;

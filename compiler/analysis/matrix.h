@@ -28,9 +28,8 @@ std::string matrix_html(const Matrix& m, const std::string& title);
 // Compares with a matrix made by hand, as CSV in the format matrix_csv
 // writes (a missing cell is read from its mirror: > and <, = and X swap as
 // they should). Returns Markdown: both matrices cell by cell and every
-// difference explained with its witness; `error` is set on a bad CSV.
-std::string matrix_compare_markdown(const Matrix& m, const std::string& csv, std::string& error);
-// The same, with the number of pairs that differ in `differ`.
+// difference explained with its witness; `error` is set on a bad CSV, and
+// `differ` to the number of pairs that differ.
 std::string matrix_compare_markdown(const Matrix& m, const std::string& csv, std::string& error,
                                     std::size_t& differ);
 

@@ -357,7 +357,7 @@ int nav_config(const ExperimentArgs& a, exp::LoopConfig& cfg, std::string& text)
   std::string path = a.nav_params_default ? find_data(a.nav_params, error) : a.nav_params;
   if (path.empty()) return fmt::print(stderr, "{}", error), 1;
   std::vector<std::string> errors, warnings;
-  nav::NavParams p = nav::default_nav_params();
+  nav::NavParams p;  // the defaults, which the file then sets
   bool ok = nav::load_nav2_params(path, p, errors, warnings);
   print_by_position(path, errors, warnings);
   if (!ok) return 1;
