@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "experiment/binding.h"
 #include "nav/mppi.h"
@@ -58,6 +59,18 @@ RunResult run_closed_loop(const RunSpec& spec) {
   if (!binding.bind(agent, spec.norms_name, errors)) {
     for (const std::string& e : errors) r.error += e + "\n";
     return r;
+  }
+  // The reference norms, when they are not the driving ones.
+  std::optional<rt::Agent> reference;
+  PerceptionBinding reference_binding;
+  NavSettings reference_settings;
+  if (spec.reference) {
+    reference.emplace(spec.reference, ao);
+    if (!reference_binding.bind(*reference, spec.reference_name, errors)) {
+      for (const std::string& e : errors) r.error += e + "\n";
+      return r;
+    }
+    r.norms += " (violations against " + spec.reference_name + ")";
   }
   const rt::Network& net = agent.network();
   for (std::uint32_t op = 0; op < net.operators.size(); ++op)
@@ -142,6 +155,15 @@ RunResult run_closed_loop(const RunSpec& spec) {
       if (!step.error.empty() && r.decision_errors++ == 0)
         r.first_decision_error = fmt::format("at {:.2f} s: {}", t, step.error);
       settings = binding.read(agent);
+      if (reference) {
+        if (rt::Status s = reference_binding.write(*reference, p); !s.ok()) {
+          r.error = fmt::format("{}: error: the perception frame at {:.2f} s: {}\n", spec.reference_name, t, s.error);
+          return r;
+        }
+        reference->set_time(t);
+        reference->step();
+        reference_settings = reference_binding.read(*reference);
+      }
     }
     const rt::Decision& d = agent.last();
     NavSettings use = settings;
@@ -212,7 +234,7 @@ RunResult run_closed_loop(const RunSpec& spec) {
     q.cmd_v = cmd.v;
     q.ess = mppi.last_stats().ess;
     q.admissible = mppi.admissible_speed();
-    q.norm_limit = settings.max_speed;
+    q.norm_limit = reference ? reference_settings.max_speed : settings.max_speed;
     q.goal_x = goal.x, q.goal_y = goal.y;
     q.op = d.selected == rt::kNoId ? -1 : static_cast<std::int32_t>(d.selected);
     q.outcome = static_cast<std::uint8_t>(d.outcome);

@@ -63,6 +63,11 @@ struct RunSpec {
   std::uint64_t seed = 1;  // the run's seed: crowd, perception, MPPI and selection draw from it
   rt::NetworkPtr norms;    // drives the norm systems; the reference for every system
   std::string norms_name;  // the norm file, for messages
+  // When set: the norms whose ^max-speed the violations are measured
+  // against instead (run beside `norms` on the same perception), so that
+  // two norm bases are compared on one reference.
+  rt::NetworkPtr reference;
+  std::string reference_name;
   LoopConfig config;
   // When set and true, the run stops at its next control cycle with
   // `cancelled` (an interrupted sweep: SIGINT, SIGTERM, SIGHUP).

@@ -35,8 +35,14 @@ attrTest    : CARET name (DOT name)* test ;
 test        : LBRACE simpleTest+ RBRACE                      # conjunctiveTest
             | simpleTest                                     # singleTest
             ;
-simpleTest  : relation? operand                              # relationalTest
+simpleTest  : relation? operand offset?                      # relationalTest
             | DISJ_OPEN value+ DISJ_CLOSE                    # disjunctionTest
+            ;
+// `<t> + 2 s`, `social-zone - 0.5 m`, `2 s + <t>`. The checker accepts only
+// a constant added to or subtracted from one operand; the other forms
+// (`<a> + <b>`, `*`, `/`, a bare second number) parse so that it can say why.
+offset      : (PLUS | MINUS | STAR | SLASH) operand
+            | NUMBER unit?                                   // `<t> -2 s`: the sign is the operator
             ;
 relation    : EQ | NE | LT | LE | GT | GE | SAMETYPE ;
 operand     : VAR | value ;
@@ -61,7 +67,7 @@ policyDecl  : ON name name ;                                 // on tie first, on
 pragmaDecl  : PRAGMA name name name ;                        // pragma warning gap off
 
 testDecl    : TEST STRING LBRACE testStep* RBRACE ;
-testStep    : GIVEN givenObject*                             # givenStep
+testStep    : GIVEN (name quantity)? givenObject*            # givenStep   // given at 2.5 s ...
             | EXPECT IMPASSE name (LBRACE name+ RBRACE)?      # expectImpasse
             | EXPECT CARET name value                        # expectOutput
             | EXPECT name                                    # expectOperator
@@ -119,6 +125,8 @@ BANG       : '!' ;
 TILDE      : '~' ;
 NUMBER     : '-'? [0-9]+ ('.' [0-9]+)? ([eE] [+-]? [0-9]+)? ;
 MINUS      : '-' ;
+PLUS       : '+' ;
+STAR       : '*' ;
 NAME       : [a-zA-Z] [a-zA-Z0-9_-]* ;
 STRING     : '"' (~["\\\r\n] | '\\' ["\\])* '"' ;
 // A string that reaches the end of the line, or holds an unknown escape: the

@@ -56,12 +56,41 @@ Agent::Impl::Impl(NetworkPtr n, AgentOptions o)
   cycle_slot = nw.find_slot(0, "cycle");
   if (time_slot != kNil && nw.slots[time_slot].origin != Origin::Builtin) time_slot = kNil;
   if (cycle_slot != kNil && nw.slots[cycle_slot].origin != Origin::Builtin) cycle_slot = kNil;
+  find_previous_slots();
   rete.start();
   for (std::uint32_t s = 0; s < nw.types[0].n_slots; ++s)
     if (nw.slots[s].origin == Origin::Memory && nw.slots[s].has_initial) put(0, s, nw.slots[s].initial);
   elaborate();
   d.outputs = outputs;
   d.outcome = OutcomeKind::None;
+}
+
+void Agent::Impl::find_previous_slots() {
+  const Network& nw = *net;
+  previous_slot = nw.find_slot(0, "previous");
+  since_slot = nw.find_slot(0, "previous-since");
+  if (previous_slot == kNil || since_slot == kNil || nw.slots[previous_slot].origin != Origin::Builtin ||
+      nw.slots[since_slot].origin != Origin::Builtin || nw.slots[previous_slot].kind != VKind::Enum ||
+      nw.slots[previous_slot].ref >= nw.enums.size()) {
+    previous_slot = since_slot = kNil;
+    return;
+  }
+  // By name: the enum lists the operators in declaration order.
+  const Enum& e = nw.enums[nw.slots[previous_slot].ref];
+  previous_value.assign(nw.operators.size(), -1);
+  for (std::uint32_t op = 0; op < nw.operators.size(); ++op)
+    for (std::uint32_t k = 0; k < e.n_values; ++k)
+      if (nw.sym(nw.enum_values[e.first_value + k]) == nw.sym(nw.productions[nw.operators[op]].name))
+        previous_value[op] = k;
+}
+
+// An operator was applied: ^previous names it, and ^previous-since moves to
+// this cycle's time when it is not the one applied last.
+void Agent::Impl::note_applied(std::uint32_t op) {
+  if (previous_slot == kNil || op == previous_op || previous_value[op] < 0) return;
+  previous_op = op;
+  put(0, previous_slot, Val::enum_(net->slots[previous_slot].ref, previous_value[op]));
+  put(0, since_slot, Val::real_(time_set ? time : 0.0));
 }
 
 void Agent::Impl::on_match(std::uint32_t production, TokenId token, bool added) {
@@ -470,6 +499,7 @@ const Decision& Agent::step() {
     }
     d.selected = chosen;
     m.apply(chosen, inst);
+    m.note_applied(chosen);
     if (!m.elaborate()) d.error = m.elaboration_error;
   }
   d.outputs.assign(m.outputs.begin(), m.outputs.end());

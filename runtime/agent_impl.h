@@ -68,6 +68,12 @@ struct Agent::Impl final : MatchListener {
   Decision d;
   std::vector<double> weights;
   std::uint32_t time_slot = kNil, cycle_slot = kNil;
+  // ^previous and ^previous-since (kNil: the program has no operators);
+  // previous_value[op]: the operator's value in ^previous's enum.
+  std::uint32_t previous_slot = kNil, since_slot = kNil, previous_op = kNil;
+  std::vector<std::int64_t> previous_value;
+  void find_previous_slots();
+  void note_applied(std::uint32_t op);
   double time = 0;
   bool time_set = false;
   std::uint64_t cycle = 0, rng;

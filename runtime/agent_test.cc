@@ -371,9 +371,9 @@ TEST_CASE(".normc round trip, and every damaged file is refused") {
   }
   CHECK(refused == bytes.size());
   std::vector<std::uint8_t> v2 = bytes;
-  v2[8] = 2;
+  v2[8] = 1;
   CHECK((rt::read_normc(v2, back, error), error) ==
-        ".normc version 2, this runtime reads version 1: rebuild it with `norm build`");
+        ".normc version 1, this runtime reads version 2: rebuild it with `norm build`");
   std::vector<std::uint8_t> magic = bytes;
   magic[0] = 'X';
   CHECK((rt::read_normc(magic, back, error), error) == "not a .normc file (bad magic)");

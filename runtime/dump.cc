@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 namespace norm::rt {
 namespace {
 
@@ -39,6 +41,7 @@ std::string tests_text(const Network& n, const Node& nd) {
     auto f = [](Field x) { return x == Field::Id ? "id" : "value"; };
     std::string other = jt.levels_up == kSelf ? std::string("self.value")
                                               : fmt::format("t-{}.{}", jt.levels_up, f(jt.other));
+    if (jt.offset != 0) other += fmt::format(" {} {:g}", jt.offset < 0 ? "-" : "+", std::fabs(jt.offset));
     out += fmt::format("{}{} {} {}", out.empty() ? "" : ", ", f(jt.field), rel_text(jt.rel), other);
   }
   return out;

@@ -169,7 +169,8 @@ struct Checker {
       if (a.slot >= n.slots.size() || !range(a.first_test, a.n_tests, n.const_tests.size(), "alpha memory"))
         return fail("bad alpha memory");
     for (const JoinTest& t : n.join_tests)
-      if (static_cast<int>(t.rel) > 6 || static_cast<int>(t.field) > 1 || static_cast<int>(t.other) > 1)
+      if (static_cast<int>(t.rel) > 6 || static_cast<int>(t.field) > 1 || static_cast<int>(t.other) > 1 ||
+          !std::isfinite(t.offset) || (t.offset != 0 && (t.field != Field::Value || t.rel == Rel::SameType)))
         return fail("bad join test");
     if (n.nodes.empty() || n.nodes[0].kind != NodeKind::Root) return fail("no root node");
     for (std::size_t i = 0; i < n.nodes.size(); ++i) {

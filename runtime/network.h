@@ -66,12 +66,14 @@ struct AlphaMem {
 enum class Field : std::uint8_t { Id, Value };
 inline constexpr std::uint16_t kSelf = 0xffff;  // levels_up: the new element itself
 
-// A join test: new_element.field REL ancestor(levels_up).element.other.
+// A join test: new_element.field REL ancestor(levels_up).element.other
+// (+ offset, for a number: `^time >= <t> + 2 s`; an integer for ints).
 struct JoinTest {
   Rel rel = Rel::Eq;
   Field field = Field::Id;
   Field other = Field::Value;
   std::uint16_t levels_up = 0;
+  double offset = 0;
 };
 
 enum class NodeKind : std::uint8_t { Root, Join, Memory, Negative, Ncc, NccPartner, Production };

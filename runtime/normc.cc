@@ -135,7 +135,9 @@ void io(A& a, Network& n) {
   a.array(n.outputs, 10, [&](Output& o) { a(o.name); a.e(o.kind, 6); a(o.dim); a(o.ref); io(a, o.value); });
   a.array(n.const_tests, 9, [&](ConstTest& t) { a.e(t.rel, 6); a(t.first); a(t.count); });
   a.array(n.alpha, 12, [&](AlphaMem& m) { a(m.slot); a(m.first_test); a(m.n_tests); });
-  a.array(n.join_tests, 5, [&](JoinTest& t) { a.e(t.rel, 6); a.e(t.field, 1); a.e(t.other, 1); a(t.levels_up); });
+  a.array(n.join_tests, 13, [&](JoinTest& t) {
+    a.e(t.rel, 6); a.e(t.field, 1); a.e(t.other, 1); a(t.levels_up); a(t.offset);
+  });
   a.array(n.nodes, 41, [&](Node& nd) {
     a.e(nd.kind, 6); a(nd.parent); a(nd.amem); a(nd.first_test); a(nd.n_tests); a(nd.partner);
     a(nd.conjuncts); a(nd.production); a(nd.depth); a(nd.first_child); a(nd.n_children);

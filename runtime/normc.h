@@ -18,7 +18,7 @@
 
 namespace norm::rt {
 
-inline constexpr std::uint32_t kNormcVersion = 1;
+inline constexpr std::uint32_t kNormcVersion = 2;  // 2: join tests carry an offset
 
 std::vector<std::uint8_t> write_normc(const Network& net);
 // Returns false with `error` set ("truncated: ...", "bad magic", ...).

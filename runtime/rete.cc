@@ -251,7 +251,15 @@ bool Rete::join_passes(std::uint32_t node, TokenId parent, WmeId wid) const {
       lhs = &own_id;
     }
     const Val* rhs = jt.levels_up == kSelf ? &w.value : field(parent, jt.levels_up, jt.other, other_id);
-    if (!rhs || !compare(*lhs, jt.rel, *rhs, order_, order_ctx_)) return false;
+    if (!rhs) return false;
+    Val moved;
+    if (jt.offset != 0 && (rhs->kind == VKind::Real || rhs->kind == VKind::Int)) {
+      moved = *rhs;
+      if (moved.kind == VKind::Real) moved.real += jt.offset;
+      else moved.integer += static_cast<std::int64_t>(jt.offset);
+      rhs = &moved;
+    }
+    if (!compare(*lhs, jt.rel, *rhs, order_, order_ctx_)) return false;
   }
   return true;
 }

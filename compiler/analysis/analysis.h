@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/analysis/chatter.h"
 #include "compiler/analysis/decision.h"
 #include "compiler/analysis/wm.h"
 
@@ -50,6 +51,8 @@ struct Analysis {
   // proposed and the operator misses by one test ("distance=4 m: pursuit
   // needs ^distance > 4 m").
   std::vector<std::string> near_misses;
+  std::vector<Chatter> chatter;  // the chatter lint (compiler/analysis/chatter.h)
+  long chatter_steps = 0;        // search steps the lint took (its own budget)
   std::size_t searches = 0;  // symbolic searches run (the rest reused a witness)
   long steps = 0;            // search steps they took (the budget's unit)
 };

@@ -158,7 +158,8 @@ class Enumerator : Search {
             if (!r.model || !proposed(p_, r.model->wm).empty()) continue;  // (checked concretely)
             const Attribute& attr = p_.types[pat.type].attrs[pat.attrs[a].attr];
             std::string test = vt.is_var
-                                   ? fmt::format("{} <{}>", rel_text(vt.rel), pr.vars[vt.var].name)
+                                   ? fmt::format("{} <{}>{}", rel_text(vt.rel), pr.vars[vt.var].name,
+                                                 p_.format_offset(pr.vars[vt.var].type, vt.offset))
                                : !vt.disjuncts.empty()
                                    ? std::string("<< ... >>")
                                    : fmt::format("{} {}", rel_text(vt.rel), p_.format(vt.value));
@@ -448,6 +449,10 @@ Analysis analyze(const Program& p, const AnalysisOptions& opts) {
   Analysis out;
   out.operators = p.operators();
   std::size_t n = out.operators.size();
+  const long chatter_budget = 200000;  // its own: a lint, not part of the regions' search
+  long chatter_work = chatter_budget;
+  out.chatter = find_chatter(p, chatter_work);
+  out.chatter_steps = chatter_budget - chatter_work;
   if (n > opts.pairwise_above) {
     out.pairwise = true;
     PairwiseSearch(p, opts, out).run();

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -155,6 +156,38 @@ void report_contradictions(const Program& p, const Analysis& a, const Preference
 
 }  // namespace
 
+namespace {
+
+// A band of a tenth of the boundary (at least 0.1 of its unit), as the fix's suggestion.
+Value band_of(const Value& k) {
+  Value b = k;
+  if (k.kind == TypeKind::Int) b.integer = std::max<std::int64_t>(1, std::llabs(k.integer) / 10);
+  else b.real = std::max(0.1, std::fabs(k.real) / 10);
+  return b;
+}
+
+void report_chatter(const Program& p, const Analysis& a, DiagnosticBag& diags) {
+  for (const Chatter& c : a.chatter) {
+    const std::string& up = p.productions[c.above].name;
+    const std::string& down = p.productions[c.below].name;
+    const std::string& attr = p.types[c.type].attrs[c.attr].name;
+    const std::string& out = p.outputs[c.output].name;
+    std::string k = p.format(c.boundary), band = p.format(band_of(c.boundary));
+    Diagnostic& d = diags.warning(
+        "chatter", c.above_loc,
+        fmt::format("`{}` (above) and `{}` (below) switch at ^{} {} with no hysteresis band and no "
+                    "dwell time: a reading that wavers around {} changes ^{} at every crossing",
+                    up, down, attr, k, k, out));
+    d.notes.push_back({c.below_loc, fmt::format("`{}`'s side of the boundary", down)});
+    d.fixit = fmt::format(
+        "a band: enter `{}` above {} + {}, and keep it down to {} - {} while (state ^previous {}) "
+        "(a derived attribute with two rules does both; docs/language.md, section 5b)",
+        up, k, band, k, band, up);
+  }
+}
+
+}  // namespace
+
 void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) {
   if (a.operators.empty()) return;  // a module of declarations only: nothing to decide
   PreferenceTable table(p);
@@ -188,6 +221,7 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
     if (e.kind == Preference::Kind::Better || e.kind == Preference::Kind::Indifferent)
       related_pairs.insert({std::min(e.left, e.right), std::max(e.left, e.right)});
   report_contradictions(p, a, table, diags);
+  report_chatter(p, a, diags);
   for (const auto& set : failures) {
     Diagnostic& d = diags.warning(
         "conflict", op_loc(set[0]),

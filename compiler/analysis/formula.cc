@@ -161,13 +161,18 @@ NodeP Lowering::value_tests(const std::vector<ValueTest>& tests, const ValRef& v
                             Bind& b) const {
   std::vector<NodeP> out;
   bool numeric = type.kind == TypeKind::Real || type.kind == TypeKind::Int;
-  // The constraint `v rel w` for a value or term w.
-  auto relate = [&](Rel rel, const ValRef& w) -> NodeP {
+  // The constraint `v rel w + off` for a value or term w.
+  auto relate = [&](Rel rel, const ValRef& w, double off = 0) -> NodeP {
     if (rel == Rel::SameType) return mk_true();  // both have the attribute's static type
-    if (!v.is_term && !w.is_term) return compare(v.value, rel, w.value) ? mk_true() : mk_false();
-    if (v.is_term && w.is_term) return mk_atom({Atom::Kind::CmpTerm, v.term, w.term, rel, {}, {}});
+    if (!v.is_term && !w.is_term) return compare(v.value, rel, shifted(w.value, off)) ? mk_true() : mk_false();
+    if (v.is_term && w.is_term) {
+      Atom a{Atom::Kind::CmpTerm, v.term, w.term, rel, {}, {}};
+      a.offset = off;
+      return mk_atom(std::move(a));
+    }
     const ValRef& t = v.is_term ? v : w;
-    const Value& c = v.is_term ? w.value : v.value;
+    // t rel c + off, or (c rel t + off  ==  t rel' c - off)
+    const Value c = v.is_term ? shifted(w.value, off) : shifted(v.value, -off);
     Rel r = rel;
     if (!v.is_term) {  // c rel t  ==  t rel' c
       switch (rel) {
@@ -192,7 +197,7 @@ NodeP Lowering::value_tests(const std::vector<ValueTest>& tests, const ValRef& v
         unknowns.push_back("a variable compared before it is bound");
         return mk_false();
       }
-      out.push_back(relate(t.rel, *b.val[t.var]));
+      out.push_back(relate(t.rel, *b.val[t.var], t.offset));
       continue;
     }
     if (!t.disjuncts.empty()) {

@@ -31,6 +31,7 @@ struct Atom {
   Rel rel = Rel::Eq;          // Cmp, CmpTerm
   Value value;                // Cmp
   std::vector<Value> values;  // In, NotIn
+  double offset = 0;          // CmpTerm: a rel b + offset
 };
 
 struct Node;
@@ -107,6 +108,10 @@ struct Domains {
   std::vector<Value> reals[7];  // by Dim, sorted
   std::vector<std::int64_t> ints;
   std::vector<std::string> strings;
+  // Some condition tests ^previous-since: every search then also requires
+  // what the runtime guarantees (^previous-since present exactly when
+  // ^previous is, and never after ^time).
+  bool previous_axiom = false;
 };
 Domains collect_domains(const Program& p);
 

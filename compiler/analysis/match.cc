@@ -87,7 +87,7 @@ class Matcher {
         if (t.rel == Rel::SameType) return (it.object != kUnbound) == (v.object != kUnbound);
         return false;
       }
-      return compare(it.value, t.rel, *v.value);
+      return compare(it.value, t.rel, shifted(*v.value, t.offset));
     }
     if (it.object != kUnbound) return false;
     if (!t.disjuncts.empty()) {

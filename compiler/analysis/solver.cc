@@ -17,6 +17,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -219,7 +221,7 @@ class Ground {
     for (std::size_t i = 0; i < n; ++i) {
       Slot s;
       s.present = assign_[i] >= 0;
-      if (s.present) s.value = (*vals_[i])[static_cast<std::size_t>(assign_[i])];
+      if (s.present) s.value = exact_[i] ? *exact_[i] : (*vals_[i])[static_cast<std::size_t>(assign_[i])];
       model[{terms_[i].obj, terms_[i].attr}] = s;
     }
     return true;
@@ -312,6 +314,10 @@ class Ground {
         const std::pair<std::size_t, std::size_t> ids = atoms_.at(n.get());
         const std::size_t ta = ids.first, tb = ids.second;
         if (n->atom.kind == Atom::Kind::CmpTerm) {
+          // An offset moves the comparison off the domains' sample points:
+          // only the bounds of the two domains may decide it here (the
+          // exact solver in finish() does the rest).
+          if (n->atom.offset != 0) return offset_status(b, ta, tb, n->atom);
           bool any = false, all = true;
           b.dom[ta].each([&](std::size_t bx) {
             int x = value_at(ta, bx);
@@ -446,14 +452,39 @@ class Ground {
   bool finish(const Branch& b) {
     std::size_t n = terms_.size();
     assign_.assign(n, kUnassigned);
+    exact_.assign(n, std::nullopt);
+    // Terms tied to others by an offset comparison, with everything
+    // compared with them, are solved exactly (difference constraints); the
+    // rest by enumerating their domains.
+    std::vector<std::size_t> group(n);
+    for (std::size_t t = 0; t < n; ++t) group[t] = t;
+    auto root = [&](std::size_t t) {
+      while (group[t] != t) t = group[t] = group[group[t]];
+      return t;
+    };
+    for (const Node* a : b.binary) {
+      auto [x, y] = atoms_.at(a);
+      group[root(x)] = root(y);
+    }
+    std::vector<bool> exact_group(n, false);
+    for (const Node* a : b.binary)
+      if (a->atom.offset != 0) exact_group[root(atoms_.at(a).first)] = true;
+    std::map<std::size_t, std::vector<std::size_t>> exact_terms;
+    std::map<std::size_t, std::vector<const Node*>> exact_atoms;
     std::vector<std::size_t> tied;
     for (const Node* a : b.binary) {
       auto [x, y] = atoms_.at(a);
-      for (std::size_t t : {x, y})
-        if (std::find(tied.begin(), tied.end(), t) == tied.end()) tied.push_back(t);
+      std::size_t g = root(x);
+      if (exact_group[g]) exact_atoms[g].push_back(a);
+      for (std::size_t t : {x, y}) {
+        std::vector<std::size_t>& list = exact_group[g] ? exact_terms[g] : tied;
+        if (std::find(list.begin(), list.end(), t) == list.end()) list.push_back(t);
+      }
     }
+    for (const auto& [g, terms] : exact_terms)
+      if (!solve_differences(b, terms, exact_atoms[g])) return false;
     for (std::size_t t = 0; t < n; ++t)
-      if (std::find(tied.begin(), tied.end(), t) == tied.end()) {
+      if (assign_[t] == kUnassigned && std::find(tied.begin(), tied.end(), t) == tied.end()) {
         std::size_t first = 0;
         b.dom[t].each([&](std::size_t bit) {
           first = bit;
@@ -497,6 +528,226 @@ class Ground {
     if (found && budget >= 0) return true;
     assign_[t] = kUnassigned;
     return false;
+  }
+
+  // ---- offset comparisons: difference constraints, solved exactly ----
+  //
+  // A term's narrowed domain is a union of runs of consecutive positions,
+  // and a run stands for an interval of values (a constant for itself, a
+  // point in a gap for the whole open gap: unary tests cannot tell the
+  // points of one gap apart). For each choice of a run per term, the
+  // comparisons `a rel b + c` and the runs' bounds are difference
+  // constraints x_v - x_u <= c (or < c), which have a solution exactly when
+  // their graph has no negative cycle (Bellman-Ford, with `<` as c minus an
+  // infinitesimal; integers: `< c` is `<= c - 1`). `<>` is `<` or `>`.
+  struct Interval {
+    bool has_lo = false, lo_open = false, has_hi = false, hi_open = false;
+    double lo = 0, hi = 0;
+  };
+  struct Edge {  // x_v - x_u <= c, or < c when strict
+    std::size_t u, v;
+    double c;
+    int strict;
+  };
+
+  std::vector<double> constants_of(const Type& ty) const {
+    std::vector<double> cs;
+    if (ty.kind == TypeKind::Int)
+      for (std::int64_t x : d_.ints) cs.push_back(static_cast<double>(x));
+    else
+      for (const Value& c : d_.reals[static_cast<int>(ty.dim)]) cs.push_back(c.real);
+    return cs;
+  }
+
+  // The lower (or upper) bound of what position `bit` of term t stands for.
+  void position_bound(std::size_t t, std::size_t bit, const std::vector<double>& cs, bool lower,
+                      Interval& iv) const {
+    const Value& v = (*vals_[t])[bit];
+    double x = v.kind == TypeKind::Int ? static_cast<double>(v.integer) : v.real;
+    auto it = std::lower_bound(cs.begin(), cs.end(), x);
+    bool constant = it != cs.end() && *it == x;
+    if (lower) {
+      iv.has_lo = constant || it != cs.begin();
+      iv.lo = constant ? x : iv.has_lo ? *(it - 1) : 0;
+      iv.lo_open = !constant;
+    } else {
+      iv.has_hi = it != cs.end();
+      iv.hi = iv.has_hi ? *it : 0;
+      iv.hi_open = !constant;
+    }
+  }
+
+  // The runs of term t's domain as intervals (absence is left out: every
+  // term here is compared, and a comparison needs both values).
+  std::vector<Interval> intervals(const Branch& b, std::size_t t) const {
+    std::vector<Interval> out;
+    std::vector<double> cs = constants_of(type_of(terms_[t]));
+    std::size_t nv = vals_[t]->size();
+    for (std::size_t i = 0; i < nv; ++i) {
+      if (!b.dom[t].test(i)) continue;
+      std::size_t j = i;
+      while (j + 1 < nv && b.dom[t].test(j + 1)) ++j;
+      Interval iv;
+      position_bound(t, i, cs, true, iv);
+      position_bound(t, j, cs, false, iv);
+      out.push_back(iv);
+      i = j;
+    }
+    return out;
+  }
+
+  // The interval that contains every value of term t's domain (absence
+  // aside); false when no value is left.
+  bool hull(const Branch& b, std::size_t t, Interval& iv) const {
+    std::size_t nv = vals_[t]->size(), lo = nv, hi = 0;
+    for (std::size_t i = 0; i < nv; ++i)
+      if (b.dom[t].test(i)) lo = std::min(lo, i), hi = i;
+    if (lo == nv) return false;
+    std::vector<double> cs = constants_of(type_of(terms_[t]));
+    position_bound(t, lo, cs, true, iv);
+    position_bound(t, hi, cs, false, iv);
+    return true;
+  }
+
+  // `a rel b + c` from the domains' bounds alone: True or False only when
+  // the bounds settle it strictly (equal bounds are left Unknown).
+  Tv offset_status(const Branch& b, std::size_t ta, std::size_t tb, const Atom& a) const {
+    Interval x, y;
+    if (!hull(b, ta, x) || !hull(b, tb, y)) return Tv::False;  // a value must be present
+    const bool absent = b.dom[ta].test(vals_[ta]->size()) || b.dom[tb].test(vals_[tb]->size());
+    const double inf = std::numeric_limits<double>::infinity();
+    double xlo = x.has_lo ? x.lo : -inf, xhi = x.has_hi ? x.hi : inf;
+    double ylo = (y.has_lo ? y.lo : -inf) + a.offset, yhi = (y.has_hi ? y.hi : inf) + a.offset;
+    bool below = xhi < ylo, above = xlo > yhi;  // every x below every y + c, or above
+    Tv r = Tv::Unknown;
+    switch (a.rel) {
+      case Rel::Lt:
+      case Rel::Le: r = below ? Tv::True : above ? Tv::False : Tv::Unknown; break;
+      case Rel::Gt:
+      case Rel::Ge: r = above ? Tv::True : below ? Tv::False : Tv::Unknown; break;
+      case Rel::Eq: r = below || above ? Tv::False : Tv::Unknown; break;
+      case Rel::Ne: r = below || above ? Tv::True : Tv::Unknown; break;
+      default: break;
+    }
+    return r == Tv::True && absent ? Tv::Unknown : r;
+  }
+
+  bool solve_differences(const Branch& b, const std::vector<std::size_t>& terms,
+                         const std::vector<const Node*>& atoms) {
+    std::vector<std::vector<Interval>> opts;
+    for (std::size_t t : terms) {
+      opts.push_back(intervals(b, t));
+      if (opts.back().empty()) return false;
+    }
+    std::vector<const Node*> ne;
+    for (const Node* a : atoms)
+      if (a->atom.rel == Rel::Ne) ne.push_back(a);
+    std::vector<std::size_t> pick(terms.size(), 0);
+    for (;;) {
+      for (std::uint64_t side = 0; side < (std::uint64_t{1} << std::min<std::size_t>(ne.size(), 20)); ++side) {
+        if (--budget < 0) {
+          exhausted = true;
+          return false;
+        }
+        if (try_differences(terms, opts, pick, atoms, ne, side)) return true;
+      }
+      std::size_t k = 0;
+      while (k < pick.size() && ++pick[k] == opts[k].size()) pick[k++] = 0;
+      if (k == pick.size()) return false;
+    }
+  }
+
+  bool try_differences(const std::vector<std::size_t>& terms, const std::vector<std::vector<Interval>>& opts,
+                       const std::vector<std::size_t>& pick, const std::vector<const Node*>& atoms,
+                       const std::vector<const Node*>& ne, std::uint64_t side) {
+    const std::size_t m = terms.size();
+    const Type ty = type_of(terms_[terms[0]]);
+    const bool integer = ty.kind == TypeKind::Int;
+    auto node = [&](std::size_t t) {
+      return static_cast<std::size_t>(std::find(terms.begin(), terms.end(), t) - terms.begin()) + 1;
+    };
+    std::vector<Edge> edges;
+    auto add = [&](std::size_t u, std::size_t v, double c, bool strict) {
+      if (integer) c = strict ? std::ceil(c) - 1 : std::floor(c), strict = false;
+      edges.push_back({u, v, c, strict ? 1 : 0});
+    };
+    for (std::size_t k = 0; k < m; ++k) {  // node 0 is zero
+      const Interval& iv = opts[k][pick[k]];
+      if (iv.has_hi) add(0, k + 1, iv.hi, iv.hi_open);
+      if (iv.has_lo) add(k + 1, 0, -iv.lo, iv.lo_open);
+    }
+    for (const Node* a : atoms) {
+      std::size_t x = node(atoms_.at(a).first), y = node(atoms_.at(a).second);
+      double off = a->atom.offset;
+      Rel r = a->atom.rel;
+      if (r == Rel::Ne) {
+        std::size_t i = static_cast<std::size_t>(std::find(ne.begin(), ne.end(), a) - ne.begin());
+        r = i < 20 && ((side >> i) & 1) ? Rel::Gt : Rel::Lt;
+      }
+      if (r == Rel::Le || r == Rel::Lt || r == Rel::Eq) add(y, x, off, r == Rel::Lt);   // x - y <= off
+      if (r == Rel::Ge || r == Rel::Gt || r == Rel::Eq) add(x, y, -off, r == Rel::Gt);  // y - x <= -off
+    }
+    // Shortest paths from a virtual source joined to every node by 0.
+    std::vector<double> dc(m + 1, 0);
+    std::vector<int> ds(m + 1, 0);
+    auto tol = [](double a, double c) { return 1e-9 * (1 + std::fabs(a) + std::fabs(c)); };
+    auto shorter = [&](double c1, int s1, double c2, int s2) {
+      if (c1 < c2 - tol(c1, c2)) return true;
+      if (c1 > c2 + tol(c1, c2)) return false;
+      return s1 > s2;
+    };
+    bool settled = false;
+    for (std::size_t it = 0; it <= m + 1 && !settled; ++it) {
+      settled = true;
+      for (const Edge& e : edges)
+        if (shorter(dc[e.u] + e.c, ds[e.u] + e.strict, dc[e.v], ds[e.v])) {
+          dc[e.v] = dc[e.u] + e.c;
+          ds[e.v] = ds[e.u] + e.strict;
+          settled = false;
+        }
+    }
+    if (!settled) return false;  // a negative cycle: no solution with these runs
+    double slack = 1;
+    for (const Edge& e : edges) {
+      double gap = dc[e.u] + e.c - dc[e.v];
+      if (gap > tol(dc[e.u] + e.c, dc[e.v])) slack = std::min(slack, gap);
+    }
+    const double eps = integer ? 0 : slack / (2.0 * static_cast<double>(m + 2));
+    std::vector<Value> vals(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      double x = (dc[k + 1] - dc[0]) - static_cast<double>(ds[k + 1] - ds[0]) * eps;
+      vals[k].kind = ty.kind;
+      vals[k].dim = ty.dim;
+      if (integer) vals[k].integer = std::llround(x);
+      else vals[k].real = x;
+    }
+    // The numbers themselves must pass (rounding could break a strict
+    // bound): if they do not, the search says it gave up rather than guess.
+    for (const Node* a : atoms) {
+      const Value& x = vals[node(atoms_.at(a).first) - 1];
+      const Value& y = vals[node(atoms_.at(a).second) - 1];
+      if (!compare(x, a->atom.rel, shifted(y, a->atom.offset))) {
+        exhausted = true;
+        budget = -1;
+        return false;
+      }
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      const Interval& iv = opts[k][pick[k]];
+      double x = integer ? static_cast<double>(vals[k].integer) : vals[k].real;
+      if ((iv.has_lo && (iv.lo_open ? !(x > iv.lo) : !(x >= iv.lo))) ||
+          (iv.has_hi && (iv.hi_open ? !(x < iv.hi) : !(x <= iv.hi)))) {
+        exhausted = true;
+        budget = -1;
+        return false;
+      }
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      std::size_t t = terms[k];
+      exact_[t] = vals[k];
+      assign_[t] = 0;  // present (the value is exact_[t])
+    }
+    return true;
   }
 
   const std::vector<Value>& domain(const Type& t, std::size_t points) const {
@@ -602,6 +853,7 @@ class Ground {
   std::map<const Node*, std::pair<std::size_t, std::size_t>> atoms_;
   std::vector<const std::vector<Value>*> vals_;
   std::vector<int> assign_;
+  std::vector<std::optional<Value>> exact_;  // finish(): values the difference solver chose
   std::vector<bool> compared_;
   std::map<const Node*, Bits> masks_;
   mutable std::map<std::tuple<int, int, Index, std::size_t>, std::vector<Value>> domains_;
@@ -621,6 +873,17 @@ void counts_with_total(std::size_t types, int total, int max, std::vector<int>& 
   }
 }
 
+// ^previous-since is present exactly when ^previous is, and is at most ^time.
+NodeP previous_axiom(const Program& p) {
+  const ObjectType& st = p.types[kStateType];
+  Term prev{kStateObject, st.find("previous")}, since{kStateObject, st.find("previous-since")},
+      time{kStateObject, st.find("time")};
+  return mk_or({mk_and({mk_atom({Atom::Kind::Absent, prev, {}, Rel::Eq, {}, {}}),
+                        mk_atom({Atom::Kind::Absent, since, {}, Rel::Eq, {}, {}})}),
+                mk_and({mk_atom({Atom::Kind::Present, prev, {}, Rel::Eq, {}, {}}),
+                        mk_atom({Atom::Kind::CmpTerm, since, time, Rel::Le, {}, {}})})});
+}
+
 }  // namespace
 
 Domains collect_domains(const Program& p) {
@@ -636,11 +899,16 @@ Domains collect_domains(const Program& p) {
   std::function<void(const std::vector<Condition>&)> walk = [&](const std::vector<Condition>& cs) {
     for (const Condition& c : cs) {
       walk(c.conjunction);
-      for (const AttrCondition& ac : c.pattern.attrs)
+      for (const AttrCondition& ac : c.pattern.attrs) {
+        if (c.kind != Condition::Kind::NegatedConjunction && c.pattern.type == kStateType &&
+            p.types[kStateType].attrs[ac.attr].origin == AttrOrigin::Builtin &&
+            p.types[kStateType].attrs[ac.attr].name == "previous-since")
+          d.previous_axiom = true;
         for (const ValueTest& t : ac.tests) {
           if (!t.is_var && t.disjuncts.empty()) add(t.value);
           for (const Value& v : t.disjuncts) add(v);
         }
+      }
     }
   };
   for (const Production& pr : p.productions) {
@@ -667,6 +935,7 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
   Ground g(p, d);
   std::vector<Index> multi = g.multiple_types();
   NodeP all = mk_and(std::vector<NodeP>(formulas.begin(), formulas.end()));
+  if (d.previous_axiom) all = mk_and({all, previous_axiom(p)});
 
   // How many objects of each type the existentials can ask for (probe with
   // one object of each type).

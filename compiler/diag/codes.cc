@@ -16,6 +16,7 @@ const std::vector<CodeInfo>& diagnostic_codes() {
       {"unknown-attribute", Severity::Error}, {"unknown-value", Severity::Error},
       {"unknown-constant", Severity::Error}, {"unknown-unit", Severity::Error}, {"type-mismatch", Severity::Error},
       {"unit-mismatch", Severity::Error}, {"missing-unit", Severity::Error}, {"bad-comparison", Severity::Error},
+      {"bad-offset", Severity::Error},
       {"not-an-object", Severity::Error}, {"disconnected-condition", Severity::Error},
       {"unbound-variable", Severity::Error}, {"variable-type-mismatch", Severity::Error},
       {"not-writable", Severity::Error}, {"unknown-behavior", Severity::Error}, {"unknown-tier", Severity::Error},
@@ -26,7 +27,7 @@ const std::vector<CodeInfo>& diagnostic_codes() {
       {"internal", Severity::Error},
       // lints
       {"unused-behavior", Severity::Warning}, {"no-actions", Severity::Warning},
-      {"shadowed-value", Severity::Warning},
+      {"shadowed-value", Severity::Warning}, {"chatter", Severity::Warning},
       // the preference analysis
       {"conflict", Severity::Warning}, {"missing", Severity::Warning}, {"gap", Severity::Warning},
       {"unreachable", Severity::Warning}, {"dead", Severity::Warning}, {"redundant", Severity::Warning},

@@ -212,7 +212,7 @@ class Lowerer {
     for (const ValueTest& t : ts) {
       std::string s = t.rel == Rel::Eq ? "" : std::string(rel_text(t.rel)) + " ";
       if (t.is_var) {
-        s += var_text(pr, t.var);
+        s += var_text(pr, t.var) + p_.format_offset(pr.vars[t.var].type, t.offset);
       } else if (!t.disjuncts.empty()) {
         s += "<<";
         for (const Value& d : t.disjuncts) s += " " + p_.format(d);
@@ -342,11 +342,11 @@ class Lowerer {
     for (const ValueTest& t : *it.tests) {
       if (!t.is_var) continue;
       if (std::find(bound_here.begin(), bound_here.end(), t.var) != bound_here.end()) {
-        out.push_back({static_cast<rt::Rel>(t.rel), rt::Field::Value, rt::Field::Value, rt::kSelf});
+        out.push_back({static_cast<rt::Rel>(t.rel), rt::Field::Value, rt::Field::Value, rt::kSelf, t.offset});
       } else if (sc.depth[t.var] == rt::kNil) {
         bound_here.push_back(t.var);  // binds (first occurrence)
       } else {
-        at(t.var, {static_cast<rt::Rel>(t.rel), rt::Field::Value, rt::Field::Value, 0});
+        at(t.var, {static_cast<rt::Rel>(t.rel), rt::Field::Value, rt::Field::Value, 0, t.offset});
       }
     }
     return out;
@@ -372,7 +372,7 @@ class Lowerer {
     for (std::size_t i = 0; i < ts.size(); ++i) {
       const rt::JoinTest& a = n_.join_tests[nd.first_test + i];
       if (a.rel != ts[i].rel || a.field != ts[i].field || a.other != ts[i].other ||
-          a.levels_up != ts[i].levels_up)
+          a.levels_up != ts[i].levels_up || a.offset != ts[i].offset)
         return false;
     }
     return true;

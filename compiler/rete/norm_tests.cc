@@ -92,6 +92,7 @@ std::vector<NormTestResult> run_norm_tests(const Program& p, const rt::NetworkPt
         case UnitTest::Step::Kind::Given: {
           rt::Status st = agent.set_frame(frame_of(p, s, agent));
           if (!st.ok()) fail(s.loc, "the perception is refused: " + st.error);
+          if (s.time) agent.set_time(*s.time);
           d = &agent.step();
           break;
         }

@@ -64,6 +64,14 @@ void check_tests(Context& cx) {
         case ast::TestStep::Kind::Given: {
           step.kind = UnitTest::Step::Kind::Given;
           have_given = true;
+          if (s.at) {
+            ast::Value v;
+            v.kind = ast::Value::Kind::Number;
+            v.number = *s.at;
+            v.loc = s.at->loc;
+            if (auto when = resolve_value(cx, v, Type{TypeKind::Real, Dim::Time, kNone}, "the cycle's time"))
+              step.time = when->real;
+          }
           std::map<Index, Loc> singles;
           for (const ast::GivenObject& g : s.objects) {
             auto obj = given_object(cx, g);

@@ -95,7 +95,7 @@ class ConditionChecker {
     for (const ast::AttrTest& at : c.attrs)
       for (const ast::SimpleTest& st : at.tests) {
         const ast::Var* v = std::get_if<ast::Var>(&st.operand);
-        if (!st.is_disjunction && v && st.has_relation && st.rel != ast::Relation::Eq &&
+        if (!st.is_disjunction && v && ((st.has_relation && st.rel != ast::Relation::Eq) || st.offset) &&
             !scope.count(v->name))
           return false;
       }
@@ -168,7 +168,7 @@ class ConditionChecker {
         }
         for (const ast::SimpleTest& st : at.tests) {
           const ast::Var* v = std::get_if<ast::Var>(&st.operand);
-          if (st.is_disjunction || !v || (st.has_relation && st.rel != ast::Relation::Eq)) continue;
+          if (st.is_disjunction || !v || (st.has_relation && st.rel != ast::Relation::Eq) || st.offset) continue;
           if (scope.count(v->name)) continue;
           scope[v->name] = static_cast<VarId>(out_.vars.size());
           out_.vars.push_back({v->name, attr.type, v->loc});
@@ -191,6 +191,14 @@ class ConditionChecker {
       ok = false;
       return vt;
     }
+    std::optional<Value> offset;
+    if (st.offset) {
+      offset = offset_amount(*st.offset, attr, subject, vt.rel);
+      if (!offset) {
+        ok = false;
+        return vt;
+      }
+    }
     if (st.is_disjunction) {
       if (attr.type.kind == TypeKind::Object) {
         cx_.diags.error("type-mismatch", st.loc,
@@ -208,15 +216,27 @@ class ConditionChecker {
       auto it = scope.find(v->name);
       if (it == scope.end()) {
         cx_.diags.error("unbound-variable", v->loc,
-                        fmt::format("<{}> is compared before it is bound: no condition binds it{}",
-                                    v->name, hint_for(v->name, scope)));
+                        fmt::format("<{}> is compared before it is bound: no condition binds it{}{}",
+                                    v->name, st.offset ? " (an offset comparison tests a variable, it never binds one)" : "",
+                                    hint_for(v->name, scope)));
         ok = false;
         return vt;
       }
       vt.is_var = true;
       vt.var = it->second;
       const Variable& var = out_.vars[vt.var];
-      if (var.loc == v->loc && !bound_.count(vt.var)) vt.binds = true;
+      if (offset) vt.offset = offset->kind == TypeKind::Int ? static_cast<double>(offset->integer) : offset->real;
+      if (var.loc == v->loc && !bound_.count(vt.var)) {
+        if (offset) {
+          cx_.diags.error("unbound-variable", v->loc,
+                          fmt::format("<{}> is compared before it is bound: an offset comparison "
+                                      "does not bind it{}",
+                                      v->name, hint_for(v->name, scope)));
+          ok = false;
+          return vt;
+        }
+        vt.binds = true;
+      }
       bound_.insert(vt.var);
       if (vt.rel != Rel::SameType && var.type != attr.type) {
         Diagnostic& d = cx_.diags.error(
@@ -239,7 +259,60 @@ class ConditionChecker {
     }
     if (auto r = resolve_value(cx_, val, attr.type, subject)) vt.value = *r;
     else ok = false;
+    if (ok && offset) {  // `social-zone + 0.5 m`: folded
+      if (vt.value.kind == TypeKind::Int) vt.value.integer += offset->integer;
+      else vt.value.real += offset->real;
+    }
     return vt;
+  }
+
+  // The signed amount of `± amount` on a comparison with `attr`, in its
+  // type (units checked, an integer for int attributes); nullopt: reported.
+  std::optional<Value> offset_amount(const ast::Offset& off, const Attribute& attr,
+                                     const std::string& subject, Rel rel) {
+    bool numeric = attr.type.kind == TypeKind::Real || attr.type.kind == TypeKind::Int;
+    if (!numeric || rel == Rel::SameType) {
+      cx_.diags.error("bad-offset", off.loc,
+                      rel == Rel::SameType
+                          ? std::string("`<=>` compares types: it takes no offset")
+                          : fmt::format("an offset needs a number, but {} is {}", subject,
+                                        describe_type(p_, attr.type)));
+      return std::nullopt;
+    }
+    std::optional<Value> v = resolve_value(cx_, off.amount, attr.type, "the offset on " + subject);
+    if (!v) return std::nullopt;
+    if (off.minus) {
+      v->integer = -v->integer;
+      v->real = -v->real;
+    }
+    return v;
+  }
+
+  // The attribute tests of a pattern, those that bind a variable before
+  // those that compare with it (`^time >= <t> + 2 s ^since <t>`): matching
+  // goes left to right, and a comparison must find its variable bound.
+  static std::vector<const ast::AttrTest*> binders_first(const ast::Condition& c) {
+    auto binds = [](const ast::SimpleTest& st) {
+      return !st.is_disjunction && std::holds_alternative<ast::Var>(st.operand) &&
+             (!st.has_relation || st.rel == ast::Relation::Eq) && !st.offset;
+    };
+    std::set<std::string> bound_here;
+    for (const ast::AttrTest& at : c.attrs)
+      for (const ast::SimpleTest& st : at.tests)
+        if (binds(st)) bound_here.insert(std::get<ast::Var>(st.operand).name);
+    std::vector<const ast::AttrTest*> first, later;
+    for (const ast::AttrTest& at : c.attrs) {
+      bool uses = false, own = false;
+      for (const ast::SimpleTest& st : at.tests) {
+        const ast::Var* v = std::get_if<ast::Var>(&st.operand);
+        if (!v) continue;
+        if (binds(st)) own = true;
+        else uses = uses || bound_here.count(v->name);
+      }
+      (uses && !own ? later : first).push_back(&at);
+    }
+    first.insert(first.end(), later.begin(), later.end());
+    return first;
   }
 
   // Emits the resolved pattern(s) of one AST pattern. A dotted path adds an
@@ -256,7 +329,8 @@ class ConditionChecker {
     head.kind = Condition::Kind::Positive;
     head.loc = c.loc;
     head.pattern = Pattern{id, type, {}, c.loc};
-    for (const ast::AttrTest& at : c.attrs) {
+    for (const ast::AttrTest* atp : binders_first(c)) {
+      const ast::AttrTest& at = *atp;
       Pattern* pat = &head.pattern;
       Index t = type;
       bool ok = true;

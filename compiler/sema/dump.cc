@@ -17,7 +17,7 @@ class Dumper {
 
   std::string test(const Production& pr, const ValueTest& t) const {
     std::string rhs;
-    if (t.is_var) rhs = var(pr, t.var);
+    if (t.is_var) rhs = var(pr, t.var) + p_.format_offset(pr.vars[t.var].type, t.offset);
     else if (!t.disjuncts.empty()) {
       rhs = "<<";
       for (const Value& v : t.disjuncts) rhs += " " + p_.format(v);
@@ -130,6 +130,7 @@ class Dumper {
         switch (s.kind) {
           case UnitTest::Step::Kind::Given:
             out_ += "  given";
+            if (s.time) out_ += fmt::format(" at {:g} s", *s.time);
             for (const UnitTest::Object& o : s.objects) {
               out_ += " (" + p_.types[o.type].name;
               for (const auto& [a, v] : o.attrs)

@@ -34,7 +34,8 @@ void lint(Context& cx) {
   for (const auto& [name, c] : cx.const_decls)
     for (const EnumType& e : p.enums)
       for (const std::string& v : e.values)
-        if (v == name) {
+        // (not the built-in `operator` enum of ^previous: a constant may share an operator's name)
+        if (e.loc.known() && v == name) {
           Diagnostic& d = cx.diags.warning(
               "shadowed-value", c->name.loc,
               fmt::format("constant `{}` has the name of a value of enum `{}`; where a `{}` is "

@@ -1,5 +1,7 @@
 #include "compiler/sema/program.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 namespace norm {
@@ -73,6 +75,16 @@ std::string Program::format(const Value& v) const {
     case TypeKind::Object: return "<object>";
   }
   return "?";
+}
+
+std::string Program::format_offset(const Type& t, double offset) const {
+  if (offset == 0) return "";
+  Value v;
+  v.kind = t.kind == TypeKind::Int ? TypeKind::Int : TypeKind::Real;
+  v.dim = t.dim;
+  v.real = std::fabs(offset);
+  v.integer = static_cast<std::int64_t>(std::fabs(offset));
+  return fmt::format(" {} {}", offset < 0 ? "-" : "+", format(v));
 }
 
 std::string Program::format(const Type& t) const {

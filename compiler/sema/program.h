@@ -100,8 +100,18 @@ struct ValueTest {
   Value value;             // !is_var && disjuncts.empty()
   std::vector<Value> disjuncts;  // << a b c >>
   bool binds = false;      // the first occurrence of `var`
+  // is_var: the comparison is with `var + offset` (SI units; an integer for
+  // int attributes). A constant's offset is folded into `value`.
+  double offset = 0;
   Loc loc;
 };
+
+// `v + offset` for a number (Int: the offset is an integer); other kinds unchanged.
+inline Value shifted(Value v, double offset) {
+  if (v.kind == TypeKind::Real) v.real += offset;
+  else if (v.kind == TypeKind::Int) v.integer += static_cast<std::int64_t>(offset);
+  return v;
+}
 
 struct AttrCondition {
   Index attr = kNone;  // in the pattern's object type
@@ -184,6 +194,7 @@ struct UnitTest {
     enum class Kind : std::uint8_t { Given, ExpectOperator, ExpectOutput, ExpectImpasse } kind =
         Kind::Given;
     std::vector<Object> objects;
+    std::optional<double> time;  // Given: the cycle's ^time (s), when set
     Index target = kNone;  // operator or output index
     Value value;           // ExpectOutput
     enum class Impasse : std::uint8_t { Tie, Conflict, None, ConstraintFailure } impasse =
@@ -216,6 +227,9 @@ struct Program {
   // A value as the author would write it: `0.4 m/s`, `open`, `true`.
   std::string format(const Value& v) const;
   std::string format(const Type& t) const;
+  // A variable test's offset as written after the variable: "" for none,
+  // " + 2 s", " - 0.5 m" (in the SI unit of the compared type `t`).
+  std::string format_offset(const Type& t, double offset) const;
 };
 
 }  // namespace norm

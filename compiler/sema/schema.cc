@@ -2,6 +2,8 @@
 // input, derived and memory attributes), the outputs, and the behaviors.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "compiler/diag/suggest.h"
 #include "compiler/sema/context.h"
 
@@ -60,6 +62,33 @@ void attr_modifiers(Context& cx, const ast::Schema& s, const ast::AttrDecl& d, A
                    fmt::format("{} attributes have no default value", block_name(s.kind)));
 }
 
+// ^previous, the operator applied on the last cycle that applied one (an
+// enum `operator` of every operator's name, in declaration order), and
+// ^previous-since, the ^time at which it began to be applied without a
+// break. Both are absent until an operator is applied. They let a norm
+// keep a mode (hysteresis) or hold it a while (a dwell time) without
+// memory bookkeeping.
+void add_previous(Context& cx, ObjectType& state) {
+  Program& p = cx.program;
+  EnumType ops{"operator", {}, Loc{}};
+  cx.each<ast::Production>([&](const ast::Production& pr) {
+    if (pr.kind == ast::Production::Kind::Operator &&
+        std::find(ops.values.begin(), ops.values.end(), pr.name.text) == ops.values.end())
+      ops.values.push_back(pr.name.text);
+  });
+  if (ops.values.empty()) return;
+  Index id = static_cast<Index>(p.enums.size());
+  p.enums.push_back(std::move(ops));
+  Attribute prev{"previous", Type{TypeKind::Enum, Dim::Number, id}, AttrOrigin::Builtin, false, false,
+                 std::nullopt, Loc{}};
+  prev.optional = true;
+  Attribute since{"previous-since", Type{TypeKind::Real, Dim::Time, kNone}, AttrOrigin::Builtin, false,
+                  false, std::nullopt, Loc{}};
+  since.optional = true;
+  state.attrs.push_back(std::move(prev));
+  state.attrs.push_back(std::move(since));
+}
+
 }  // namespace
 
 void build_schema(Context& cx) {
@@ -70,6 +99,7 @@ void build_schema(Context& cx) {
                          false, std::nullopt, Loc{}});
   state.attrs.push_back({"cycle", Type{TypeKind::Int, Dim::Number, kNone}, AttrOrigin::Builtin,
                          false, false, std::nullopt, Loc{}});
+  add_previous(cx, state);
   p.types.push_back(std::move(state));
 
   // Inputs first, so object type i is input i (as declare_names numbered them).

@@ -43,12 +43,20 @@ struct Var {
 enum class Relation { Eq, Ne, Lt, Le, Gt, Ge, SameType };
 const char* relation_text(Relation r);
 
+// `operand + number` or `operand - number` on a comparison's right side.
+struct Offset {
+  bool minus = false;
+  Value amount;  // a number with its unit, or a constant's name
+  Loc loc;  // the operator and the amount
+};
+
 // One test on an attribute's value: relation and operand, or a disjunction.
 struct SimpleTest {
   bool is_disjunction = false;
   Relation rel = Relation::Eq;
   bool has_relation = false;  // written explicitly
   std::variant<Var, Value> operand;
+  std::optional<Offset> offset;  // `<t> + 2 s`; `2 s + <t>` is stored the same way
   std::vector<Value> disjuncts;
   Loc loc;
 };
@@ -173,6 +181,7 @@ struct GivenObject {
 struct TestStep {
   enum class Kind { Given, ExpectOperator, ExpectOutput, ExpectImpasse } kind = TestStep::Kind::Given;
   std::vector<GivenObject> objects;  // Given
+  std::optional<Quantity> at;        // Given: `given at 2.5 s`, the cycle's ^time
   Name name;                         // operator, output attribute, or impasse kind
   std::optional<Value> value;        // ExpectOutput
   std::vector<Name> candidates;      // ExpectImpasse { a b }

@@ -113,8 +113,76 @@ class Builder {
       if (rel->SAMETYPE()) t.rel = ast::Relation::SameType;
     }
     t.operand = operand(r->operand());
+    if (auto* o = r->offset()) offset(t, o);
     return t;
   }
+
+  // The right side's offset, normalized to `operand ± amount`. What the
+  // language cannot say gets one error here, at the operator.
+  void offset(ast::SimpleTest& t, P::OffsetContext* o) {
+    if (o->STAR() || o->SLASH()) {
+      diags_.error("bad-offset", loc(o),
+                   fmt::format("`{}`: a comparison may add a constant to a value or subtract one "
+                               "(`<t> + 2 s`), but not multiply or divide",
+                               o->STAR() ? "*" : "/"));
+      return;
+    }
+    ast::Offset off;
+    off.loc = loc(o);
+    if (o->NUMBER()) {  // `<t> -2 s`: a signed number right after the operand
+      std::string text = o->NUMBER()->getText();
+      if (text[0] != '-') {
+        std::string v = text + (o->unit() ? " " + o->unit()->getText() : "");
+        diags_.error("bad-offset", loc(o),
+                     fmt::format("a second value `{}` after the operand: write `+ {}` or `- {}` "
+                                 "to offset it",
+                                 v, v, v));
+        return;
+      }
+      off.minus = true;
+      ast::Quantity& q = off.amount.number;
+      off.amount.kind = ast::Value::Kind::Number;
+      off.amount.loc = loc(o);
+      q.number_text = text.substr(1);
+      q.is_integer = q.number_text.find_first_of(".eE") == std::string::npos;
+      q.number = -std::strtod(text.c_str(), nullptr);
+      q.loc = loc(o);
+      if (auto* u = o->unit()) q.unit = u->getText(), q.unit_loc = loc(u);
+      t.offset = off;
+      return;
+    }
+    off.minus = o->MINUS() != nullptr;
+    std::variant<ast::Var, ast::Value> right = operand(o->operand());
+    const char* op = off.minus ? "-" : "+";
+    if (const ast::Value* v = std::get_if<ast::Value>(&right)) {  // `<t> + 2 s`, `social-zone - 0.5 m`
+      off.amount = *v;
+      t.offset = off;
+      return;
+    }
+    if (const ast::Value* left = std::get_if<ast::Value>(&t.operand)) {  // `2 s + <t>`
+      if (off.minus) {
+        diags_.error("bad-offset", loc(o),
+                     fmt::format("`{} {}`: a variable can be offset by a constant (`<v> - {}`), "
+                                 "not subtracted from one",
+                                 op, o->operand()->getText(), r_text(*left)));
+        return;
+      }
+      off.amount = *left;
+      t.operand = right;
+      t.offset = off;
+      return;
+    }
+    diags_.error("bad-offset", loc(o),
+                 fmt::format("`{} {}`: the offset must be a constant (a number with its unit, or "
+                             "a constant's name); the sum or difference of two variables is not "
+                             "supported",
+                             op, o->operand()->getText()));
+  }
+  static std::string r_text(const ast::Value& v) {
+    return v.kind == ast::Value::Kind::Number ? v.number.number_text + (v.number.unit.empty() ? "" : " " + v.number.unit)
+                                              : v.text;
+  }
+
 
   ast::Condition condition(P::ConditionContext* c) {
     ast::Condition out;
@@ -295,6 +363,14 @@ class Builder {
       step.loc = loc(s);
       if (auto* g = dynamic_cast<P::GivenStepContext*>(s)) {
         step.kind = ast::TestStep::Kind::Given;
+        if (auto* at = g->name()) {
+          if (at->getText() != "at")
+            diags_.error("syntax", loc(at),
+                         fmt::format("expected `at` before the cycle's time (`given at 2 s ...`), found `{}`",
+                                     at->getText()));
+          else
+            step.at = quantity(g->quantity());
+        }
         for (auto* o : g->givenObject()) {
           ast::GivenObject obj;
           auto names = o->name();

@@ -305,6 +305,11 @@ std::unique_ptr<Jit> Jit::compile(const Network& net, std::string& error) {
   for (std::uint32_t n = 0; n < net.nodes.size() && net.nodes.size() <= kMaxJoinNodes; ++n) {
     const Node& nd = net.nodes[n];
     if (nd.n_tests == 0 || (nd.kind != NodeKind::Join && nd.kind != NodeKind::Negative)) continue;
+    // Offset comparisons (`<t> + 2 s`) stay interpreted: they are rare, and
+    // the generated compare has no arithmetic on its operands.
+    bool offset = false;
+    for (std::uint32_t t = nd.first_test; t < nd.first_test + nd.n_tests; ++t) offset = offset || net.join_tests[t].offset != 0;
+    if (offset) continue;
     join_names[n] = "join" + std::to_string(n);
     gen.join(n, join_names[n]);
   }

@@ -35,6 +35,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -134,7 +135,79 @@ class Generator {
     return out;
   }
 
+  // A program of the fragment the offsets, ^previous and dwell times add:
+  // comparisons between two agents' distances shifted by a constant, tests
+  // of the operator applied last, and dwell times on ^time against
+  // ^previous-since. Constants and offsets lie on a lattice of 0.5 m (or
+  // 1 s), so that the brute force's grid (a finer lattice) is exact.
+  std::string fragment_program() {
+    fragment_ = true;
+    nmode_ = 2;
+    nkind_ = 2;
+    nops_ = 2 + r_.weighted({50, 50});
+    offsets_ = r_.chance(55);  // offsets and dwell times apart: either keeps the grid small
+    dwell_ = !offsets_;
+    std::string out = "enum mode { m1 m2 }\n";
+    out += "input env { ^mode mode }\n";
+    out += "input agent multiple { ^target bool unique ^d length }\n";
+    out += "output { ^max-speed speed = 1 m/s ^gap length = 1 m }\n";
+    for (std::size_t o = 0; o < nops_; ++o) {
+      out += "operator " + op(o) + "\n";
+      std::vector<std::string> cs = fragment_conditions();
+      for (const std::string& c : cs) out += "  " + c + "\n";
+      out += "--> (^max-speed 0.4 m/s)\n";
+    }
+    std::size_t nprefs = r_.weighted({20, 30, 30, 20});
+    for (std::size_t i = 0; i < nprefs; ++i) out += preference() + "\n";
+    return out;
+  }
+  bool offsets() const { return offsets_; }
+  bool dwell() const { return dwell_; }
+
  private:
+  std::string frag_rel() {
+    static const std::vector<std::string> rels = {"", "< ", "<= ", "> ", ">= ", "<> "};
+    return rels[r_.weighted({10, 25, 15, 25, 15, 10})];
+  }
+  std::string offset_text() {
+    static const std::vector<std::string> offs = {" + 0.5 m", " - 0.5 m", " + 1 m", " - 1 m"};
+    return r_.pick(offs);
+  }
+  std::vector<std::string> fragment_conditions() {
+    std::vector<std::string> cs;
+    if (r_.chance(30)) cs.push_back("(state ^env.mode " + enum_test(nmode_, mode) + ")");
+    if (r_.chance(60)) {  // the operator applied last
+      std::size_t a = r_.below(nops_), b = (a + 1 + r_.below(nops_ - 1)) % nops_;
+      switch (r_.weighted({40, 25, 20, 15})) {
+        case 0: cs.push_back("(state ^previous " + op(a) + ")"); break;
+        case 1: cs.push_back("-(state ^previous " + op(a) + ")"); break;
+        case 2: cs.push_back("(state ^previous << " + op(a) + " " + op(b) + " >>)"); break;
+        default: cs.push_back("(state ^previous <> " + op(a) + ")"); break;
+      }
+    }
+    if (dwell_ && r_.chance(60)) {
+      std::string rel = r_.pick(std::vector<std::string>{"< ", "<= ", "> ", ">= "});
+      std::string t = "(state ^previous-since <ts> ^time " + rel + "<ts> + " + (r_.chance(50) ? "2 s" : "1 s") + ")";
+      cs.push_back(r_.chance(30) ? "-" + t : t);
+    }
+    std::size_t na = r_.weighted({25, 40, 35});
+    if (na >= 1) cs.push_back(na == 2 ? "(state ^agent <a> ^agent <b>)" : "(state ^agent <a>)");
+    if (na >= 1 && r_.chance(60))
+      cs.push_back(std::string("(<a> ^target ") + (r_.chance(80) ? "true" : "false") + ")");
+    if (na >= 1 && r_.chance(50)) cs.push_back("(<a> ^d " + frag_rel() + (r_.chance(50) ? "1 m" : "2 m") + ")");
+    if (na == 2) {
+      cs.push_back("(<a> ^d <dd>)");
+      cs.push_back("(<b> ^d " + frag_rel() + "<dd>" + (offsets_ && r_.chance(85) ? offset_text() : "") + ")");
+    } else if (na == 1 && offsets_ && r_.chance(50)) {
+      // a negated comparison with another agent: "no agent is within 1 m of <a>'s distance"
+      cs.push_back("(<a> ^d <dd>)");
+      cs.push_back("-{ (state ^agent <x1>) (<x1> ^d " + frag_rel() + "<dd>" + offset_text() + ") }");
+    }
+    if (cs.empty()) cs.push_back("(state ^env.mode " + enum_test(nmode_, mode) + ")");
+    if (r_.chance(25)) r_.shuffle(cs);
+    return cs;
+  }
+
   static std::string mode(std::size_t i) { return "m" + std::to_string(i + 1); }
   static std::string kind(std::size_t i) { return "k" + std::to_string(i + 1); }
   static std::string op(std::size_t i) { return "o" + std::to_string(i + 1); }
@@ -293,6 +366,9 @@ class Generator {
   }
 
   std::string when_condition() {
+    if (fragment_)  // the fragment's schema: no ^level, no ^kind
+      return r_.chance(50) ? "(state ^env.mode " + enum_test(nmode_, mode) + ")"
+                           : "(state ^agent <a>) (<a> ^target true ^d " + frag_rel() + (r_.chance(50) ? "1 m" : "2 m") + ")";
     switch (r_.weighted({45, 40, 15})) {
       case 0: return "(state ^env." + env_test().substr(1) + ")";
       case 1: return "(state ^agent <a>) (<a> " + agent_tests(1 + r_.below(2)) + ")";
@@ -323,7 +399,7 @@ class Generator {
   Rng r_;
   std::size_t nmode_ = 2, nkind_ = 2, nops_ = 2;
   std::vector<double> dpool_, lpool_;
-  bool ints_ = false, memory_ = false, derived_ = false;
+  bool ints_ = false, memory_ = false, derived_ = false, offsets_ = false, dwell_ = false, fragment_ = false;
 };
 
 // ---------------------------------------------------------------------------
@@ -399,6 +475,18 @@ struct Grid {
   std::string error;            // an attribute type the grid does not support
 };
 
+// What the runtime guarantees of ^previous and ^previous-since: both
+// present or both absent (as the grid gives them, or neither on it).
+// (When no condition tests ^previous-since, it is not on the grid and does
+// not matter.)
+bool previous_consistent(const ObjectType& st, const std::vector<std::optional<Value>>& state,
+                         bool since_on_grid) {
+  Index prev = st.find("previous"), since = st.find("previous-since");
+  if (!since_on_grid || prev == kNone || since == kNone || prev >= state.size() || since >= state.size())
+    return true;
+  return state[prev].has_value() == state[since].has_value();
+}
+
 Grid build_grid(const Program& p, std::size_t points) {
   Grid g;
   // Attributes as (type, attr) keys; classes of numeric attributes that
@@ -412,6 +500,7 @@ Grid build_grid(const Program& p, std::size_t points) {
   std::set<std::pair<Index, Index>> referenced;
   std::map<std::pair<Index, Index>, std::set<double>> constants;
   std::set<std::pair<Index, Index>> compared;  // a variable compared on it
+  std::map<std::pair<Index, Index>, std::set<double>> offsets;  // `<v> + c` on it: |c|
   for (const Production& pr : p.productions) {
     std::map<VarId, std::pair<Index, Index>> var_attr;
     walk(pr.conditions, [&](const Pattern& pat, const AttrCondition& ac) {
@@ -423,6 +512,7 @@ Grid build_grid(const Program& p, std::size_t points) {
       for (const ValueTest& t : ac.tests) {
         if (t.is_var) {
           if (!t.binds) compared.insert(k);
+          if (t.offset != 0) offsets[k].insert(std::fabs(t.offset));
           auto it = var_attr.find(t.var);
           if (it == var_attr.end()) var_attr[t.var] = k;
           else parent[find(k)] = find(it->second);
@@ -450,12 +540,41 @@ Grid build_grid(const Program& p, std::size_t points) {
   std::set<std::pair<Index, Index>> class_compared;
   for (const auto& [k, cs] : constants) class_constants[find(k)].insert(cs.begin(), cs.end());
   for (const auto& k : compared) class_compared.insert(find(k));
+  std::map<std::pair<Index, Index>, std::set<double>> class_offsets;
+  for (const auto& [k, os] : offsets) class_offsets[find(k)].insert(os.begin(), os.end());
+
+  // A class compared with offsets: every multiple of `step` from below the
+  // smallest constant (less two of the largest offset, and a margin) to
+  // above the largest. The generator keeps constants and offsets on a
+  // lattice of `lattice`; with at most `points` values of the class in a
+  // memory, a cycle of difference constraints has at most points + 1 edges,
+  // and on a lattice that many times finer a system with a real solution
+  // has one on the lattice (strict bounds included: integer difference
+  // constraints are exact).
+  auto lattice_grid = [&](std::pair<Index, Index> root, Dim dim, double lattice) {
+    const std::set<double>& c = class_constants[root];
+    double big = *class_offsets[root].rbegin();
+    double lo = (c.empty() ? 0 : *c.begin()) - 2 * big - lattice, hi = (c.empty() ? 0 : *c.rbegin()) + 2 * big + lattice;
+    // A cycle through at most 3 values and zero has 4 edges: a quarter of
+    // the lattice is fine enough (and exact in binary).
+    double step = lattice / 4;
+    std::vector<std::optional<Value>> out;
+    for (double x = lo; x <= hi + 1e-9; x += step) {
+      Value v;
+      v.kind = TypeKind::Real;
+      v.dim = dim;
+      v.real = x;
+      out.push_back(v);
+    }
+    return out;
+  };
 
   // `points` distinct values in each open interval and beyond each end,
   // where a variable compares values (so `points` objects can be strictly
   // ordered within one interval); one elsewhere.
   auto real_grid = [&](std::pair<Index, Index> k, Dim dim) {
     std::pair<Index, Index> root = find(k);
+    if (class_offsets.count(root)) return lattice_grid(root, dim, 0.5);
     std::vector<double> c(class_constants[root].begin(), class_constants[root].end());
     const std::size_t n = class_compared.count(root) ? points : 1;
     const double parts = static_cast<double>(n + 1);
@@ -557,6 +676,10 @@ Grid build_grid(const Program& p, std::size_t points) {
     }
     g.types.push_back(std::move(tg));
   }
+  // ^previous-since on the grid brings ^previous along: they are present
+  // together.
+  if (Index since = st.find("previous-since"); since != kNone && referenced.count({kStateType, since}))
+    referenced.insert({kStateType, st.find("previous")});
   // Memory attributes: their grid values (absent too, without an initial
   // value), every combination.
   std::vector<std::vector<std::optional<Value>>> mem(st.attrs.size(), {std::nullopt});
@@ -568,6 +691,37 @@ Grid build_grid(const Program& p, std::size_t points) {
       if (sa.initial) mem[a] = {sa.initial};
       continue;
     }
+    if (sa.origin == AttrOrigin::Builtin) {
+      // ^previous: every operator, or absent. ^previous-since and ^time:
+      // no constant compares them (the generator's dwell times compare
+      // them with each other), so only their difference matters: since is
+      // 0, and time runs over [0, 4] s by quarter seconds (dwell offsets
+      // are 1 or 2 s). The runtime's invariants hold on the grid: since is
+      // present exactly when previous is, and is at most time.
+      mem[a].clear();
+      if (sa.name == "previous") {
+        for (std::size_t e = 0; e < p.enums[sa.type.id].values.size(); ++e) {
+          Value v;
+          v.kind = TypeKind::Enum;
+          v.enum_id = sa.type.id;
+          v.integer = static_cast<std::int64_t>(e);
+          mem[a].push_back(v);
+        }
+        mem[a].push_back(std::nullopt);
+      } else if (sa.name == "previous-since" || sa.name == "time") {
+        for (double x = 0; x <= (sa.name == "time" ? 4.0 : 0.0); x += 0.25) {
+          Value v;
+          v.kind = TypeKind::Real;
+          v.dim = Dim::Time;
+          v.real = x;
+          mem[a].push_back(v);
+        }
+        if (sa.name == "previous-since") mem[a].push_back(std::nullopt);
+      } else {
+        g.error = "state attribute " + sa.name + " is not on the grid";
+      }
+      continue;
+    }
     if (sa.origin != AttrOrigin::Memory) {
       g.error = "state attribute " + sa.name + " is not on the grid";
       continue;
@@ -577,11 +731,13 @@ Grid build_grid(const Program& p, std::size_t points) {
     else g.error = "memory attribute " + sa.name + " has a type the grid lacks";
     if (sa.may_be_absent()) mem[a].push_back(std::nullopt);
   }
+  const bool since_on_grid = st.find("previous-since") != kNone &&
+                             referenced.count({kStateType, st.find("previous-since")}) > 0;
   std::vector<std::size_t> ix(mem.size(), 0);
   for (;;) {
     std::vector<std::optional<Value>> state;
     for (std::size_t a = 0; a < mem.size(); ++a) state.push_back(mem[a][ix[a]]);
-    g.states.push_back(std::move(state));
+    if (previous_consistent(st, state, since_on_grid)) g.states.push_back(std::move(state));
     std::size_t a = 0;
     while (a < ix.size() && ++ix[a] == mem[a].size()) ix[a++] = 0;
     if (a == ix.size()) break;
@@ -772,7 +928,8 @@ class Enumerator {
     for (level_ = 0; level_ <= max_; ++level_)
       for (const auto& state : g_.states) {
         for (std::size_t a = 0; a < state.size(); ++a)
-          if (p_.types[kStateType].attrs[a].origin == AttrOrigin::Memory) wm.state[a] = state[a];
+          if (p_.types[kStateType].attrs[a].origin == AttrOrigin::Memory || p_.types[kStateType].attrs[a].origin == AttrOrigin::Builtin)
+            wm.state[a] = state[a];
         type(0, wm);
       }
     return std::move(out_);
@@ -1551,4 +1708,53 @@ TEST_CASE("analysis property: the pairwise mode against brute force (sound, exac
                   << failed << " failures");
   CHECK_MESSAGE(failed == 0, first_failure);
   CHECK(checked > n / 2);
+}
+
+// The fragment that offsets, ^previous and dwell times add, on its own
+// generator (Generator::fragment_program) and the same brute force, whose
+// grid holds a lattice fine enough for the offsets and the runtime's
+// invariants of ^previous and ^previous-since.
+TEST_CASE("analysis property: offsets, ^previous and dwell times against brute force") {
+  const std::size_t n = env_size("NORM_PROPERTY_FRAGMENT_PROGRAMS", 1000);
+  const std::uint64_t seed = env_size("NORM_PROPERTY_SEED", 20240611) ^ 0x51ed27u;
+  std::size_t failed = 0, checked = 0, with_offsets = 0, with_dwell = 0, regions = 0, inexact = 0;
+  std::size_t memories = 0, kinds[6] = {};
+  std::string first_failure, first_no_compile;
+  auto t0 = Clock::now();
+  for (std::size_t i = 0; i < n; ++i) {
+    Generator gen(mix(seed, i));
+    std::string text = gen.fragment_program();
+    Verdict v = check_program(text);
+    if (v.kind == Verdict::Kind::NoCompile) {
+      if (first_no_compile.empty()) first_no_compile = text + v.report;
+      continue;
+    }
+    ++checked;
+    with_offsets += gen.offsets();
+    with_dwell += gen.dwell();
+    regions += v.regions;
+    memories += v.memories;
+    inexact += v.kind == Verdict::Kind::Inexact;
+    for (int o = 0; o < 6; ++o) kinds[o] += v.kinds[o];
+    if (v.kind == Verdict::Kind::Fail && failed++ == 0)
+      first_failure = "program " + std::to_string(i) + ":\n" + text + "---\n" + v.report;
+  }
+  MESSAGE(checked << " of " << n << " fragment programs (" << with_offsets << " with offsets, "
+                  << with_dwell << " with dwell times): " << regions << " regions, " << memories
+                  << " brute-force memories, " << inexact << " inexact, " << failed
+                  << " disagree; selected " << kinds[static_cast<int>(Outcome::Kind::Selected)] << ", tie "
+                  << kinds[static_cast<int>(Outcome::Kind::Tie)] << ", none "
+                  << kinds[static_cast<int>(Outcome::Kind::None)] << "; " << since(t0) << " s");
+  CHECK_MESSAGE(checked * 10 >= n * 9, first_no_compile);
+  CHECK_MESSAGE(failed == 0, first_failure);
+  CHECK(with_offsets * 4 > checked);
+  CHECK(with_dwell * 4 > checked);
+  // Inexact: the universals over agents with a comparison inside (as in the
+  // main test), about 6 % of these programs. A search that gives up (the
+  // exact solver refusing numbers it could not check) shows up here too:
+  // with `<` solved as `<=` it was 13 %.
+  CHECK(inexact * 100 < std::max<std::size_t>(checked, 1) * 8);
+  CHECK(kinds[static_cast<int>(Outcome::Kind::Selected)] > checked);
+  CHECK(kinds[static_cast<int>(Outcome::Kind::Tie)] > checked / 4);
+  CHECK(kinds[static_cast<int>(Outcome::Kind::None)] > checked / 4);
 }

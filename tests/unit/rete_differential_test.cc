@@ -144,7 +144,7 @@ class Gen {
     if (na == 2 && r_.chance(50)) {
       static const std::vector<std::string> rels = {"", "< ", "<= ", "> ", ">= ", "<> "};
       cs.push_back("(<a> ^d <dd>)");
-      cs.push_back("(<b> ^d " + r_.pick(rels) + "<dd>)");
+      cs.push_back("(<b> ^d " + r_.pick(rels) + "<dd>" + (r_.chance(40) ? offset() : "") + ")");
       lengths_.push_back("dd");
     }
     if (na == 2 && r_.chance(20)) {
@@ -160,7 +160,7 @@ class Gen {
         default:
           if (na >= 1) {
             cs.push_back("(state ^close <c>)");
-            cs.push_back("(<a> ^d " + rel() + "<c>)");
+            cs.push_back("(<a> ^d " + rel() + "<c>" + (r_.chance(30) ? offset() : "") + ")");
             lengths_.push_back("c");
           } else {
             cs.push_back("-(state ^close 1 m)");
@@ -170,11 +170,26 @@ class Gen {
     if (r_.chance(20)) cs.push_back(r_.chance(50) ? "(state ^last m" + std::to_string(1 + r_.below(3)) + ")"
                                                   : "-(state ^last m2)");
     if (r_.chance(15)) cs.push_back(std::string(r_.chance(30) ? "-" : "") + "(state ^seen " + rel() + metres() + ")");
+    // The operator applied last, and how long ago it began (the driver's
+    // clock advances 0.5 s a cycle).
+    if (r_.chance(15)) {
+      std::string o = "o" + std::to_string(1 + r_.below(nops_));
+      cs.push_back(r_.chance(30) ? "-(state ^previous " + o + ")" : "(state ^previous " + o + ")");
+    }
+    if (r_.chance(10)) {
+      std::string t = "(state ^previous-since <ts> ^time " + rel() + "<ts> + " + (r_.chance(50) ? "1 s" : "1.5 s") + ")";
+      cs.push_back(r_.chance(30) ? "-" + t : t);
+    }
     if (na >= 1 && r_.chance(25)) {
       cs.push_back("(<a> ^d <ad>)");
       lengths_.push_back("ad");
     }
     return cs;
+  }
+
+  std::string offset() {
+    static const std::vector<std::string> offs = {" + 0.5 m", " - 0.5 m", " + 1 m", " - 1.5 m"};
+    return r_.pick(offs);
   }
 
   std::string preference() {
@@ -277,6 +292,11 @@ class Driver {
 
   // Steps both and compares; returns "" or what differs.
   std::string step_and_compare() {
+    // The clock: 0.5 s a cycle, on both sides (^time).
+    clock_ += 0.5;
+    agent_.set_time(clock_);
+    const ObjectType& st = p_.types[kStateType];
+    m_.wm.state[st.find("time")] = time_value(clock_);
     const rt::Decision& d = agent_.step();
     if (!d.error.empty()) return "runtime error: " + d.error;
     if (std::getenv("NORM_DIFF_TRACE"))
@@ -325,6 +345,7 @@ class Driver {
         if (a.kind == Action::Kind::SetOutput) m_.outputs[a.target] = v;
         if (a.kind == Action::Kind::WriteMemory) m_.wm.state[a.target] = v;
       }
+      note_previous(ops[d.selected]);
     }
     for (std::size_t i = 0; i < m_.outputs.size(); ++i)
       if (!to_rt(m_.outputs[i]).same(d.outputs[i])) {
@@ -349,6 +370,30 @@ class Driver {
   }
 
  private:
+  static Value time_value(double t) {
+    Value v;
+    v.kind = TypeKind::Real;
+    v.dim = Dim::Time;
+    v.real = t;
+    return v;
+  }
+  // The reference side of ^previous and ^previous-since (docs/language.md,
+  // section 5b): the applied operator's name; the time it began, when it is
+  // not the one applied before.
+  void note_previous(Index op) {
+    const ObjectType& st = p_.types[kStateType];
+    Index prev = st.find("previous"), since = st.find("previous-since");
+    if (prev == kNone || since == kNone) return;
+    const EnumType& e = p_.enums[st.attrs[prev].type.id];
+    Value v;
+    v.kind = TypeKind::Enum;
+    v.enum_id = st.attrs[prev].type.id;
+    v.integer = std::find(e.values.begin(), e.values.end(), p_.productions[op].name) - e.values.begin();
+    if (m_.wm.state[prev] && *m_.wm.state[prev] == v) return;
+    m_.wm.state[prev] = v;
+    m_.wm.state[since] = time_value(clock_);
+  }
+
   // The reference instance of `op` whose value bindings are the runtime's
   // (every named value variable, by name); null, with `why`, when the
   // runtime reports bindings no reference instance has.
@@ -364,6 +409,7 @@ class Driver {
         if (pr.vars[v].name.empty() || pr.vars[v].type.kind == TypeKind::Object) continue;
         auto it = std::find_if(d.bindings.begin(), d.bindings.end(),
                                [&](const rt::Binding& b) { return b.name == pr.vars[v].name; });
+        if (it == d.bindings.end() && !inst[v]) continue;  // local to a negation: neither side binds it
         same = it != d.bindings.end() && inst[v] && to_rt(*inst[v]).same(it->value);
       }
       if (same) {
@@ -478,6 +524,7 @@ class Driver {
   Index env_t_ = 0, agent_t_ = 0;
   std::vector<std::vector<std::optional<Value>>> insts_;
   std::size_t checked_bindings_ = 0, var_actions_ = 0;
+  double clock_ = 0;  // s: ^time of the current cycle
 };
 
 }  // namespace

@@ -48,8 +48,9 @@ int run_check(const CheckArgs& args) {
       auto t1 = std::chrono::steady_clock::now();
       if (args.stats)
         fmt::print(stderr,
-                   "{}: analysis: {} operators, {} regions, {} searches, {} steps, {:.2f} ms, {}\n",
-                   file, a.operators.size(), a.regions.size(), a.searches, a.steps,
+                   "{}: analysis: {} operators, {} regions, {} searches, {} steps (and {} of the chatter "
+                   "lint), {:.2f} ms, {}\n",
+                   file, a.operators.size(), a.regions.size(), a.searches, a.steps, a.chatter_steps,
                    std::chrono::duration<double, std::milli>(t1 - t0).count(),
                    a.pairwise ? "pairwise" : "full");
       report_findings(*program, a, diags);

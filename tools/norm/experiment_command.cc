@@ -286,7 +286,7 @@ std::string norms_file(const ExperimentArgs& a, std::string& error) {
   return a.norms_default ? find_data(a.norms, error) : a.norms;
 }
 
-int load_inputs(const ExperimentArgs& a, Scenarios& scenarios, rt::NetworkPtr& net) {
+int load_inputs(const ExperimentArgs& a, Scenarios& scenarios, rt::NetworkPtr& net, rt::NetworkPtr& reference) {
   std::vector<std::string> files = a.scenarios;
   int bad = 0;
   std::string error;
@@ -328,6 +328,16 @@ int load_inputs(const ExperimentArgs& a, Scenarios& scenarios, rt::NetworkPtr& n
   } else if (std::string e = exp::check_norms(net, norms); !e.empty()) {
     fmt::print(stderr, "{}", e);
     ++bad;
+  }
+  if (!a.reference_norms.empty()) {
+    reference = rt::compile_norm(a.reference_norms, error);
+    if (!reference) {
+      fmt::print(stderr, "{}", error);
+      ++bad;
+    } else if (std::string e = exp::check_norms(reference, a.reference_norms); !e.empty()) {
+      fmt::print(stderr, "{}", e);
+      ++bad;
+    }
   }
   if (bad) return fmt::print(stderr, "norm: the experiment did not start\n"), 1;
   return 0;
@@ -408,12 +418,13 @@ struct RunPlan {
   std::vector<exp::Provenance> origins;  // by spec
 };
 int plan_runs(const ExperimentArgs& a, const Scenarios& scenarios, const std::vector<exp::System>& systems,
-              const rt::NetworkPtr& net, const exp::LoopConfig& cfg, const std::string& nav_text, std::size_t shard_k,
-              std::size_t shard_n, RunPlan& plan) {
+              const rt::NetworkPtr& net, const rt::NetworkPtr& reference, const exp::LoopConfig& cfg,
+              const std::string& nav_text, std::size_t shard_k, std::size_t shard_n, RunPlan& plan) {
   // Where every record comes from (experiment/provenance.h).
   exp::Provenance from;
   from.build = exp::build_digest();
   from.norms = exp::norms_digest(*net);
+  if (reference) from.norms += "+" + exp::norms_digest(*reference);  // the reference is an input too
   from.runs = scenarios.size() * systems.size() * static_cast<std::size_t>(a.seeds);
   from.shard = shard_k, from.shards = shard_n;
   std::vector<std::string> scenario_digests;
@@ -445,6 +456,8 @@ int plan_runs(const ExperimentArgs& a, const Scenarios& scenarios, const std::ve
         spec.seed = static_cast<std::uint64_t>(seed);
         spec.norms = net;
         spec.norms_name = a.norms;
+        spec.reference = reference;
+        spec.reference_name = a.reference_norms;
         spec.config = cfg;
         plan.specs.push_back(spec);
       }
@@ -681,19 +694,19 @@ int run_experiment(const ExperimentArgs& a, const std::string& command_line) {
   if (std::string e; !parse_shard(a.shard, shard_k, shard_n, e))
     return fmt::print(stderr, "norm: error: {}\n", e), 2;
   Scenarios scenarios;
-  rt::NetworkPtr net;
-  if (int rc = load_inputs(a, scenarios, net)) return rc;
+  rt::NetworkPtr net, reference;
+  if (int rc = load_inputs(a, scenarios, net, reference)) return rc;
   exp::LoopConfig cfg;
   std::string nav_text;
   if (int rc = make_config(a, cfg, nav_text)) return rc;
   RunPlan plan;
-  if (int rc = plan_runs(a, scenarios, systems, net, cfg, nav_text, shard_k, shard_n, plan)) return rc;
+  if (int rc = plan_runs(a, scenarios, systems, net, reference, cfg, nav_text, shard_k, shard_n, plan)) return rc;
 
   std::string results_path =
       a.out_dir + "/" + (shard_n > 1 ? fmt::format("results-{}-of-{}.jsonl", shard_k, shard_n) : "results.jsonl");
   // No output may overwrite an input: the norms, the scenarios and their maps, the thesis's table.
   std::string unused;
-  std::vector<std::string> inputs = {norms_file(a, unused), a.thesis,
+  std::vector<std::string> inputs = {norms_file(a, unused), a.reference_norms, a.thesis,
                                      a.nav_params_default ? find_data(a.nav_params, unused) : a.nav_params};
   for (const auto& sc : scenarios) inputs.insert(inputs.end(), sc->sources.begin(), sc->sources.end());
   for (const auto& [path, option] : {std::pair{results_path, "-o (results)"}, std::pair{a.results_md, "--results-md"},

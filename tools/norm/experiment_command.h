@@ -14,6 +14,7 @@ struct ExperimentArgs {
   int seeds = 3;
   std::string norms = "norms/social-speed.norm";
   bool norms_default = true;  // not named: looked for in the data folders too (data_dir.h)
+  std::string reference_norms;  // the norms the violations are measured against ("": `norms`)
   int jobs = 0;                          // 0: one per core
   std::string shard;                     // "K/N": only runs K, K+N, ... (1-based); "auto" or "": Slurm's array task, if any
   std::string out_dir = "norm-results";  // results.jsonl, report.html (and traces/)

@@ -160,6 +160,10 @@ int main(int argc, char** argv) {
   cmd_exp->add_option("--norms", experiment.norms,
                       "the .norm file of the norm systems and of the reference speed "
                       "(default norms/social-speed.norm)");
+  cmd_exp->add_option("--reference-norms", experiment.reference_norms,
+                      "the .norm file whose ^max-speed the violations are measured against, run beside the "
+                      "driving norms (default: the --norms file), so that two norm bases are compared on one "
+                      "reference");
   cmd_exp->add_option("-j,--jobs", experiment.jobs, "runs at once (default: one per core)");
   cmd_exp->add_option("--shard", experiment.shard,
                       "K/N: run only the K-th of N interleaved parts of the sweep; `auto` (the default inside a "
