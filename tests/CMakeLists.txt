@@ -124,6 +124,10 @@ endforeach()
 add_test(NAME results/drift COMMAND ${CMAKE_COMMAND} -E env NORM=$<TARGET_FILE:norm>
          ${PROJECT_SOURCE_DIR}/tools/results.sh --check)
 
+# docs/chatter.md likewise, from docs/runs/chatter-*.jsonl.
+add_test(NAME results/chatter-drift
+         COMMAND sh -c "python3 '${PROJECT_SOURCE_DIR}/tools/chatter-table.py' --page '${PROJECT_SOURCE_DIR}/docs/runs/chatter-corrected.jsonl' '${PROJECT_SOURCE_DIR}/docs/runs/chatter-stable.jsonl' | diff -u '${PROJECT_SOURCE_DIR}/docs/chatter.md' -")
+
 # The Python module, by pytest (python/tests), with Debian's interpreter.
 if(TARGET norm_python)
   add_test(NAME python/pytest

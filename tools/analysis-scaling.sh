@@ -19,6 +19,6 @@ for n in 25 50 100 200 400; do
     printf '| %d | | | more than %d s |\n' "$n" "$limit"
     continue
   fi
-  echo "$line" | sed -E "s/.*analysis: ([0-9]+) operators, ([0-9]+) regions, ([0-9]+) searches, ([0-9]+) steps, ([0-9.]+) ms, ([a-z]+)/| \1 | \6 | \2 | \3 | \4 | \5 | $complete |/"
+  echo "$line" | sed -E "s/.*analysis: ([0-9]+) operators, ([0-9]+) regions, ([0-9]+) searches, ([0-9]+) steps( \(and [0-9]+ of the chatter lint\))?, ([0-9.]+) ms, ([a-z]+)/| \1 | \7 | \2 | \3 | \4 | \6 | $complete |/"
 done
 rm -rf "$dir"

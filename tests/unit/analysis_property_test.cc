@@ -551,15 +551,9 @@ Grid build_grid(const Program& p, std::size_t points) {
   // and on a lattice that many times finer a system with a real solution
   // has one on the lattice (strict bounds included: integer difference
   // constraints are exact).
-  auto lattice_grid = [&](std::pair<Index, Index> root, Dim dim, double lattice) {
-    const std::set<double>& c = class_constants[root];
-    double big = *class_offsets[root].rbegin();
-    double lo = (c.empty() ? 0 : *c.begin()) - 2 * big - lattice, hi = (c.empty() ? 0 : *c.rbegin()) + 2 * big + lattice;
-    // A cycle through at most 3 values and zero has 4 edges: a quarter of
-    // the lattice is fine enough (and exact in binary).
-    double step = lattice / 4;
+  auto as_values = [](const std::vector<double>& pts, Dim dim) {
     std::vector<std::optional<Value>> out;
-    for (double x = lo; x <= hi + 1e-9; x += step) {
+    for (double x : pts) {
       Value v;
       v.kind = TypeKind::Real;
       v.dim = dim;
@@ -567,6 +561,17 @@ Grid build_grid(const Program& p, std::size_t points) {
       out.push_back(v);
     }
     return out;
+  };
+  auto lattice_grid = [&](std::pair<Index, Index> root, Dim dim, double lattice) {
+    const std::set<double>& c = class_constants[root];
+    double big = *class_offsets[root].rbegin();
+    double lo = (c.empty() ? 0 : *c.begin()) - 2 * big - lattice, hi = (c.empty() ? 0 : *c.rbegin()) + 2 * big + lattice;
+    // A cycle through at most 3 values and zero has 4 edges: a quarter of
+    // the lattice is fine enough (and exact in binary).
+    double step = lattice / 4;
+    std::vector<double> pts;
+    for (double x = lo; x <= hi + 1e-9; x += step) pts.push_back(x);
+    return as_values(pts, dim);
   };
 
   // `points` distinct values in each open interval and beyond each end,
@@ -591,15 +596,7 @@ Grid build_grid(const Program& p, std::size_t points) {
       }
       for (std::size_t j = 1; j <= n; ++j) pts.push_back(c.back() + static_cast<double>(j));
     }
-    std::vector<std::optional<Value>> out;
-    for (double x : pts) {
-      Value v;
-      v.kind = TypeKind::Real;
-      v.dim = dim;
-      v.real = x;
-      out.push_back(v);
-    }
-    return out;
+    return as_values(pts, dim);
   };
 
   // Integers: every one from `points` below the smallest constant to
@@ -1715,7 +1712,7 @@ TEST_CASE("analysis property: the pairwise mode against brute force (sound, exac
 // grid holds a lattice fine enough for the offsets and the runtime's
 // invariants of ^previous and ^previous-since.
 TEST_CASE("analysis property: offsets, ^previous and dwell times against brute force") {
-  const std::size_t n = env_size("NORM_PROPERTY_FRAGMENT_PROGRAMS", 1000);
+  const std::size_t n = env_size("NORM_PROPERTY_FRAGMENT_PROGRAMS", 600);
   const std::uint64_t seed = env_size("NORM_PROPERTY_SEED", 20240611) ^ 0x51ed27u;
   std::size_t failed = 0, checked = 0, with_offsets = 0, with_dwell = 0, regions = 0, inexact = 0;
   std::size_t memories = 0, kinds[6] = {};

@@ -230,10 +230,10 @@ Value enum_value(const Program& p, const char* en, std::int64_t i) {
   v.integer = i;
   return v;
 }
-Value real(double d) {
+Value real(double d, Dim dim = Dim::Length) {
   Value v;
   v.kind = TypeKind::Real;
-  v.dim = Dim::Length;
+  v.dim = dim;
   v.real = d;
   return v;
 }
@@ -296,7 +296,7 @@ class Driver {
     clock_ += 0.5;
     agent_.set_time(clock_);
     const ObjectType& st = p_.types[kStateType];
-    m_.wm.state[st.find("time")] = time_value(clock_);
+    m_.wm.state[st.find("time")] = real(clock_, Dim::Time);
     const rt::Decision& d = agent_.step();
     if (!d.error.empty()) return "runtime error: " + d.error;
     if (std::getenv("NORM_DIFF_TRACE"))
@@ -370,13 +370,6 @@ class Driver {
   }
 
  private:
-  static Value time_value(double t) {
-    Value v;
-    v.kind = TypeKind::Real;
-    v.dim = Dim::Time;
-    v.real = t;
-    return v;
-  }
   // The reference side of ^previous and ^previous-since (docs/language.md,
   // section 5b): the applied operator's name; the time it began, when it is
   // not the one applied before.
@@ -391,7 +384,7 @@ class Driver {
     v.integer = std::find(e.values.begin(), e.values.end(), p_.productions[op].name) - e.values.begin();
     if (m_.wm.state[prev] && *m_.wm.state[prev] == v) return;
     m_.wm.state[prev] = v;
-    m_.wm.state[since] = time_value(clock_);
+    m_.wm.state[since] = real(clock_, Dim::Time);
   }
 
   // The reference instance of `op` whose value bindings are the runtime's
