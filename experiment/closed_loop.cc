@@ -135,6 +135,16 @@ RunResult run_closed_loop(const RunSpec& spec) {
   double limit = -1, still_since = -1, t = 0;
   r.trace.samples.reserve(static_cast<std::size_t>(max_cycles) + 1);
 
+  // One decision of an agent on the latest perception at time t; null: the
+  // frame was refused (r.error says why).
+  auto decide = [&](rt::Agent& a, PerceptionBinding& b, const std::string& name) -> const rt::Decision* {
+    if (rt::Status s = b.write(a, percept); !s.ok()) {
+      r.error = fmt::format("{}: error: the perception frame at {:.2f} s: {}\n", name, t, s.error);
+      return nullptr;
+    }
+    a.set_time(t);
+    return &a.step();
+  };
   for (long cycle = 0; cycle < max_cycles; ++cycle) {
     if (spec.cancel && spec.cancel->load(std::memory_order_relaxed)) {
       r.cancelled = true;
@@ -144,24 +154,14 @@ RunResult run_closed_loop(const RunSpec& spec) {
     // Perceive and decide: the reference norms every `decision_every` cycles.
     if (cycle % std::max(1, cfg.decision_every) == 0) {
       percept = perception.perceive(sc.world, robot.body(), crowd);
-      const sim::Percept& p = percept;
-      if (rt::Status s = binding.write(agent, p); !s.ok()) {
-        r.error = fmt::format("{}: error: the perception frame at {:.2f} s: {}\n", spec.norms_name, t, s.error);
-        return r;
-      }
-      agent.set_time(t);
-      const rt::Decision& step = agent.step();
+      const rt::Decision* step = decide(agent, binding, spec.norms_name);
+      if (!step) return r;
       ++r.decisions;
-      if (!step.error.empty() && r.decision_errors++ == 0)
-        r.first_decision_error = fmt::format("at {:.2f} s: {}", t, step.error);
+      if (!step->error.empty() && r.decision_errors++ == 0)
+        r.first_decision_error = fmt::format("at {:.2f} s: {}", t, step->error);
       settings = binding.read(agent);
       if (reference) {
-        if (rt::Status s = reference_binding.write(*reference, p); !s.ok()) {
-          r.error = fmt::format("{}: error: the perception frame at {:.2f} s: {}\n", spec.reference_name, t, s.error);
-          return r;
-        }
-        reference->set_time(t);
-        reference->step();
+        if (!decide(*reference, reference_binding, spec.reference_name)) return r;
         reference_settings = reference_binding.read(*reference);
       }
     }

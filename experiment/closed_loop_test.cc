@@ -199,3 +199,46 @@ operator go (state ^environment.topology open) --> (^max-speed 0.4 m/s)
   CHECK(r.first_decision_error.rfind(
             "at 0.00 s: runaway rules: still firing after 100 elaboration waves", 0) == 0);
 }
+
+TEST_CASE("--reference-norms: the violations are measured against another base; the run is unchanged") {
+  auto with_reference = [](rt::NetworkPtr ref, const std::string& name) {
+    RunSpec spec;
+    spec.scenario = &scenario1();
+    spec.system = System::Norms;
+    spec.seed = 3;
+    spec.norms = social_speed();
+    spec.norms_name = "social-speed.norm";
+    spec.reference = std::move(ref);
+    spec.reference_name = name;
+    spec.config.samples = 200;
+    return run_closed_loop(spec);
+  };
+  RunResult plain = with_reference(nullptr, "");
+  // The same base as the reference: the same run and the same metrics.
+  RunResult same = with_reference(social_speed(), "social-speed.norm");
+  REQUIRE(same.error.empty());
+  CHECK(hash_trace(same) == hash_trace(plain));
+  CHECK(same.metrics.violation_share == plain.metrics.violation_share);
+  CHECK(same.norms == "social-speed.norm (violations against social-speed.norm)");
+  // A reference that always asks for 0.2 m/s: the robot drives as before,
+  // every sample's reference speed is 0.2 m/s, and the violations grow.
+  std::string error;
+  rt::NetworkPtr crawl = rt::compile_norm_source("crawl.norm", R"(norm crawl
+import std.perception
+operator crawl (state ^environment <e>) --> (^max-speed 0.2 m/s)
+)",
+                                                 error);
+  REQUIRE_MESSAGE(crawl, error);
+  RunResult slow = with_reference(crawl, "crawl.norm");
+  REQUIRE(slow.error.empty());
+  REQUIRE(slow.trace.samples.size() == plain.trace.samples.size());
+  bool same_motion = true, all_crawl = true;
+  for (std::size_t i = 0; i < slow.trace.samples.size(); ++i) {
+    const Sample &a = slow.trace.samples[i], &b = plain.trace.samples[i];
+    same_motion = same_motion && a.x == b.x && a.y == b.y && a.v == b.v && a.limit == b.limit;
+    all_crawl = all_crawl && a.norm_limit == 0.2;
+  }
+  CHECK(same_motion);
+  CHECK(all_crawl);
+  CHECK(slow.metrics.violation_share > plain.metrics.violation_share + 10);
+}

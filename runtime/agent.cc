@@ -1,6 +1,8 @@
 // The decision cycle and the input API. See include/norm/agent.h.
 #include <algorithm>
 #include <cmath>
+#include <string_view>
+#include <unordered_map>
 
 #include "runtime/agent_impl.h"
 
@@ -75,13 +77,16 @@ void Agent::Impl::find_previous_slots() {
     previous_slot = since_slot = kNil;
     return;
   }
-  // By name: the enum lists the operators in declaration order.
+  // By name (a .normc may list the enum in any order), in linear time: a
+  // base may have thousands of operators.
   const Enum& e = nw.enums[nw.slots[previous_slot].ref];
+  std::unordered_map<std::string_view, std::int64_t> value_of;
+  for (std::uint32_t k = 0; k < e.n_values; ++k) value_of.emplace(nw.sym(nw.enum_values[e.first_value + k]), k);
   previous_value.assign(nw.operators.size(), -1);
-  for (std::uint32_t op = 0; op < nw.operators.size(); ++op)
-    for (std::uint32_t k = 0; k < e.n_values; ++k)
-      if (nw.sym(nw.enum_values[e.first_value + k]) == nw.sym(nw.productions[nw.operators[op]].name))
-        previous_value[op] = k;
+  for (std::uint32_t op = 0; op < nw.operators.size(); ++op) {
+    auto it = value_of.find(nw.sym(nw.productions[nw.operators[op]].name));
+    if (it != value_of.end()) previous_value[op] = it->second;
+  }
 }
 
 // An operator was applied: ^previous names it, and ^previous-since moves to

@@ -128,8 +128,9 @@ def main():
     missing = [k for k in keys if k not in a or k not in b]
     for k in missing:
         print(f"missing: {k[0]} {k[1]} in {'the corrected' if k not in a else 'the stable'} sweep", file=sys.stderr)
-    with_pace = all(mean_pace(sys.argv[1], a[k]) is not None and mean_pace(sys.argv[2], b[k]) is not None
-                    for k in keys if k not in missing)
+    # the pace switches of each side, from the traces (None without them), read once
+    pace = {k: (mean_pace(sys.argv[1], a[k]), mean_pace(sys.argv[2], b[k])) for k in keys if k not in missing}
+    with_pace = all(pa is not None and pb is not None for pa, pb in pace.values())
     print("| scenario | system | runs | switches/min corrected | stable | cut |"
           + (" of them pace/min corrected | stable |" if with_pace else "")
           + " violation share corrected (%) | stable (%) | change (points) | duration corrected (s) | stable (s) |"
@@ -148,10 +149,8 @@ def main():
         met = targets_met(ra, rb)
         met_all = met_all and met
         cut_text = "all" if sb == 0 else f"{cut:.1f}x"
-        pace = ""
-        if with_pace:
-            pace = f" {mean_pace(sys.argv[1], ra):.1f} | {mean_pace(sys.argv[2], rb):.1f} |"
-        print(f"| {k[0]} | {k[1]} | {len(ra)}/{len(rb)} | {sa:.1f} | {sb:.1f} | {cut_text} |{pace} {va:.1f} | {vb:.1f} | "
+        pace_text = f" {pace[k][0]:.1f} | {pace[k][1]:.1f} |" if with_pace else ""
+        print(f"| {k[0]} | {k[1]} | {len(ra)}/{len(rb)} | {sa:.1f} | {sb:.1f} | {cut_text} |{pace_text} {va:.1f} | {vb:.1f} | "
               f"{dv:+.1f} | {da:.1f} | {db:.1f} | {dd:+.1f} % | {'yes' if met else 'no'} |")
     print()
     met = sum(1 for k in keys if k not in missing and targets_met(a[k], b[k]))

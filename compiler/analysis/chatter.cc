@@ -1,8 +1,8 @@
 #include "compiler/analysis/chatter.h"
 
 #include <cmath>
-#include <functional>
-#include <memory>
+#include <map>
+#include <tuple>
 
 #include "compiler/analysis/formula.h"
 
@@ -68,47 +68,68 @@ bool same_number(const Value& a, const Value& b) {
   return std::fabs(a.real - b.real) <= 1e-9 * std::max(1.0, std::fabs(a.real));
 }
 
+std::tuple<Index, Index, long long> key_of(const Bound& b) {
+  double k = b.k.kind == TypeKind::Int ? static_cast<double>(b.k.integer) : b.k.real;
+  return {b.type, b.attr_index, std::llround(k * 1e6)};
+}
+
 }  // namespace
 
 std::vector<Chatter> find_chatter(const Program& p, long& work) {
   std::vector<Chatter> out;
   std::vector<Index> ops = p.operators();
-  analysis::Lowering lower(p);
-  analysis::Domains domains = analysis::collect_domains(p);
+  // Per operator, once: its boundaries, whether it keeps a mode, its outputs.
   std::vector<std::vector<Bound>> bs;
   std::vector<bool> keeps;
-  for (Index op : ops) {
-    bs.push_back(bounds(p, p.productions[op]));
-    keeps.push_back(keeps_mode(p, p.productions[op].conditions));
+  std::vector<std::vector<Value>> outs;
+  // The boundaries by perceived number and value (to a millionth), so that
+  // only operators sharing one are compared (a base of thousands of
+  // operators has few such pairs); (operator position, boundary).
+  using Key = std::tuple<Index, Index, long long>;
+  std::map<Key, std::vector<std::pair<std::size_t, std::size_t>>> by_attr;
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    const Production& pr = p.productions[ops[i]];
+    bs.push_back(bounds(p, pr));
+    keeps.push_back(keeps_mode(p, pr.conditions));
+    outs.push_back(settings(p, pr));
+    if (keeps.back()) continue;
+    for (std::size_t b = 0; b < bs.back().size(); ++b)
+      by_attr[key_of(bs.back()[b])].emplace_back(i, b);
   }
-  for (std::size_t i = 0; i < ops.size(); ++i)
-    for (std::size_t j = 0; j < ops.size(); ++j) {
-      if (i == j || keeps[i] || keeps[j] || work <= 0) continue;
-      const Production &a = p.productions[ops[i]], &b = p.productions[ops[j]];
-      std::vector<Value> sa = settings(p, a), sb = settings(p, b);
-      Index output = kNone;
-      for (std::size_t o = 0; o < sa.size() && output == kNone; ++o)
-        if (!(sa[o] == sb[o])) output = static_cast<Index>(o);
-      if (output == kNone) continue;
-      for (const Bound& x : bs[i])
-        for (const Bound& y : bs[j]) {
-          if (!x.above || y.above || x.type != y.type || x.attr_index != y.attr_index || !same_number(x.k, y.k)) continue;
-          bool seen = false;
-          for (const Chatter& c : out)
-            seen = seen || (c.above == ops[i] && c.below == ops[j] && same_number(c.boundary, x.k));
-          if (seen) continue;
-          // Everything but the boundary can hold for both at once.
-          Production va = a, vb = b;
-          auto& ta = va.conditions[x.cond].pattern.attrs[x.attr].tests;
-          ta.erase(ta.begin() + static_cast<std::ptrdiff_t>(x.test));
-          auto& tb = vb.conditions[y.cond].pattern.attrs[y.attr].tests;
-          tb.erase(tb.begin() + static_cast<std::ptrdiff_t>(y.test));
-          analysis::SolveResult r =
-              analysis::solve(p, domains, {lower.instance_of(va), lower.instance_of(vb)}, 4, work);
-          if (!r.model) continue;
-          out.push_back({ops[i], ops[j], x.type, x.attr_index, x.k, x.loc, y.loc, output});
-        }
+  // (i, j), i above and j below, in operator order: their shared boundaries
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>> at;
+  for (const auto& [key, list] : by_attr)
+    for (const auto& [i, x] : list)
+      for (const auto& [j, y] : list)
+        if (i != j && bs[i][x].above && !bs[j][y].above)
+          at[{i, j}].emplace_back(x, y);
+  if (at.empty()) return out;
+  analysis::Lowering lower(p);
+  analysis::Domains domains = analysis::collect_domains(p);
+  for (const auto& [ij, pairs] : at) {
+    const auto [i, j] = ij;
+    if (work <= 0) break;
+    Index output = kNone;
+    for (std::size_t o = 0; o < outs[i].size() && output == kNone; ++o)
+      if (!(outs[i][o] == outs[j][o])) output = static_cast<Index>(o);
+    if (output == kNone) continue;
+    const Production &a = p.productions[ops[i]], &b = p.productions[ops[j]];
+    for (const auto& [xi, yi] : pairs) {
+      const Bound &x = bs[i][xi], &y = bs[j][yi];
+      bool seen = false;
+      for (const Chatter& c : out)
+        seen = seen || (c.above == ops[i] && c.below == ops[j] && same_number(c.boundary, x.k));
+      if (seen) continue;
+      // Everything but the boundary can hold for both at once.
+      Production va = a, vb = b;
+      auto& ta = va.conditions[x.cond].pattern.attrs[x.attr].tests;
+      ta.erase(ta.begin() + static_cast<std::ptrdiff_t>(x.test));
+      auto& tb = vb.conditions[y.cond].pattern.attrs[y.attr].tests;
+      tb.erase(tb.begin() + static_cast<std::ptrdiff_t>(y.test));
+      analysis::SolveResult r = analysis::solve(p, domains, {lower.instance_of(va), lower.instance_of(vb)}, 4, work);
+      if (r.model) out.push_back({ops[i], ops[j], x.type, x.attr_index, x.k, x.loc, y.loc, output});
     }
+  }
   return out;
 }
 

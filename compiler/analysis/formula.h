@@ -108,10 +108,10 @@ struct Domains {
   std::vector<Value> reals[7];  // by Dim, sorted
   std::vector<std::int64_t> ints;
   std::vector<std::string> strings;
-  // Some condition tests ^previous-since: every search then also requires
-  // what the runtime guarantees (^previous-since present exactly when
-  // ^previous is, and never after ^time).
-  bool previous_axiom = false;
+  // When some condition tests ^previous-since: what the runtime
+  // guarantees, which every search then also requires (^previous-since
+  // present exactly when ^previous is, and never after ^time). Null else.
+  NodeP previous_axiom;
 };
 Domains collect_domains(const Program& p);
 

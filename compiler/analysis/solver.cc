@@ -888,6 +888,7 @@ NodeP previous_axiom(const Program& p) {
 
 Domains collect_domains(const Program& p) {
   Domains d;
+  bool since_tested = false;
   std::set<std::int64_t> ints;
   std::set<std::string> strings;
   std::map<int, std::set<double>> reals;
@@ -903,7 +904,7 @@ Domains collect_domains(const Program& p) {
         if (c.kind != Condition::Kind::NegatedConjunction && c.pattern.type == kStateType &&
             p.types[kStateType].attrs[ac.attr].origin == AttrOrigin::Builtin &&
             p.types[kStateType].attrs[ac.attr].name == "previous-since")
-          d.previous_axiom = true;
+          since_tested = true;
         for (const ValueTest& t : ac.tests) {
           if (!t.is_var && t.disjuncts.empty()) add(t.value);
           for (const Value& v : t.disjuncts) add(v);
@@ -926,6 +927,7 @@ Domains collect_domains(const Program& p) {
     }
   d.ints.assign(ints.begin(), ints.end());
   d.strings.assign(strings.begin(), strings.end());
+  if (since_tested) d.previous_axiom = previous_axiom(p);
   return d;
 }
 
@@ -935,7 +937,7 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
   Ground g(p, d);
   std::vector<Index> multi = g.multiple_types();
   NodeP all = mk_and(std::vector<NodeP>(formulas.begin(), formulas.end()));
-  if (d.previous_axiom) all = mk_and({all, previous_axiom(p)});
+  if (d.previous_axiom) all = mk_and({all, d.previous_axiom});
 
   // How many objects of each type the existentials can ask for (probe with
   // one object of each type).

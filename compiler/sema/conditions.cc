@@ -191,13 +191,14 @@ class ConditionChecker {
       ok = false;
       return vt;
     }
-    std::optional<Value> offset;
+    double offset = 0;
     if (st.offset) {
-      offset = offset_amount(*st.offset, attr, subject, vt.rel);
-      if (!offset) {
+      std::optional<double> amount = offset_amount(*st.offset, attr, subject, vt.rel);
+      if (!amount) {
         ok = false;
         return vt;
       }
+      offset = *amount;
     }
     if (st.is_disjunction) {
       if (attr.type.kind == TypeKind::Object) {
@@ -225,18 +226,9 @@ class ConditionChecker {
       vt.is_var = true;
       vt.var = it->second;
       const Variable& var = out_.vars[vt.var];
-      if (offset) vt.offset = offset->kind == TypeKind::Int ? static_cast<double>(offset->integer) : offset->real;
-      if (var.loc == v->loc && !bound_.count(vt.var)) {
-        if (offset) {
-          cx_.diags.error("unbound-variable", v->loc,
-                          fmt::format("<{}> is compared before it is bound: an offset comparison "
-                                      "does not bind it{}",
-                                      v->name, hint_for(v->name, scope)));
-          ok = false;
-          return vt;
-        }
-        vt.binds = true;
-      }
+      vt.offset = offset;
+      // (an offset test is never the binding occurrence: bind_values skips it)
+      if (var.loc == v->loc && !bound_.count(vt.var)) vt.binds = true;
       bound_.insert(vt.var);
       if (vt.rel != Rel::SameType && var.type != attr.type) {
         Diagnostic& d = cx_.diags.error(
@@ -259,17 +251,14 @@ class ConditionChecker {
     }
     if (auto r = resolve_value(cx_, val, attr.type, subject)) vt.value = *r;
     else ok = false;
-    if (ok && offset) {  // `social-zone + 0.5 m`: folded
-      if (vt.value.kind == TypeKind::Int) vt.value.integer += offset->integer;
-      else vt.value.real += offset->real;
-    }
+    if (ok) vt.value = shifted(vt.value, offset);  // `social-zone + 0.5 m`: folded
     return vt;
   }
 
-  // The signed amount of `± amount` on a comparison with `attr`, in its
-  // type (units checked, an integer for int attributes); nullopt: reported.
-  std::optional<Value> offset_amount(const ast::Offset& off, const Attribute& attr,
-                                     const std::string& subject, Rel rel) {
+  // The signed amount of `± amount` on a comparison with `attr`, in SI
+  // units (checked; an integer for int attributes); nullopt: reported.
+  std::optional<double> offset_amount(const ast::Offset& off, const Attribute& attr,
+                                      const std::string& subject, Rel rel) {
     bool numeric = attr.type.kind == TypeKind::Real || attr.type.kind == TypeKind::Int;
     if (!numeric || rel == Rel::SameType) {
       cx_.diags.error("bad-offset", off.loc,
@@ -281,11 +270,8 @@ class ConditionChecker {
     }
     std::optional<Value> v = resolve_value(cx_, off.amount, attr.type, "the offset on " + subject);
     if (!v) return std::nullopt;
-    if (off.minus) {
-      v->integer = -v->integer;
-      v->real = -v->real;
-    }
-    return v;
+    double amount = v->kind == TypeKind::Int ? static_cast<double>(v->integer) : v->real;
+    return off.minus ? -amount : amount;
   }
 
   // The attribute tests of a pattern, those that bind a variable before

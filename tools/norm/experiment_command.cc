@@ -321,24 +321,14 @@ int load_inputs(const ExperimentArgs& a, Scenarios& scenarios, rt::NetworkPtr& n
     if (a.calibration == "thesis") thesis_calibration(*sc);
     scenarios.push_back(std::make_unique<sim::Scenario>(std::move(*sc)));
   }
-  net = rt::compile_norm(norms, error);
-  if (!net) {
-    fmt::print(stderr, "{}", error);
-    ++bad;
-  } else if (std::string e = exp::check_norms(net, norms); !e.empty()) {
-    fmt::print(stderr, "{}", e);
-    ++bad;
-  }
-  if (!a.reference_norms.empty()) {
-    reference = rt::compile_norm(a.reference_norms, error);
-    if (!reference) {
-      fmt::print(stderr, "{}", error);
-      ++bad;
-    } else if (std::string e = exp::check_norms(reference, a.reference_norms); !e.empty()) {
-      fmt::print(stderr, "{}", e);
-      ++bad;
-    }
-  }
+  // A norm file compiled and checked against what perception provides.
+  auto load_norms = [&](const std::string& file, rt::NetworkPtr& out) {
+    out = rt::compile_norm(file, error);
+    std::string e = out ? exp::check_norms(out, file) : error;
+    if (!e.empty()) fmt::print(stderr, "{}", e), ++bad;
+  };
+  load_norms(norms, net);
+  if (!a.reference_norms.empty()) load_norms(a.reference_norms, reference);
   if (bad) return fmt::print(stderr, "norm: the experiment did not start\n"), 1;
   return 0;
 }
