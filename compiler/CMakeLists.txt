@@ -52,3 +52,10 @@ target_link_libraries(norm_rete PUBLIC norm_sema norm_runtime)
 # norm::compiler: compile_norm() and everything it needs.
 norm_public_library(norm_rete compiler)
 norm_warnings(norm_rete)
+
+# Soar interoperability: the reader of Soar productions, `norm export soar`
+# and `norm import soar`.
+add_library(norm_soar soar/reader.cc soar/export.cc soar/import.cc soar/import_idioms.cc soar/import_schema.cc
+            soar/import_emit.cc soar/import_translate.cc)
+target_link_libraries(norm_soar PUBLIC norm_sema)
+norm_warnings(norm_soar)

@@ -32,6 +32,10 @@ const std::vector<CodeInfo>& diagnostic_codes() {
       {"conflict", Severity::Warning}, {"missing", Severity::Warning}, {"gap", Severity::Warning},
       {"unreachable", Severity::Warning}, {"dead", Severity::Warning}, {"redundant", Severity::Warning},
       {"analysis-unknown", Severity::Warning}, {"tier-override", Severity::Note},
+      // Soar interoperability
+      {"soar-syntax", Severity::Error}, {"soar-skipped", Severity::Warning},
+      {"soar-untranslated", Severity::Warning}, {"soar-alias", Severity::Note},
+      {"soar-no-operators", Severity::Error}, {"export-unsupported", Severity::Error},
   };
   return codes;
 }

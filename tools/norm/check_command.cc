@@ -16,6 +16,7 @@
 #include "compiler/diag/render.h"
 #include "tools/norm/norm_source.h"
 #include "tools/norm/sarif.h"
+#include "tools/norm/soar_command.h"
 #include "compiler/sema/compile.h"
 #include "compiler/sema/dump.h"
 
@@ -30,12 +31,16 @@ int run_check(const CheckArgs& args) {
     DiagnosticBag diags(args.diag);
     CompileOptions opts;
     opts.stdlib_dir = args.stdlib_dir;
-    if (std::string e = not_norm_source(file); !e.empty()) {
+    std::optional<Program> program;
+    if (is_soar_file(file)) {
+      program = compile_soar({file}, args.soar_schema, sm, diags, opts);
+    } else if (std::string e = not_norm_source(file); !e.empty()) {
       fmt::print(stderr, "{}", e);
       status = 1;
       continue;
+    } else {
+      program = compile_arg(file, sm, diags, opts);
     }
-    std::optional<Program> program = compile_arg(file, sm, diags, opts);
     if (program && args.analysis) {
       auto t0 = std::chrono::steady_clock::now();
       AnalysisOptions aopts;

@@ -18,6 +18,7 @@ struct CheckArgs {
   bool stats = false;    // print the analysis' size and time
   long analysis_budget = 0;  // search steps; 0: the default
   std::string analysis_mode = "auto";  // full, pairwise, or auto (pairwise above 40 operators)
+  std::string soar_schema;  // .soar files: the schema module or file ("" infer)
 };
 
 struct MatrixArgs {

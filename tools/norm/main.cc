@@ -11,6 +11,7 @@
 #include "tools/norm/experiment_command.h"
 #include "tools/norm/runtime_commands.h"
 #include "tools/norm/sim_command.h"
+#include "tools/norm/soar_command.h"
 #include "tools/norm/test_command.h"
 
 namespace {
@@ -84,6 +85,9 @@ int main(int argc, char** argv) {
                         "Print the checked program (ast) or its RETE network (rete; --format=dot for Graphviz)")
       ->check(CLI::IsMember({"ast", "rete"}));
   cmd_check->add_option("--stdlib", check.stdlib_dir, "Read std.* modules from this folder instead of the embedded ones");
+  cmd_check->add_option("--schema", check.soar_schema,
+                        "For .soar files (imported first, as `norm import soar` does): the norm module or file that "
+                        "declares their input-link and output-link (default: inferred)");
 
   norm::cli::MatrixArgs matrix;
   CLI::App* cmd_matrix = app.add_subcommand(
@@ -131,6 +135,30 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"text", "junit"}));
   cmd_test->add_flag("-v,--verbose", test.verbose, "List the tests that pass too");
   cmd_test->add_option("--stdlib", test.stdlib_dir, "Read std.* modules from this folder");
+
+  norm::cli::ExportArgs exp_soar;
+  CLI::App* cmd_export = app.add_subcommand("export", "Write a norm base in another system's language");
+  cmd_export->require_subcommand(1);
+  CLI::App* cmd_export_soar = cmd_export->add_subcommand(
+      "soar", "Write a checked norm base as Soar 9.6 productions (docs/soar.md): FILE.soar, schema.norm and a "
+              "README.md that gives the input-link layout");
+  cmd_export_soar->add_option("file", exp_soar.file, "the .norm file")->required();
+  cmd_export_soar->add_option("-o,--output", exp_soar.out, "the folder to write (- : only the productions, on standard output)")->required();
+  cmd_export_soar->add_option("--stdlib", exp_soar.stdlib_dir, "Read std.* modules from this folder");
+
+  norm::cli::ImportArgs imp_soar;
+  CLI::App* cmd_import = app.add_subcommand("import", "Read another system's rules as a norm base");
+  cmd_import->require_subcommand(1);
+  CLI::App* cmd_import_soar = cmd_import->add_subcommand(
+      "soar", "Read Soar operator code (proposals, comparison rules, apply rules, elaborations) as a norm base; "
+              "what cannot be translated is reported by FILE:LINE");
+  cmd_import_soar->add_option("files", imp_soar.files, ".soar files")->required();
+  cmd_import_soar->add_option("-o,--output", imp_soar.out, "the .norm file to write (default: standard output)");
+  cmd_import_soar->add_option("--schema", imp_soar.schema,
+                              "the norm module (std.perception) or .norm file that declares the input-link and "
+                              "output-link (default: inferred from the attributes the productions use)");
+  cmd_import_soar->add_option("--name", imp_soar.name, "the module name to write (default: the output's name)");
+  cmd_import_soar->add_option("--stdlib", imp_soar.stdlib_dir, "Read std.* modules from this folder");
 
   norm::cli::SimArgs sim;
   CLI::App* cmd_sim = app.add_subcommand(
@@ -252,6 +280,8 @@ int main(int argc, char** argv) {
     return norm::cli::run_check(check);
   }
   if (cmd_build->parsed()) return norm::cli::run_build(build);
+  if (cmd_export_soar->parsed()) return norm::cli::run_export_soar(exp_soar);
+  if (cmd_import_soar->parsed()) return norm::cli::run_import_soar(imp_soar);
   if (cmd_run->parsed()) return norm::cli::run_run(run);
   if (cmd_test->parsed()) return norm::cli::run_test(test);
   if (cmd_sim->parsed()) return norm::cli::run_sim(sim);

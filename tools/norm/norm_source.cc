@@ -46,6 +46,9 @@ std::string not_norm_source(const std::string& path, bool normc_ok) {
     return say("JSON (perception frames?): `norm run FILE.norm --facts` reads them; this command wants a .norm "
                "file");
   if (ends_with(path, ".csv")) return say("a CSV table: `norm matrix FILE.norm --compare` reads one");
+  if (ends_with(path, ".soar"))
+    return say("Soar productions: `norm check` checks them and `norm import soar` translates them; this command "
+               "wants a .norm file");
   if (head.find('\0') != std::string::npos) return say("binary data, not norm source");
   return "";
 }
