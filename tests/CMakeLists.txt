@@ -170,6 +170,12 @@ add_test(NAME test/junit
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/junit_test.sh $<TARGET_FILE:norm> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/junit-test)
 
+# `norm export soar` and `norm import soar` from the command line: the base
+# read back decides as the source.
+add_test(NAME soar/export-import
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soar_cli_test.sh $<TARGET_FILE:norm> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/soar-cli-test)
+
 # The documentation stands alone: links that resolve, no outside drafts.
 add_test(NAME docs/standalone COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs_test.py ${PROJECT_SOURCE_DIR})
 

@@ -34,7 +34,7 @@ const std::set<std::string> kSoarStateAttrs = {"io",     "superstate", "type",  
                                                "epmem",  "smem",       "reward-link", "impasse", "attribute",
                                                "choices", "item",      "quiescence", "svs"};
 // Variables the generated rules use themselves.
-const std::set<std::string> kReservedVars = {"s", "il", "ol", "o", "o1", "o2", "v", "old", "n", "t"};
+const std::set<std::string> kReservedVars = {"s", "il", "ol", "o", "o1", "o2"};
 constexpr const char* kFallback = "norm*none";
 
 // The Soar names of one production's variables.

@@ -78,7 +78,7 @@ void find_roles(Rule& r) {
         for (const ValueTest& v : t.values) {
           std::optional<std::string> var = plain_var(v);
           if (!var || r.roles.count(*var)) continue;
-          std::optional<Role> role = child_role(it->second, t.attr, v.acceptable);
+          std::optional<Role> role = child_role(it->second, t.attr, v.acceptable, r.ids.count(*var) > 0);
           if (!role) continue;
           r.roles[*var] = *role;
           changed = true;
@@ -90,7 +90,7 @@ void find_roles(Rule& r) {
 
 }  // namespace
 
-std::optional<Role> child_role(const Role& parent, const std::string& attr, bool acceptable) {
+std::optional<Role> child_role(const Role& parent, const std::string& attr, bool acceptable, bool is_id) {
   using K = Role::Kind;
   switch (parent.kind) {
     case K::State:
@@ -102,7 +102,7 @@ std::optional<Role> child_role(const Role& parent, const std::string& attr, bool
       if (attr == "output-link") return Role{K::OutputLink, ""};
       return std::nullopt;
     case K::InputLink:
-      if (attr == "time" || attr == "cycle") return std::nullopt;
+      if (attr == "time" || attr == "cycle" || !is_id) return std::nullopt;
       return Role{K::Object, attr};
     default: return std::nullopt;
   }
@@ -112,7 +112,22 @@ Rule read_rule(const Production& sp, int& fresh) {
   Rule r;
   r.sp = &sp;
   for (const Condition& c : sp.conditions) r.lhs.push_back(normalize(c, fresh));
+  std::vector<const NCond*> todo;
+  for (const NCond& c : r.lhs) todo.push_back(&c);
+  while (!todo.empty()) {
+    const NCond* c = todo.back();
+    todo.pop_back();
+    for (const NCond& k : c->conj) todo.push_back(&k);
+    for (const Triple& t : c->triples) r.ids.insert(t.id);
+  }
   find_roles(r);
+  for (const NCond& c : r.lhs)
+    for (const Triple& t : c.triples)
+      if (t.id == r.state && c.kind == Condition::Kind::Positive &&
+          (t.attr == "impasse" || (t.attr == "superstate" && !t.values.empty() &&
+                                   t.values[0].test.operand.kind == Sym::Kind::Var)))
+        throw Untranslated{t.loc, "a substate rule (it tests `^" + t.attr + "`): norm decides in one state, "
+                                  "with impasse policies where Soar opens a substate"};
   for (const auto& [var, role] : r.roles) {
     if (role.kind == Role::Kind::Selected) r.kind = Rule::Kind::Apply;
     if (role.kind == Role::Kind::Candidate && r.kind != Rule::Kind::Apply) r.kind = Rule::Kind::Compare;

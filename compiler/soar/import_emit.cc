@@ -154,6 +154,15 @@ void Importer::pieces(const NCond& c, const std::map<std::string, Role>& roles,
     std::string id = role.kind == K::Object ? var(t.id) : "state";
     std::string attr = t.attr;
     if (shift_attrs_.count(attr)) attr = shift_attrs_.at(attr).first;  // the base, bound by this test
+    bool object_link = t.values.size() == 1 && t.values[0].test.kind == Test::Kind::Plain &&
+                       t.values[0].test.operand.kind == Sym::Kind::Var && roles.count(t.values[0].test.operand.text) &&
+                       roles.at(t.values[0].test.operand.text).kind == K::Object;
+    if (role.kind == K::InputLink && attr != "time" && attr != "cycle" && !object_link && !t.absent) {
+      // A value on the input-link itself: an attribute of the input `input-link`.
+      const AttrInfo& a = info(Role{K::Object, "input-link"}, attr, t.loc);
+      out.push_back({"state", fmt::format(" ^input-link.{} {}", attr, triple_tests(t, a))});
+      continue;
+    }
     if (role.kind == K::InputLink && attr != "time" && attr != "cycle") {
       if (t.absent) {
         absent.push_back(fmt::format("-(state ^{} <none-{}>)", attr, fresh_++));
@@ -178,6 +187,30 @@ void Importer::pieces(const NCond& c, const std::map<std::string, Role>& roles,
                                                    : triple_tests(t, a);
     out.push_back({id, fmt::format(" ^{} {}", attr, tests)});
   }
+  collapse_paths(out);
+}
+
+// A Soar path (`^environment.topology open`) is read as triples through an
+// identifier of its own; it is written back as norm's dotted path.
+void Importer::collapse_paths(std::vector<std::pair<std::string, std::string>>& ps) {
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t i = 0; i < ps.size() && !changed; ++i) {
+      std::size_t space = ps[i].second.rfind(' ');
+      std::string value = ps[i].second.substr(space + 1);
+      if (value.rfind("<path-", 0) != 0) continue;
+      std::vector<std::size_t> children;
+      for (std::size_t j = 0; j < ps.size(); ++j)
+        if (ps[j].first == value) children.push_back(j);
+      bool used_elsewhere = false;
+      for (std::size_t j = 0; j < ps.size(); ++j)
+        if (j != i && ps[j].first != value && ps[j].second.find(value) != std::string::npos) used_elsewhere = true;
+      if (children.size() != 1 || used_elsewhere) continue;
+      ps[i].second = ps[i].second.substr(0, space) + "." + ps[children[0]].second.substr(2);
+      ps.erase(ps.begin() + static_cast<std::ptrdiff_t>(children[0]));
+      changed = true;
+    }
+  }
 }
 
 std::string Importer::conditions(const std::vector<NCond>& cs, std::map<std::string, Role> roles) {
@@ -186,7 +219,8 @@ std::string Importer::conditions(const std::vector<NCond>& cs, std::map<std::str
     for (const Triple& t : c.triples)
       for (const ValueTest& v : t.values)
         if (roles.count(t.id) && v.test.kind == Test::Kind::Plain && v.test.operand.kind == Sym::Kind::Var)
-          if (auto role = child_role(roles.at(t.id), t.attr, v.acceptable); role && !roles.count(v.test.operand.text))
+          if (auto role = child_role(roles.at(t.id), t.attr, v.acceptable, ids_->count(v.test.operand.text) > 0);
+              role && !roles.count(v.test.operand.text))
             roles[v.test.operand.text] = *role;
   };
   for (const NCond& c : cs) {
@@ -198,7 +232,7 @@ std::string Importer::conditions(const std::vector<NCond>& cs, std::map<std::str
           for (const Triple& t : k.triples)
             for (const ValueTest& v : t.values)
               if (local.count(t.id) && v.test.kind == Test::Kind::Plain && v.test.operand.kind == Sym::Kind::Var)
-                if (auto role = child_role(local.at(t.id), t.attr, v.acceptable); role)
+                if (auto role = child_role(local.at(t.id), t.attr, v.acceptable, ids_->count(v.test.operand.text) > 0); role)
                   local.emplace(v.test.operand.text, *role);
       std::string body = conditions(inner, local);
       if (!body.empty()) s += "  -{\n" + body + "  }\n";
@@ -209,13 +243,15 @@ std::string Importer::conditions(const std::vector<NCond>& cs, std::map<std::str
     std::vector<std::pair<std::string, std::string>> ps;
     std::vector<std::string> absent;
     pieces(c, roles, ps, absent);
-    std::vector<std::string> patterns;
-    for (std::size_t i = 0; i < ps.size();) {
-      std::string p = "(" + ps[i].first;
-      std::size_t j = i;
-      for (; j < ps.size() && ps[j].first == ps[i].first; ++j) p += ps[j].second;
+    // One pattern per identifier, in the order they first appear.
+    std::vector<std::string> ids, patterns;
+    for (const auto& [id, piece] : ps)
+      if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+    for (const std::string& id : ids) {
+      std::string p = "(" + id;
+      for (const auto& [pid, piece] : ps)
+        if (pid == id) p += piece;
       patterns.push_back(p + ")");
-      i = j;
     }
     if (c.kind == Condition::Kind::Negative) {
       roles = saved;
@@ -274,15 +310,18 @@ std::string Importer::lhs(const Rule& r, const std::set<const Triple*>& extra) {
   }
   skip_ = &skipped;
   shifted_ = &shifted;
+  ids_ = &r.ids;
   std::string s;
   try {
     s = conditions(r.lhs, r.roles);
   } catch (...) {
     skip_ = nullptr;
+    ids_ = nullptr;
     shifted_ = nullptr;
     throw;
   }
   skip_ = nullptr;
+  ids_ = nullptr;
   shifted_ = nullptr;
   return s.empty() ? "  (state)\n" : s;
 }

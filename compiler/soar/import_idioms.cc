@@ -33,7 +33,7 @@ void Importer::collect(Rule& r) {
 // of the operator (`(<o> ^P <v>) --> (<ol> ^P <v>)`).
 void Importer::collect_apply(Rule& r) {
   r.consumed = true;
-  std::string op;
+  std::vector<std::string> ops;  // the operators it applies to: `^name x` or `^name << x y >>`
   std::map<std::string, std::string> param_of;  // variable -> operator attribute
   std::set<std::string> removed;  // state attributes whose old value the rule removes (it tests them)
   for (const Action& a : r.sp->actions)
@@ -50,7 +50,9 @@ void Importer::collect_apply(Rule& r) {
         for (const ValueTest& v : t.values) {
           const Test& x = v.test;
           if (t.attr == "name" && x.kind == Test::Kind::Plain && x.operand.kind == Sym::Kind::Symbol)
-            op = x.operand.text;
+            ops.push_back(x.operand.text);
+          else if (t.attr == "name" && x.kind == Test::Kind::Disjunction)
+            for (const Sym& d : x.disjuncts) ops.push_back(d.text);
           else if (x.kind == Test::Kind::Plain && x.operand.kind == Sym::Kind::Var)
             param_of[x.operand.text] = t.attr;
         }
@@ -74,6 +76,8 @@ void Importer::collect_apply(Rule& r) {
       throw Untranslated{a.loc, "an apply rule that writes other than the output-link or the state"};
     for (const Action::Attr& at : a.attrs) {
       const std::string& attr = at.path[0].text;
+      if (to_output && schema_ && !outputs_.count(attr))
+        throw Untranslated{at.loc, fmt::format("the schema has no output `^{}`", attr)};
       for (const RhsPref& v : at.values) {
         if (v.pref == "-") continue;  // the old value's removal: norm replaces it
         if (to_state && structural_state_attr(attr)) continue;
@@ -82,8 +86,10 @@ void Importer::collect_apply(Rule& r) {
         std::optional<std::string> var = var_of(v.value);
         if (var && param_of.count(*var)) {
           (to_output ? param_output_ : param_memory_)[param_of[*var]] = attr;
-        } else if (!v.value.is_call && !var && !op.empty()) {
-          (to_output ? apply_outputs_ : apply_memory_)[op].push_back({attr, v.value});
+        } else if (!v.value.is_call && !var && !ops.empty()) {
+          for (const std::string& op : ops) (to_output ? apply_outputs_ : apply_memory_)[op].push_back({attr, v.value});
+          if (to_output && !first_output_.count(attr)) first_output_[attr] = v.value.value;  // in file order
+          if (to_output) output_attr(attr);
         } else {
           throw Untranslated{at.loc, "a value that is neither a constant nor an attribute of the operator"};
         }

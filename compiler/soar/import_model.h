@@ -39,8 +39,10 @@ struct Role {
   enum class Kind : unsigned char { State, Io, InputLink, OutputLink, Object, Candidate, Selected } kind;
   std::string input;  // Object: the input-link attribute
 };
-// The role of `parent ^attr <var>`, if it has one.
-std::optional<Role> child_role(const Role& parent, const std::string& attr, bool acceptable);
+// The role of `parent ^attr <var>`, if it has one. `is_id`: some condition
+// tests the variable's attributes (an input-link attribute that holds a
+// value, not an identifier, is an attribute of the input `input-link`).
+std::optional<Role> child_role(const Role& parent, const std::string& attr, bool acceptable, bool is_id);
 
 struct Rule {
   enum class Kind : unsigned char { Propose, Compare, Apply, Elaborate } kind = Kind::Elaborate;
@@ -48,6 +50,7 @@ struct Rule {
   std::vector<NCond> lhs;
   std::string state;
   std::map<std::string, Role> roles;
+  std::set<std::string> ids;  // variables some condition tests the attributes of
   bool consumed = false;  // read as an idiom (apply rules, the exporter's elaborations)
   bool dropped = false;   // refused: reported and left out
 };
@@ -119,6 +122,7 @@ class Importer {
   std::string conditions(const std::vector<NCond>& cs, std::map<std::string, Role> roles);
   void pieces(const NCond& c, const std::map<std::string, Role>& roles,
               std::vector<std::pair<std::string, std::string>>& out, std::vector<std::string>& absent);
+  static void collapse_paths(std::vector<std::pair<std::string, std::string>>& pieces);
   std::string lhs(const Rule& r, const std::set<const Triple*>& skipped = {});
   std::string unique_name(const std::string& base);
   bool candidate_names(const Triple& t, std::vector<std::string>& out);
@@ -148,6 +152,7 @@ class Importer {
   std::map<std::string, Sym> initial_;  // memory attribute -> its initial value
   std::map<std::string, Sym> first_output_;  // output -> the first value written
   const std::set<const Triple*>* skip_ = nullptr;            // while translating one rule
+  const std::set<std::string>* ids_ = nullptr;
   const std::map<std::string, std::string>* shifted_ = nullptr;
   int fresh_ = 0;
   std::vector<OperatorOut> operators_;

@@ -111,13 +111,18 @@ AttrInfo* Importer::attr_at(const Role& role, const std::string& attr, Loc loc) 
     return &state_attr(attr);
   }
   if (role.kind == K::Object) {
+    if (schema_ && !inputs_.count(role.input))
+      throw Untranslated{loc, fmt::format("the schema has no input `{}`", role.input)};
     InputInfo& in = input(role.input);
     if (in.from_schema && !in.attrs.count(attr))
       throw Untranslated{loc, fmt::format("the schema's input `{}` has no attribute `^{}`", role.input, attr)};
     if (!in.attrs.count(attr)) in.order.push_back(attr);
     return &in.attrs[attr];
   }
-  if (role.kind == K::OutputLink) return &output_attr(attr);
+  if (role.kind == K::OutputLink) {
+    if (schema_ && !outputs_.count(attr)) throw Untranslated{loc, fmt::format("the schema has no output `^{}`", attr)};
+    return &output_attr(attr);
+  }
   return nullptr;
 }
 
@@ -141,19 +146,29 @@ void Importer::observe(Rule& r) {
     for (const Triple& t : c->triples)
       for (const ValueTest& v : t.values)
         if (roles.count(t.id) && v.test.kind == Test::Kind::Plain && v.test.operand.kind == Sym::Kind::Var)
-          if (auto role = child_role(roles.at(t.id), t.attr, v.acceptable); role && !roles.count(v.test.operand.text))
+          if (auto role = child_role(roles.at(t.id), t.attr, v.acceptable, r.ids.count(v.test.operand.text) > 0);
+              role && !roles.count(v.test.operand.text))
             roles[v.test.operand.text] = *role;
     for (const Triple& t : c->triples) {
       auto role = roles.find(t.id);
       if (role == roles.end()) continue;
+      bool object_link = t.values.size() == 1 && t.values[0].test.kind == Test::Kind::Plain &&
+                         roles.count(t.values[0].test.operand.text);
+      if (role->second.kind == Role::Kind::InputLink && t.attr != "time" && t.attr != "cycle" && !object_link &&
+          !t.absent) {
+        AttrInfo* a = attr_at(Role{Role::Kind::Object, "input-link"}, t.attr, t.loc);
+        for (const ValueTest& v : t.values) observe_test(v.test, *a);
+        continue;
+      }
       if (role->second.kind == Role::Kind::InputLink && t.attr != "time" && t.attr != "cycle") {
-        InputInfo& in = input(t.attr);
-        if (schema_ && !in.from_schema)
+        if (schema_ && !inputs_.count(t.attr))
           throw Untranslated{t.loc, fmt::format("the schema has no input `{}`", t.attr)};
+        input(t.attr);
         continue;
       }
       AttrInfo* a = attr_at(role->second, t.attr, t.loc);
       if (!a) continue;
+      if (t.absent) a->optional = true;  // `-^attr`: perception may leave it out
       for (const ValueTest& v : t.values) observe_test(v.test, *a);
     }
   }
@@ -171,7 +186,7 @@ void Importer::observe_writes() {
     if (!output.empty() && !first_output_.count(output)) first_output_[output] = v.value;
   };
   for (const auto& [op, list] : apply_outputs_)
-    for (const auto& [attr, v] : list) see(output_attr(attr), v, attr);
+    for (const auto& [attr, v] : list) see(output_attr(attr), v, "");
   for (const auto& [op, list] : apply_memory_)
     for (const auto& [attr, v] : list) see(state_attr(attr), v, "");
   for (const Rule& r : rules_) {
@@ -221,9 +236,14 @@ void Importer::settle_types() {
   };
   for (const std::string& in : input_order_)
     for (const std::string& attr : inputs_[in].order) {
-      settle(inputs_[in].attrs[attr], attr);
-      if (!inputs_[in].attrs[attr].from_schema && inputs_[in].attrs[attr].kind == TypeKind::Enum)
-        inputs_[in].attrs[attr].enum_name = enum_name(attr);
+      AttrInfo& a = inputs_[in].attrs[attr];
+      settle(a, attr);
+      if (a.from_schema || a.kind != TypeKind::Enum) continue;
+      a.enum_name = enum_name(attr);
+      // Perception may hold a symbol no production names: one more value stands for all of them.
+      std::string other = "other";
+      while (std::find(a.enum_values.begin(), a.enum_values.end(), other) != a.enum_values.end()) other += "-value";
+      a.enum_values.push_back(other);
     }
   for (const std::string& s : state_order_) {
     settle(state_[s], s);
@@ -270,7 +290,7 @@ std::string Importer::declarations() const {
     for (const std::string& attr : in.order) {
       const AttrInfo& a = in.attrs.at(attr);
       if (a.kind == TypeKind::Enum) enums += enum_decl(a);
-      inputs += fmt::format(" ^{} {}", attr, type_name(a));
+      inputs += fmt::format(" ^{} {}{}", attr, type_name(a), a.optional ? " optional" : "");
     }
     inputs += " }\n";
   }

@@ -60,6 +60,12 @@ void Importer::propose(Rule& r) {
             o = v.value.value.text;
   std::string name;
   std::vector<std::pair<std::string, RhsValue>> params;
+  std::vector<const RhsPref*> own;  // `(<s> ^operator <o> + =)`: the proposal's own preferences
+  for (const Action& a : sp.actions)
+    if (state_action(a, r))
+      for (const Action::Attr& at : a.attrs)
+        for (const RhsPref& v : at.values)
+          if (at.path[0].text == "operator" && !v.pref.empty() && v.pref != "+") own.push_back(&v);
   for (const Action& a : sp.actions) {
     if (a.is_call || (a.id.text != o && !state_action(a, r))) {
       skip(Untranslated{a.loc, "a write beside the proposal (only the operator and its attributes are read)"}, sp);
@@ -109,6 +115,14 @@ void Importer::propose(Rule& r) {
                               "norm, and `{}`'s preferences are repeated for it",
                               name, op.name, name));
   al.push_back(op.name);
+  static const std::map<std::string, std::string> unary = {
+      {">", "best"}, {"<", "worst"}, {"!", "!"}, {"~", "~"}, {"-", "reject"}, {"=", "= 0"}};
+  for (const RhsPref* v : own) {
+    if (v->numeric) prefers_.push_back({fmt::format("prefer {} = {}", op.name, v->referent.value.text), sp.name_loc});
+    else if (!v->binary && unary.count(v->pref))
+      prefers_.push_back({fmt::format("prefer {} {}", op.name, unary.at(v->pref)), sp.name_loc});
+    else skip(Untranslated{v->value.loc, fmt::format("the proposal's own preference `{}`", v->pref)}, sp);
+  }
   operators_.push_back(std::move(op));
 }
 
@@ -199,7 +213,11 @@ void Importer::elaborate(Rule& r) {
         writes += fmt::format(" ^{} {}", attr, rhs_value(v.value, state_[attr], r));
       }
   }
-  std::string name = unique_name(sp.name);
+  // `elaborate*far` is the rule `far`: the prefix is Soar's naming convention.
+  std::string base = sp.name;
+  for (const char* prefix : {"elaborate*", "elaboration*", "elab*"})
+    if (base.rfind(prefix, 0) == 0 && base.size() > std::string(prefix).size()) base = base.substr(std::string(prefix).size());
+  std::string name = unique_name(base);
   std::string text = "rule " + name + (sp.doc.empty() ? "" : " " + quoted(sp.doc)) + "\n" + lhs(r) +
                      "--> (state" + writes + ")\n";
   rules_text_.push_back({text, sp.name_loc});
@@ -244,7 +262,7 @@ std::string Importer::emit(Imported& out) {
     out.preference_locs.push_back(loc);
   }
   if (fallback_) s += "\non none on-none\n";
-  return s;
+  return s.back() == '\n' ? s : s + "\n";
 }
 
 }  // namespace norm::soar

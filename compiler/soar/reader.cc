@@ -144,6 +144,7 @@ bool Lexer::lex_one(Tok& t) {
     case '@': return punct(t, K::At, 1), true;
     case '&': return punct(t, K::Amp, 1), true;
     case '.': return punct(t, K::Dot, 1), true;
+    case '[': case ']': return punct(t, K::Symbol, 1), true;  // gp's lists: read as symbols, refused in sp
     case '=': return punct(t, K::Eq, 1), true;
     case '|': return lex_quoted(t, '|', K::String);
     case '"': return lex_quoted(t, '"', K::Quoted);
@@ -263,6 +264,7 @@ class Parser {
   Sym single(const char* what);
   Action action();
   RhsValue rhs_value();
+  bool pref(RhsPref& v);
   std::vector<Sym> path();
 
   std::vector<Tok> t_;
@@ -341,6 +343,7 @@ Condition Parser::condition() {
   }
   c.id = test();
   while (!at(K::RParen)) {
+    if (at(K::Arrow) || at(K::End) || at(K::RBrace) || at(K::LParen)) fail("`)` closing the condition");
     if (!at(K::Caret) && !(at(K::Minus) && next().kind == K::Caret)) fail("`^attribute` or `)`");
     c.attrs.push_back(attr_test());
   }
@@ -368,6 +371,7 @@ AttrTest Parser::attr_test() {
   take();  // ^
   a.path = path();
   while (!at(K::RParen) && !at(K::Caret) && !(at(K::Minus) && next().kind == K::Caret)) {
+    if (at(K::Arrow) || at(K::End) || at(K::RBrace) || at(K::LParen)) fail("`)` closing the condition");
     ValueTest v;
     v.test = test();
     if (at(K::Plus)) {
@@ -435,6 +439,25 @@ RhsValue Parser::rhs_value() {
   return v;
 }
 
+bool is_pref(K k) {
+  return k == K::Plus || k == K::Minus || k == K::Bang || k == K::Tilde || k == K::Gt || k == K::Lt ||
+         k == K::Eq || k == K::Amp || k == K::At;
+}
+
+// The preference after a right-hand value, and its referent (`> <o2>`,
+// `= 0.5`); false when none is written (an acceptable one).
+bool Parser::pref(RhsPref& v) {
+  if (!is_pref(cur().kind)) return false;
+  v.pref = take().text;
+  bool may_refer = v.pref == ">" || v.pref == "<" || v.pref == "=" || v.pref == "&";
+  if (may_refer && (is_value(cur().kind) || at(K::LParen))) {
+    v.referent = rhs_value();
+    v.numeric = v.pref == "=" && !v.referent.is_call && v.referent.value.is_number();
+    v.binary = !v.numeric;
+  }
+  return true;
+}
+
 Action Parser::action() {
   Action a;
   a.loc = cur().loc;
@@ -454,23 +477,15 @@ Action Parser::action() {
     while (!at(K::RParen) && !at(K::Caret)) {
       RhsPref v;
       v.value = rhs_value();
-      static const std::pair<K, const char*> prefs[] = {
-          {K::Plus, "+"}, {K::Minus, "-"}, {K::Bang, "!"}, {K::Tilde, "~"}, {K::Gt, ">"},
-          {K::Lt, "<"},   {K::Eq, "="},    {K::Amp, "&"},  {K::At, "@"}};
-      for (const auto& [k, text] : prefs)
-        if (at(k)) {
-          take();
-          v.pref = text;
+      // `<o> + =`: several preferences for one value.
+      do {
+        RhsPref p = v;
+        if (!pref(p)) {
+          at_.values.push_back(std::move(p));
           break;
         }
-      bool may_refer = v.pref == ">" || v.pref == "<" || v.pref == "=" || v.pref == "&";
-      if (may_refer && (is_value(cur().kind) || at(K::LParen))) {
-        v.referent = rhs_value();
-        v.binary = true;
-        v.numeric = v.pref == "=" && !v.referent.is_call && v.referent.value.is_number();
-        if (v.numeric) v.binary = false;
-      }
-      at_.values.push_back(std::move(v));
+        at_.values.push_back(std::move(p));
+      } while (is_pref(cur().kind));
     }
     if (at_.values.empty()) fail("a value after the attribute");
     a.attrs.push_back(std::move(at_));

@@ -21,6 +21,8 @@ std::string summary(const CLI::App& cmd) {
       {"build", "compile a .norm file to a .normc network"},
       {"run", "run the decision cycle over perception frames (JSON Lines)"},
       {"test", "run the `test` blocks of .norm files"},
+      {"export", "export soar: a checked norm base as Soar 9.6 productions"},
+      {"import", "import soar: Soar operator code as a norm base (`norm check` reads .soar too)"},
       {"sim", "run a scenario's crowd; write trajectories and perception frames"},
       {"experiment", "scenarios x systems x seeds in closed loop: Table III and a report"}};
   for (const auto& [name, line] : lines)

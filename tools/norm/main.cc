@@ -138,7 +138,6 @@ int main(int argc, char** argv) {
 
   norm::cli::ExportArgs exp_soar;
   CLI::App* cmd_export = app.add_subcommand("export", "Write a norm base in another system's language");
-  cmd_export->require_subcommand(1);
   CLI::App* cmd_export_soar = cmd_export->add_subcommand(
       "soar", "Write a checked norm base as Soar 9.6 productions (docs/soar.md): FILE.soar, schema.norm and a "
               "README.md that gives the input-link layout");
@@ -148,7 +147,6 @@ int main(int argc, char** argv) {
 
   norm::cli::ImportArgs imp_soar;
   CLI::App* cmd_import = app.add_subcommand("import", "Read another system's rules as a norm base");
-  cmd_import->require_subcommand(1);
   CLI::App* cmd_import_soar = cmd_import->add_subcommand(
       "soar", "Read Soar operator code (proposals, comparison rules, apply rules, elaborations) as a norm base; "
               "what cannot be translated is reported by FILE:LINE");
@@ -282,6 +280,10 @@ int main(int argc, char** argv) {
   if (cmd_build->parsed()) return norm::cli::run_build(build);
   if (cmd_export_soar->parsed()) return norm::cli::run_export_soar(exp_soar);
   if (cmd_import_soar->parsed()) return norm::cli::run_import_soar(imp_soar);
+  if (cmd_export->parsed())
+    return fmt::print(stderr, "norm: error: norm export: name what to write: `norm export soar FILE.norm -o DIR`\n"), 2;
+  if (cmd_import->parsed())
+    return fmt::print(stderr, "norm: error: norm import: name what to read: `norm import soar FILE.soar... -o OUT.norm`\n"), 2;
   if (cmd_run->parsed()) return norm::cli::run_run(run);
   if (cmd_test->parsed()) return norm::cli::run_test(test);
   if (cmd_sim->parsed()) return norm::cli::run_sim(sim);

@@ -108,8 +108,10 @@ int run_import_soar(const ImportArgs& args) {
   }
   soar::Imported imported;
   bool ok = import_files(args.files, opts, sm, diags, imported);
+  diags.sort();
   print(diags, sm);
-  if (!ok) return 1;
+  // As a compiler does: an error (a production Soar would not read) writes nothing.
+  if (!ok || diags.has_errors()) return 1;
   if (to_stdout) fmt::print("{}", imported.text);
   else if (!write_file(args.out, imported.text)) return 1;
   // The result must be a norm base: check it as written.
