@@ -108,18 +108,47 @@ std::optional<Role> child_role(const Role& parent, const std::string& attr, bool
   }
 }
 
-Rule read_rule(const Production& sp, int& fresh) {
-  Rule r;
-  r.sp = &sp;
-  for (const Condition& c : sp.conditions) r.lhs.push_back(normalize(c, fresh));
+bool norm_keyword(const std::string& s) {
+  static const std::set<std::string> k = {"norm",  "import", "const", "enum",  "input",  "output", "derived",
+                                          "memory", "behavior", "operator", "rule", "prefer", "tiers", "in",
+                                          "on",    "when",   "state", "true",  "false",  "test",   "given",
+                                          "expect", "impasse", "pragma"};
+  return k.count(s) > 0;
+}
+
+bool plain_name(const std::string& s) {
+  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; });
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c == '\n' ? ' ' : c;
+  }
+  return out + "\"";
+}
+
+std::vector<const Triple*> all_triples(const Rule& r) {
+  std::vector<const Triple*> out;
   std::vector<const NCond*> todo;
   for (const NCond& c : r.lhs) todo.push_back(&c);
   while (!todo.empty()) {
     const NCond* c = todo.back();
     todo.pop_back();
     for (const NCond& k : c->conj) todo.push_back(&k);
-    for (const Triple& t : c->triples) r.ids.insert(t.id);
+    for (const Triple& t : c->triples) out.push_back(&t);
   }
+  return out;
+}
+
+Rule read_rule(const Production& sp, int& fresh) {
+  Rule r;
+  r.sp = &sp;
+  for (const Condition& c : sp.conditions) r.lhs.push_back(normalize(c, fresh));
+  for (const Triple* t : all_triples(r)) r.ids.insert(t->id);
   find_roles(r);
   for (const NCond& c : r.lhs)
     for (const Triple& t : c.triples)

@@ -11,34 +11,12 @@
 namespace norm::soar {
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c == '\n' ? ' ' : c;
-  }
-  return out + "\"";
-}
-
 std::string number(double v, Dim dim) {
   const char* u = si_unit(dim);
   return *u ? fmt::format("{} {}", v, u) : fmt::format("{}", v);
 }
 
-bool keyword_like(const std::string& s) {
-  static const std::set<std::string> k = {"norm",  "import", "const", "enum",  "input",  "output", "derived",
-                                          "memory", "behavior", "operator", "rule", "prefer", "tiers", "in",
-                                          "on",    "when",   "state", "test",  "given",  "expect", "impasse",
-                                          "pragma"};
-  return k.count(s) > 0;
-}
-
 std::string base_var(const std::string& v) { return v.substr(0, v.size() - 1) + "-base>"; }
-
-bool plain_name(const std::string& s) {
-  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; });
-}
 
 }  // namespace
 
@@ -48,7 +26,7 @@ std::string Importer::value(const Sym& s, const AttrInfo& a) const {
       if (s.kind == Sym::Kind::Symbol && (s.text == "true" || s.text == "false")) return s.text;
       throw Untranslated{s.loc, fmt::format("`{}` where `true` or `false` is read", s.text)};
     case TypeKind::Enum:
-      if (s.kind != Sym::Kind::Symbol || !plain_name(s.text) || keyword_like(s.text))
+      if (s.kind != Sym::Kind::Symbol || !plain_name(s.text) || norm_keyword(s.text))
         throw Untranslated{s.loc, fmt::format("`{}` cannot be a norm enum value", s.text)};
       if (a.from_schema && std::find(a.enum_values.begin(), a.enum_values.end(), s.text) == a.enum_values.end())
         throw Untranslated{s.loc, fmt::format("`{}` is not a value of the schema's enum `{}`", s.text, a.enum_name)};
@@ -277,15 +255,7 @@ std::string Importer::lhs(const Rule& r, const std::set<const Triple*>& extra) {
   std::map<std::string, std::string> shifted;
   // Every triple of the rule, at every depth: the exporter keeps a shifted
   // value beside its base, in the same negation or outside any.
-  std::vector<const Triple*> all;
-  std::vector<const NCond*> todo;
-  for (const NCond& c : r.lhs) todo.push_back(&c);
-  while (!todo.empty()) {
-    const NCond* c = todo.back();
-    todo.pop_back();
-    for (const NCond& k : c->conj) todo.push_back(&k);
-    for (const Triple& t : c->triples) all.push_back(&t);
-  }
+  std::vector<const Triple*> all = all_triples(r);
   auto plain = [](const Triple& t) {
     return t.values.size() == 1 && t.values[0].test.kind == Test::Kind::Plain &&
            t.values[0].test.operand.kind == Sym::Kind::Var;

@@ -44,6 +44,11 @@ struct Role {
 // value, not an identifier, is an attribute of the input `input-link`).
 std::optional<Role> child_role(const Role& parent, const std::string& attr, bool acceptable, bool is_id);
 
+// Names and text, as norm source writes them.
+bool norm_keyword(const std::string& s);
+bool plain_name(const std::string& s);   // [a-zA-Z][a-zA-Z0-9_-]*
+std::string quoted(const std::string& s);  // a norm string in double quotes, its quotes and backslashes escaped
+
 struct Rule {
   enum class Kind : unsigned char { Propose, Compare, Apply, Elaborate } kind = Kind::Elaborate;
   const Production* sp = nullptr;
@@ -55,6 +60,8 @@ struct Rule {
   bool dropped = false;   // refused: reported and left out
 };
 Rule read_rule(const Production& sp, int& fresh);
+// Every triple of a rule's conditions, at every depth of negation.
+std::vector<const Triple*> all_triples(const Rule& r);
 
 // What the productions (or the schema) say of one attribute.
 struct AttrInfo {
@@ -129,7 +136,7 @@ class Importer {
   void propose(Rule& r);
   void compare(Rule& r);
   void elaborate(Rule& r);
-  std::string rhs_value(const RhsValue& v, const AttrInfo& a, const Rule& r) const;
+  std::string rhs_value(const RhsValue& v, const AttrInfo& a) const;
   std::string emit(Imported& out);
 
   const ImportOptions& opts_;

@@ -9,15 +9,6 @@
 namespace norm::soar {
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c == '\n' ? ' ' : c;
-  }
-  return out + "\"";
-}
-
 std::string name_of(const std::string& s) {
   std::string out;
   for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ? c : '-';
@@ -31,8 +22,7 @@ bool state_action(const Action& a, const Rule& r) { return !a.is_call && a.id.te
 
 }  // namespace
 
-std::string Importer::rhs_value(const RhsValue& v, const AttrInfo& a, const Rule& r) const {
-  (void)r;
+std::string Importer::rhs_value(const RhsValue& v, const AttrInfo& a) const {
   if (v.is_call) throw Untranslated{v.loc, fmt::format("the right-hand function `({} ...)`", v.function)};
   if (v.value.kind == Sym::Kind::Var) return var(v.value.text);
   return value(v.value, a);
@@ -40,9 +30,7 @@ std::string Importer::rhs_value(const RhsValue& v, const AttrInfo& a, const Rule
 
 std::string Importer::unique_name(const std::string& base) {
   std::string n = name_of(base);
-  static const std::set<std::string> keywords = {"state", "true", "false", "in", "on", "when", "test", "rule",
-                                                 "operator", "prefer", "given", "expect", "impasse"};
-  if (keywords.count(n)) n += "-1";
+  if (norm_keyword(n)) n += "-1";
   std::string b = n;
   for (int k = 2; names_.count(n); ++k) n = fmt::format("{}-{}", b, k);
   names_.insert(n);
@@ -96,12 +84,12 @@ void Importer::propose(Rule& r) {
   op.conditions = lhs(*source);
   for (const auto& [attr, v] : params) {
     if (param_output_.count(attr))
-      op.outputs.push_back({param_output_[attr], rhs_value(v, outputs_[param_output_[attr]], r)});
+      op.outputs.push_back({param_output_[attr], rhs_value(v, outputs_[param_output_[attr]])});
     else if (param_memory_.count(attr))
-      op.memory.push_back({param_memory_[attr], rhs_value(v, state_[param_memory_[attr]], r)});
+      op.memory.push_back({param_memory_[attr], rhs_value(v, state_[param_memory_[attr]])});
   }
-  for (const auto& [attr, v] : apply_outputs_[name]) op.outputs.push_back({attr, rhs_value(v, outputs_[attr], r)});
-  for (const auto& [attr, v] : apply_memory_[name]) op.memory.push_back({attr, rhs_value(v, state_[attr], r)});
+  for (const auto& [attr, v] : apply_outputs_[name]) op.outputs.push_back({attr, rhs_value(v, outputs_[attr])});
+  for (const auto& [attr, v] : apply_memory_[name]) op.memory.push_back({attr, rhs_value(v, state_[attr])});
   ++translated_;
   if (name == "norm*none") {
     fallback_ = op;
@@ -210,7 +198,7 @@ void Importer::elaborate(Rule& r) {
         const std::string& attr = at.path[0].text;
         if (at.path.size() != 1 || !(v.pref.empty() || v.pref == "+") || attr.find('*') != std::string::npos)
           throw Untranslated{at.loc, "a write other than `^attr value` to the state"};
-        writes += fmt::format(" ^{} {}", attr, rhs_value(v.value, state_[attr], r));
+        writes += fmt::format(" ^{} {}", attr, rhs_value(v.value, state_[attr]));
       }
   }
   // `elaborate*far` is the rule `far`: the prefix is Soar's naming convention.

@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   CLI::App* cmd_check = app.add_subcommand(
       "check", "Check .norm files: syntax, names, types, units, variables.\n"
                "Warning flags: -Werror, -Werror=CODE, -Wno-CODE, -WCODE (as a C compiler's).");
-  cmd_check->add_option("files", check.files, ".norm files to check")->required();
+  cmd_check->add_option("files", check.files, ".norm files to check (.soar files are imported first)")->required();
   cmd_check->add_option("--format", check.format,
                         "Diagnostics as text (stderr), json (stdout, one object a line) or sarif (SARIF 2.1.0 on stdout)")
       ->check(CLI::IsMember({"text", "json", "sarif", "dot"}));
