@@ -292,7 +292,7 @@ void BM_ScaleCycle(benchmark::State& st) {
   };
   std::int64_t changes = st.range(1);
   bool others_only = st.range(2) != 0;  // only people other than the followed one change
-  std::uint64_t activity0 = agent.token_activity(), cycles = 0;
+  std::uint64_t activity0 = agent.token_activity(), tests0 = agent.alpha_tests(), cycles = 0;
   std::vector<double> ns;
   ns.reserve(1 << 20);
   for (auto _ : st) {
@@ -321,6 +321,10 @@ void BM_ScaleCycle(benchmark::State& st) {
   st.counters["tokens"] = agent.live_tokens();
   double activity = static_cast<double>(agent.token_activity() - activity0) / static_cast<double>(cycles);
   st.counters["tok_changes/cycle"] = activity;
+  // The alpha memories an element change is tested against: with the index
+  // of constants, only those whose verdict the change can flip.
+  st.counters["alpha_tests/cycle"] =
+      static_cast<double>(agent.alpha_tests() - tests0) / static_cast<double>(cycles);
 }
 // (operators, changes per cycle, only others change)
 BENCHMARK(BM_ScaleCycle)

@@ -523,6 +523,7 @@ std::uint32_t Agent::instance_count(std::uint32_t production) const {
 std::uint32_t Agent::live_elements() const { return impl_->rete.live_wmes(); }
 std::uint32_t Agent::live_tokens() const { return impl_->rete.live_tokens(); }
 std::uint64_t Agent::token_activity() const { return impl_->rete.token_activity(); }
+std::uint64_t Agent::alpha_tests() const { return impl_->rete.alpha_tests(); }
 
 }  // namespace norm::rt
 

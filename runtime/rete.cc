@@ -43,6 +43,62 @@ Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(l
   snapshot_.reserve(widest);
   root_token_ = new_token(0, kNil, kNil);
   find_value_reads();
+  build_slot_index();
+}
+
+void Rete::build_slot_index() {
+  slot_index_.resize(net_.slots.size());
+  cand_mark_.assign(net_.alpha.size(), 0);
+  std::size_t widest = 0;
+  for (std::uint32_t slot = 0; slot < net_.slots.size(); ++slot) {
+    SlotIndex& ix = slot_index_[slot];
+    for (std::uint32_t a : slot_amems_[slot]) {
+      const AlphaMem& am = net_.alpha[a];
+      bool always = false;
+      for (std::uint32_t i = am.first_test; i < am.first_test + am.n_tests; ++i) {
+        const ConstTest& ct = net_.const_tests[i];
+        if (ct.rel == Rel::SameType) continue;  // a verdict on the kind: no change of value flips it
+        for (std::uint32_t k = ct.first; k < ct.first + ct.count; ++k) {
+          const Val& c = net_.values[k];
+          bool ordered = ct.rel != Rel::Eq && ct.rel != Rel::Ne;
+          if (c.kind == VKind::String && ordered) always = true;
+          else if (c.kind == VKind::Real) ix.reals.push_back({c.real, a});
+          else ix.ints.push_back({c.integer, a});
+        }
+      }
+      if (always) ix.always.push_back(a);
+    }
+    std::sort(ix.reals.begin(), ix.reals.end());
+    std::sort(ix.ints.begin(), ix.ints.end());
+    widest = std::max(widest, slot_amems_[slot].size());
+  }
+  cands_.reserve(widest);
+}
+
+// Calls f(memory) in memory order for every memory of `slot` whose verdict
+// may differ between `from` and `to` (values of one kind).
+template <class F>
+void Rete::each_flip_candidate(std::uint32_t slot, const Val& from, const Val& to, F&& f) {
+  if (++cand_stamp_ == 0) std::fill(cand_mark_.begin(), cand_mark_.end(), 0), cand_stamp_ = 1;
+  cands_.clear();
+  auto take = [&](std::uint32_t a) {
+    if (cand_mark_[a] == cand_stamp_) return;
+    cand_mark_[a] = cand_stamp_;
+    cands_.push_back(a);
+  };
+  const SlotIndex& ix = slot_index_[slot];
+  if (to.kind == VKind::Real) {
+    double lo = std::min(from.real, to.real), hi = std::max(from.real, to.real);
+    auto it = std::lower_bound(ix.reals.begin(), ix.reals.end(), std::make_pair(lo, std::uint32_t{0}));
+    for (; it != ix.reals.end() && it->first <= hi; ++it) take(it->second);
+  } else {
+    std::int64_t lo = std::min(from.integer, to.integer), hi = std::max(from.integer, to.integer);
+    auto it = std::lower_bound(ix.ints.begin(), ix.ints.end(), std::make_pair(lo, std::uint32_t{0}));
+    for (; it != ix.ints.end() && it->first <= hi; ++it) take(it->second);
+  }
+  for (std::uint32_t a : ix.always) take(a);
+  std::sort(cands_.begin(), cands_.end());  // the order of the full scan: the same tokens, in the same order
+  for (std::uint32_t a : cands_) f(a);
 }
 
 // A join's element is "read" when a test compares its value (its own tests,
@@ -265,6 +321,7 @@ bool Rete::join_passes(std::uint32_t node, TokenId parent, WmeId wid) const {
 }
 
 bool Rete::alpha_passes(std::uint32_t amem, const Val& v) const {
+  ++alpha_tests_;
   if (alpha_code_ && alpha_code_[amem]) return alpha_code_[amem](&v);
   const AlphaMem& am = net_.alpha[amem];
   for (std::uint32_t i = am.first_test; i < am.first_test + am.n_tests; ++i) {
@@ -571,15 +628,19 @@ WmeId Rete::modify(WmeId w, const Val& v) {
     remove(w);
     return add(id, slot, v);
   }
+  const Val old = wmes_[w].value;
   wmes_[w].value = v;
   // Which memories hold it now: one pass over its entries, marked by stamp.
   if (++stamp_ == 0) std::fill(amem_stamp_.begin(), amem_stamp_.end(), 0), stamp_ = 1;
   for (std::uint32_t it = wmes_[w].items; it != kNil; it = items_[it].wme_next) amem_stamp_[items_[it].amem] = stamp_;
-  for (std::uint32_t a : slot_amems_[slot]) {
+  auto retest = [&](std::uint32_t a) {
     bool was = amem_stamp_[a] == stamp_, now = alpha_passes(a, v);
     if (was && !now) alpha_drop(a, w);
     else if (!was && now) alpha_insert(a, w);
-  }
+  };
+  if (old.kind == v.kind && old.aux == v.aux) each_flip_candidate(slot, old, v, retest);
+  else
+    for (std::uint32_t a : slot_amems_[slot]) retest(a);
   return w;
 }
 

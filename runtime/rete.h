@@ -85,6 +85,7 @@ class Rete {
   std::uint32_t live_tokens() const { return live_tokens_; }
   // Tokens made and deleted since the start: the work the changes caused.
   std::uint64_t token_activity() const { return token_activity_; }
+  std::uint64_t alpha_tests() const { return alpha_tests_; }  // memories' constant tests run, so far
 
   // Whether the join/negative node's tests pass for a parent token and an
   // element (for explanations).
@@ -175,6 +176,24 @@ class Rete {
   void mark_dirty(std::uint32_t memory);  // it emptied or filled: its nodes' lists need a rebuild
   std::vector<std::uint8_t> slot_value_read_;
   std::vector<std::uint32_t> amem_stamp_;  // modify(): memories that hold the element
+  // modify()'s index of the constant tests (by slot): a memory's verdict
+  // can flip between an old and a new value of the same kind only if one of
+  // its constants lies between the two (inclusive), so a change looks up
+  // the constants in that range (sorted bounds: an interval index; an
+  // equality's constant is its own bound, a hash of one value) instead of
+  // testing every memory of the attribute. Memories whose verdict needs
+  // strings' text (ordered string tests) are always tested.
+  struct SlotIndex {
+    std::vector<std::pair<double, std::uint32_t>> reals;       // (constant, memory), sorted
+    std::vector<std::pair<std::int64_t, std::uint32_t>> ints;  // bool, int, enum, string, id constants
+    std::vector<std::uint32_t> always;
+  };
+  std::vector<SlotIndex> slot_index_;
+  std::vector<std::uint32_t> cand_mark_, cands_;  // modify(): the candidates, deduplicated
+  std::uint32_t cand_stamp_ = 0;
+  void build_slot_index();
+  template <class F>
+  void each_flip_candidate(std::uint32_t slot, const Val& from, const Val& to, F&& f);
   std::uint32_t stamp_ = 0;  // by slot: some node or binding reads element values
   void find_value_reads();
   void alpha_insert(std::uint32_t amem, WmeId w);
@@ -182,6 +201,7 @@ class Rete {
   std::uint64_t timetag_ = 0;
   std::uint32_t live_wmes_ = 0, live_tokens_ = 0;
   std::uint64_t token_activity_ = 0;
+  mutable std::uint64_t alpha_tests_ = 0;
   TokenId root_token_ = kNil;
 };
 

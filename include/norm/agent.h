@@ -162,6 +162,7 @@ class Agent {
   std::uint32_t live_elements() const;
   std::uint32_t live_tokens() const;
   std::uint64_t token_activity() const;  // partial matches made + deleted so far
+  std::uint64_t alpha_tests() const;     // alpha memories' constant tests run so far
   // With AgentOptions::jit: "" when compiled, else why the agent interprets.
   const std::string& jit_error() const;
   std::size_t jit_compiled() const;        // alpha memories running native code
