@@ -50,6 +50,15 @@ const CLI::App* find_command(const CLI::App& app, const std::string& name) {
   return nullptr;
 }
 
+// A command that only groups others (`norm export soar`): it has no
+// positional argument of its own.
+bool takes_only_commands(const CLI::App& cmd) {
+  if (command_names(cmd).empty()) return false;
+  for (const CLI::Option* o : cmd.get_options())
+    if (o->get_positional()) return false;
+  return true;
+}
+
 int unknown_command(const CLI::App& app, const std::string& name) {
   fmt::print(stderr, "norm: error: unknown command `{}`{}\n(`norm help` lists the commands)\n", name,
              did_you_mean(name, command_names(app)));
@@ -162,7 +171,13 @@ std::optional<int> front(const CLI::App& app, const std::vector<std::string>& ar
   std::string path = "norm " + first;
   std::size_t from = 1;
   if (args.size() > 1) {
-    if (const CLI::App* sub = find_command(*cmd, args[1])) cmd = sub, path += " " + args[1], from = 2;
+    if (const CLI::App* sub = find_command(*cmd, args[1])) {
+      cmd = sub, path += " " + args[1], from = 2;
+    } else if (args[1][0] != '-' && takes_only_commands(*cmd)) {  // `norm export sor`
+      fmt::print(stderr, "norm: error: `norm {}` has no command `{}`{}\n", first, args[1],
+                 did_you_mean(args[1], command_names(*cmd)));
+      return 2;
+    }
   }
   if (!warning_flags.empty() && first != "check") {
     fmt::print(stderr, "norm: error: `{}`: `{}` prints no compiler diagnostics; the -W flags go with `norm check`\n",
