@@ -50,6 +50,7 @@ NCond normalize(const Condition& c, int& fresh) {
   if (c.id.kind != Test::Kind::Plain || c.id.operand.kind != Sym::Kind::Var)
     throw untranslated(c.id.loc, "an identifier test that is not a variable");
   n.state = c.state;
+  n.id = c.id.operand.text;
   for (const AttrTest& a : c.attrs) add_attr(c.id.operand.text, a, n.triples, fresh);
   return n;
 }
@@ -62,10 +63,7 @@ std::optional<std::string> plain_var(const ValueTest& v) {
 // The roles of a production's variables, from its positive conditions.
 void find_roles(Rule& r) {
   for (const NCond& c : r.lhs)
-    if (c.kind == Condition::Kind::Positive && c.state && !c.triples.empty()) r.state = c.triples[0].id;
-  if (r.state.empty())
-    for (const NCond& c : r.lhs)
-      if (c.state) r.state = c.triples.empty() ? "" : c.triples[0].id;
+    if (c.kind == Condition::Kind::Positive && c.state && r.state.empty()) r.state = c.id;
   if (r.state.empty()) throw untranslated(r.sp->loc, "no `(state <s> ...)` condition");
   r.roles[r.state] = Role{Role::Kind::State, ""};
   for (bool changed = true; changed;) {

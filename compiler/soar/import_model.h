@@ -30,6 +30,7 @@ struct Triple {
 struct NCond {
   Condition::Kind kind = Condition::Kind::Positive;
   bool state = false;
+  std::string id;  // Positive, Negative: the condition's identifier variable
   std::vector<Triple> triples;  // Positive, Negative: one Soar condition
   std::vector<NCond> conj;      // Conjunction
   Loc loc;
@@ -164,7 +165,11 @@ class Importer {
   int fresh_ = 0;
   std::vector<OperatorOut> operators_;
   std::map<std::string, std::vector<std::string>> aliases_;  // Soar operator name -> norm names
-  std::vector<std::pair<std::string, Loc>> rules_text_;      // rule declarations
+  struct RuleOut {
+    std::string name, text;
+    Loc loc;
+  };
+  std::vector<RuleOut> rules_out_;  // rule declarations
   std::vector<std::pair<std::string, Loc>> prefers_;         // prefer lines
   std::optional<OperatorOut> fallback_;
   std::set<std::string> names_;  // operators, rules and behaviors written

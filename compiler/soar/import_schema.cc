@@ -210,6 +210,16 @@ void Importer::observe_writes() {
   }
 }
 
+namespace {
+
+std::string other_value(const std::vector<std::string>& values) {
+  std::string other = "other";
+  while (std::find(values.begin(), values.end(), other) != values.end()) other += "-value";
+  return other;
+}
+
+}  // namespace
+
 void Importer::settle_types() {
   auto settle = [&](AttrInfo& a, const std::string& name) {
     if (a.from_schema) return;
@@ -241,13 +251,16 @@ void Importer::settle_types() {
       if (a.from_schema || a.kind != TypeKind::Enum) continue;
       a.enum_name = enum_name(attr);
       // Perception may hold a symbol no production names: one more value stands for all of them.
-      std::string other = "other";
-      while (std::find(a.enum_values.begin(), a.enum_values.end(), other) != a.enum_values.end()) other += "-value";
-      a.enum_values.push_back(other);
+      a.enum_values.push_back(other_value(a.enum_values));
     }
   for (const std::string& s : state_order_) {
-    settle(state_[s], s);
-    if (!state_[s].from_schema && state_[s].kind == TypeKind::Enum) state_[s].enum_name = enum_name(s);
+    AttrInfo& a = state_[s];
+    settle(a, s);
+    if (a.from_schema || a.kind != TypeKind::Enum) continue;
+    a.enum_name = enum_name(s);
+    // Tested but written by no production read here (an operator left out, or
+    // code elsewhere): it may hold a symbol these productions never name.
+    if (!a.derived && !a.memory) a.enum_values.push_back(other_value(a.enum_values));
   }
   for (const auto& [attr, sym] : initial_) state_[attr].initial = value(sym, state_[attr]);
   for (const std::string& o : output_order_) {
@@ -282,7 +295,7 @@ std::string enum_decl(const AttrInfo& a) {
 std::string Importer::declarations() const {
   std::string s;
   if (schema_) s += "import " + (opts_.schema_import.empty() ? opts_.schema : opts_.schema_import) + "\n";
-  std::string enums, inputs, derived, memory, outputs;
+  std::string enums, inputs, derived, memory, outputs, unwritten;
   for (const std::string& name : input_order_) {
     const InputInfo& in = inputs_.at(name);
     if (in.from_schema) continue;
@@ -296,11 +309,11 @@ std::string Importer::declarations() const {
   }
   for (const std::string& name : state_order_) {
     const AttrInfo& a = state_.at(name);
-    if (a.from_schema || (!a.derived && !a.memory)) continue;
+    if (a.from_schema) continue;
     if (a.kind == TypeKind::Enum) enums += enum_decl(a);
     std::string decl = fmt::format(" ^{} {}", name, type_name(a));
     if (a.initial) decl += " = " + *a.initial;
-    (a.memory ? memory : derived) += decl;
+    (a.memory ? memory : a.derived ? derived : unwritten) += decl;
   }
   for (const std::string& name : output_order_) {
     const AttrInfo& a = outputs_.at(name);
@@ -318,6 +331,9 @@ std::string Importer::declarations() const {
   s += inputs;
   if (!derived.empty()) s += "derived {" + derived + " }\n";
   if (!memory.empty()) s += "memory {" + memory + " }\n";
+  if (!unwritten.empty())
+    s += "# Tested, but written by no production read here: memory, which may hold any value or none.\n"
+         "memory {" + unwritten + " }\n";
   if (!outputs.empty()) s += "output {\n" + outputs + "}\n";
   return s + "\n";
 }

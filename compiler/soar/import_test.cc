@@ -287,3 +287,28 @@ sp {prefer*stop
   // `-^distance` is an absence the analysis can reach: `go` is proposed somewhere.
   CHECK(c.text.find("operator `go` is never proposed") == std::string::npos);
 }
+
+TEST_CASE("soar import: a bare (state <s>) and a state attribute no production writes") {
+  const char* soar = R"(sp {propose*a
+   (state <s> ^mode fast)
+-->
+   (<s> ^operator <o> +)
+   (<o> ^name a)
+}
+sp {propose*b
+   (state <s>)
+-->
+   (<s> ^operator <o> +)
+   (<o> ^name b)
+}
+)";
+  Checked c = import_text("bare.soar", soar, "");
+  INFO(c.text);
+  INFO(c.imported);
+  REQUIRE(c.program);
+  CHECK(c.program->operators().size() == 2);
+  // written by no production read: memory that may hold any value, or none
+  CHECK(c.imported.find("enum mode { fast other }") != std::string::npos);
+  CHECK(c.imported.find("memory { ^mode mode }") != std::string::npos);
+  CHECK(c.text.find("soar-untranslated") == std::string::npos);
+}

@@ -208,7 +208,7 @@ void Importer::elaborate(Rule& r) {
   std::string name = unique_name(base);
   std::string text = "rule " + name + (sp.doc.empty() ? "" : " " + quoted(sp.doc)) + "\n" + lhs(r) +
                      "--> (state" + writes + ")\n";
-  rules_text_.push_back({text, sp.name_loc});
+  rules_out_.push_back({name, text, sp.name_loc});
   ++translated_;
 }
 
@@ -241,9 +241,9 @@ std::string Importer::emit(Imported& out) {
          op.conditions + "-->" + settings(op) + "\n\n";
     out.production_locs[op.name] = op.loc;
   }
-  for (const auto& [text, loc] : rules_text_) {
-    s += where(loc) + text + "\n";
-    out.production_locs[text.substr(5, text.find_first_of(" \n", 5) - 5)] = loc;
+  for (const RuleOut& r : rules_out_) {
+    s += where(r.loc) + r.text + "\n";
+    out.production_locs[r.name] = r.loc;
   }
   for (const auto& [text, loc] : prefers_) {
     s += where(loc) + text + (text.back() == '\n' ? "" : "\n");
