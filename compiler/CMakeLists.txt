@@ -42,7 +42,7 @@ norm_warnings(norm_sema)
 # the symbolic search over working memories.
 add_library(norm_analysis
   analysis/wm.cc analysis/match.cc analysis/decision.cc analysis/formula.cc analysis/solver.cc
-  analysis/analyze.cc analysis/chatter.cc analysis/matrix.cc analysis/findings.cc)
+  analysis/analyze.cc analysis/screen.cc analysis/chatter.cc analysis/matrix.cc analysis/findings.cc)
 target_link_libraries(norm_analysis PUBLIC norm_sema)
 norm_warnings(norm_analysis)
 

@@ -4,6 +4,7 @@
 // concrete witness for each region.
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,19 @@ struct Region {
   std::vector<bool> active;  // by preference index
   Outcome outcome;
   WorkingMemory witness;
-  std::string description;  // the witness, limited to what matters
+};
+
+// A witness as the findings print it, limited to the attributes some
+// condition tests: "topology=corridor density=sparse, agent 1: target=true
+// distance=2 m". Made once per program (it collects those attributes).
+class WitnessText {
+ public:
+  explicit WitnessText(const Program& p);
+  std::string operator()(const WorkingMemory& wm) const;
+
+ private:
+  const Program& p_;
+  std::set<std::pair<Index, Index>> tested_;  // (object type, attribute)
 };
 
 struct Analysis {

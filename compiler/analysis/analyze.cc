@@ -14,6 +14,7 @@
 #include "compiler/analysis/analysis.h"
 #include "compiler/analysis/formula.h"
 #include "compiler/analysis/match.h"
+#include "compiler/analysis/screen.h"
 
 namespace norm {
 namespace {
@@ -34,9 +35,13 @@ std::set<std::pair<Index, Index>> tested_attributes(const Program& p) {
   return out;
 }
 
-// "topology=corridor density=sparse, agent 1: target=true distance=2 m".
-std::string describe(const Program& p, const WorkingMemory& wm,
-                     const std::set<std::pair<Index, Index>>& tested) {
+}  // namespace
+
+WitnessText::WitnessText(const Program& p) : p_(p), tested_(tested_attributes(p)) {}
+
+std::string WitnessText::operator()(const WorkingMemory& wm) const {
+  const Program& p = p_;
+  const std::set<std::pair<Index, Index>>& tested = tested_;
   std::string out;
   auto add = [&](const std::string& s) { out += (out.empty() ? "" : " ") + s; };
   const ObjectType& st = p.types[kStateType];
@@ -70,6 +75,8 @@ std::string describe(const Program& p, const WorkingMemory& wm,
   return out.empty() ? "any working memory" : out;
 }
 
+namespace {
+
 // What both searches share: the program lowered to formulas, the value
 // domains, the preference table, and how an unknown is noted.
 class Search {
@@ -81,7 +88,7 @@ class Search {
         lower_(p),
         domains_(analysis::collect_domains(p)),
         table_(p),
-        tested_(tested_attributes(p)) {}
+        text_(p) {}
 
   void note(const std::string& why) {
     out_.exact = false;
@@ -95,7 +102,8 @@ class Search {
   analysis::Lowering lower_;
   analysis::Domains domains_;
   PreferenceTable table_;
-  std::set<std::pair<Index, Index>> tested_;
+  WitnessText text_;
+  analysis::SolveCache cache_;  // every search of this analysis shares its expansions
   long work_ = 0;
 };
 
@@ -154,7 +162,7 @@ class Enumerator : Search {
             if (work_ <= 0) return;
             std::vector<NodeP> f = none;
             f.push_back(lower_.instance_of(v));
-            analysis::SolveResult r = analysis::solve(p_, domains_, f, opts_.max_objects, work_);
+            analysis::SolveResult r = analysis::solve(p_, domains_, f, opts_.max_objects, work_, &cache_);
             if (!r.model || !proposed(p_, r.model->wm).empty()) continue;  // (checked concretely)
             const Attribute& attr = p_.types[pat.type].attrs[pat.attrs[a].attr];
             std::string test = vt.is_var
@@ -164,7 +172,7 @@ class Enumerator : Search {
                                    ? std::string("<< ... >>")
                                    : fmt::format("{} {}", rel_text(vt.rel), p_.format(vt.value));
             out_.near_misses.push_back(fmt::format("{} (`{}` needs ^{} {})",
-                                                   describe(p_, r.model->wm, tested_), pr.name,
+                                                   text_(r.model->wm), pr.name,
                                                    attr.name, test));
             if (out_.near_misses.size() >= 6) return;
           }
@@ -206,7 +214,7 @@ class Enumerator : Search {
             "(a larger norm base needs --analysis-budget, or --no-analysis)",
             out_.regions.size(), opts_.max_work));
       } else {
-        analysis::SolveResult r = analysis::solve(p_, domains_, chosen, opts_.max_objects, work_);
+        analysis::SolveResult r = analysis::solve(p_, domains_, chosen, opts_.max_objects, work_, &cache_);
         ++out_.searches;
         if (r.model)
           dfs(i + 1, chosen, in, *r.model);
@@ -227,7 +235,7 @@ class Enumerator : Search {
     auto solo = solo_.find(i);
     if (solo == solo_.end()) {
       analysis::SolveResult r =
-          analysis::solve(p_, domains_, {positive_[i]}, opts_.max_objects, work_);
+          analysis::solve(p_, domains_, {positive_[i]}, opts_.max_objects, work_, &cache_);
       ++out_.searches;
       solo = solo_.emplace(i, r.model.has_value() || r.capped).first;
     }
@@ -238,7 +246,7 @@ class Enumerator : Search {
       auto it = pairs_.find(key);
       if (it == pairs_.end()) {
         analysis::SolveResult r =
-            analysis::solve(p_, domains_, {positive_[i], positive_[j]}, opts_.max_objects, work_);
+            analysis::solve(p_, domains_, {positive_[i], positive_[j]}, opts_.max_objects, work_, &cache_);
         ++out_.searches;
         it = pairs_.emplace(key, r.model.has_value() || r.capped).first;
       }
@@ -256,11 +264,10 @@ class Enumerator : Search {
     }
     r.outcome = decide(p_, table_, r.candidates, r.active);
     r.witness = witness.wm;
-    r.description = describe(p_, r.witness, tested_);
     // The witness must be one: checked concretely, so a bug in the symbolic
     // search shows as an inexact analysis instead of a wrong answer.
     if (proposed(p_, r.witness) != r.candidates || active_preferences(p_, r.witness) != r.active)
-      note(fmt::format("internal: a witness does not reproduce its region ({})", r.description));
+      note(fmt::format("internal: a witness does not reproduce its region ({})", text_(r.witness)));
     out_.regions.push_back(std::move(r));
   }
 
@@ -282,13 +289,14 @@ class Enumerator : Search {
 class PairwiseSearch : Search {
  public:
   PairwiseSearch(const Program& p, const AnalysisOptions& o, Analysis& out)
-      : Search(p, o, out), ops_(p.operators()) {
+      : Search(p, o, out), ops_(p.operators()), screen_(p) {
     for (Index op : ops_) {
       positive_.push_back(lower_.instance(op));
       negative_.push_back(analysis::negate(positive_.back()));
     }
     out_.co.assign(ops_.size(), std::vector<bool>(ops_.size(), false));
     impasse_ = out_.co;
+    index_.assign(p.productions.size(), kNoPosition);
     for (std::size_t i = 0; i < ops_.size(); ++i) index_[ops_[i]] = i;
     // beaten[i]: the operators with a preference over operator i, or one that wins alone
     beaten_.resize(ops_.size());
@@ -299,7 +307,7 @@ class PairwiseSearch : Search {
         for (auto& b : beaten_) b.push_back(e.left);
         continue;
       }
-      if (e.right == kNone || !index_.count(e.left) || !index_.count(e.right)) continue;
+      if (e.right == kNone || !is_operator(e.left) || !is_operator(e.right)) continue;
       std::size_t l = index_[e.left], r = index_[e.right];
       related_[l][r] = related_[r][l] = true;
       if (e.kind == Preference::Kind::Better) beaten_[r].push_back(e.left);
@@ -404,11 +412,12 @@ class PairwiseSearch : Search {
   }
 
   // A tie (or conflict) region with both already found.
-  bool tie_seen(Index a, Index b) const { return impasse_[index_.at(a)][index_.at(b)]; }
+  bool tie_seen(Index a, Index b) const { return impasse_[index_[a]][index_[b]]; }
+  bool is_operator(Index x) const { return x < index_.size() && index_[x] != kNoPosition; }
 
   // Solves; a model becomes a region (from its witness, concretely).
   bool query(const std::vector<NodeP>& f) {
-    analysis::SolveResult r = analysis::solve(p_, domains_, f, opts_.max_objects, work_);
+    analysis::SolveResult r = analysis::solve(p_, domains_, f, opts_.max_objects, work_, &cache_);
     ++out_.searches;
     if (!r.model) {
       if (r.capped) {
@@ -420,11 +429,14 @@ class PairwiseSearch : Search {
     }
     Region reg;
     reg.witness = r.model->wm;
-    reg.candidates = proposed(p_, reg.witness);
-    reg.active = active_preferences(p_, reg.witness);
-    if (!seen_.insert({reg.candidates, reg.active}).second) return true;
+    reg.candidates = screen_.proposed(reg.witness);
+    reg.active = screen_.active_preferences(reg.witness);
+    // (Unconditional preferences are active in every region: the key
+    // holds only the conditional ones.)
+    std::vector<bool> when;
+    for (std::size_t i : screen_.conditional()) when.push_back(reg.active[i]);
+    if (!seen_.insert({reg.candidates, std::move(when)}).second) return true;
     reg.outcome = decide(p_, table_, reg.candidates, reg.active);
-    reg.description = describe(p_, reg.witness, tested_);
     for (Index a : reg.candidates)
       for (Index b : reg.candidates) out_.co[index_[a]][index_[b]] = true;
     for (Index a : reg.outcome.involved)
@@ -434,12 +446,14 @@ class PairwiseSearch : Search {
   }
 
   std::vector<Index> ops_;
-  std::map<Index, std::size_t> index_;
+  ProposalScreen screen_;  // the matcher's answer, most operators refused unmatched
+  static constexpr std::size_t kNoPosition = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> index_;  // by production: its position in ops_
   std::vector<NodeP> positive_, negative_;
   std::vector<std::vector<Index>> beaten_;
   std::vector<std::vector<bool>> related_, impasse_;
   std::vector<std::map<std::pair<Index, Index>, std::uint64_t>> allowed_;
-  std::set<std::pair<std::vector<Index>, std::vector<bool>>> seen_;
+  std::set<std::pair<std::vector<Index>, std::vector<bool>>> seen_;  // candidates, conditional ones active
   bool cut_ = false;  // a query was cut short: the pairs are not all decided
 };
 

@@ -20,6 +20,13 @@ const char* outcome_kind_text(Outcome::Kind k) {
 }
 
 PreferenceTable::PreferenceTable(const Program& p) {
+  build(p);
+  by_left_.resize(p.productions.size());
+  for (std::size_t i = 0; i < entries_.size(); ++i)
+    if (entries_[i].left < by_left_.size()) by_left_[entries_[i].left].push_back(i);
+}
+
+void PreferenceTable::build(const Program& p) {
   std::set<std::pair<Index, Index>> explicit_pairs, explicit_better;
   for (std::size_t i = 0; i < p.preferences.size(); ++i) {
     const Preference& pf = p.preferences[i];
@@ -56,21 +63,28 @@ struct Active {
   bool on(const PreferenceTable::Entry& e) const {
     return e.source == kNone || e.source >= active.size() || active[e.source];
   }
+  // (Each looks only at the entries whose left operator it names.)
   bool unary(Index op, Preference::Kind k) const {
-    for (const auto& e : table.entries())
-      if (e.kind == k && e.left == op && on(e)) return true;
+    for (std::size_t i : table.by_left(op)) {
+      const auto& e = table.entries()[i];
+      if (e.kind == k && on(e)) return true;
+    }
     return false;
   }
   bool better(Index a, Index b) const {
-    for (const auto& e : table.entries())
-      if (e.kind == Preference::Kind::Better && e.left == a && e.right == b && on(e)) return true;
+    for (std::size_t i : table.by_left(a)) {
+      const auto& e = table.entries()[i];
+      if (e.kind == Preference::Kind::Better && e.right == b && on(e)) return true;
+    }
     return false;
   }
   bool binary_eq(Index a, Index b) const {
-    for (const auto& e : table.entries())
-      if (e.kind == Preference::Kind::Indifferent && on(e) &&
-          ((e.left == a && e.right == b) || (e.left == b && e.right == a)))
-        return true;
+    for (Index x : {a, b})
+      for (std::size_t i : table.by_left(x)) {
+        const auto& e = table.entries()[i];
+        if (e.kind == Preference::Kind::Indifferent && on(e) && e.right == (x == a ? b : a))
+          return true;
+      }
     return false;
   }
 };

@@ -28,11 +28,18 @@ class PreferenceTable {
     Index source;  // index into p.preferences, or kNone when implied by tiers
   };
   const std::vector<Entry>& entries() const { return entries_; }
+  // The positions in entries() of those whose left operator is `op`.
+  const std::vector<std::size_t>& by_left(Index op) const {
+    static const std::vector<std::size_t> none;
+    return op < by_left_.size() ? by_left_[op] : none;
+  }
   // Tier-implied A > B pairs dropped because an explicit preference exists.
   const std::vector<std::pair<Index, Index>>& overridden() const { return overridden_; }
 
  private:
+  void build(const Program& p);
   std::vector<Entry> entries_;
+  std::vector<std::vector<std::size_t>> by_left_;  // by production index
   std::vector<std::pair<Index, Index>> overridden_;
 };
 

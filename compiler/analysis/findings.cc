@@ -101,13 +101,16 @@ std::vector<Contradiction> contradictions(const Analysis& a, const PreferenceTab
       return static_cast<std::size_t>(std::find(c.begin(), c.end(), op) - c.begin());
     };
     std::vector<std::vector<bool>> reach(n, std::vector<bool>(n, false)), eq = reach;
-    for (const auto& e : table.entries()) {
-      if (e.right == kNone || e.left == e.right || !on(e)) continue;
-      std::size_t i = pos(e.left), j = pos(e.right);
-      if (i == n || j == n) continue;
-      if (e.kind == Preference::Kind::Better) reach[i][j] = true;
-      if (e.kind == Preference::Kind::Indifferent) eq[i][j] = eq[j][i] = true;
-    }
+    // (Only the entries whose left operator is a candidate can matter.)
+    for (Index left : c)
+      for (std::size_t k : table.by_left(left)) {
+        const auto& e = table.entries()[k];
+        if (e.right == kNone || e.left == e.right || !on(e)) continue;
+        std::size_t i = pos(e.left), j = pos(e.right);
+        if (i == n || j == n) continue;
+        if (e.kind == Preference::Kind::Better) reach[i][j] = true;
+        if (e.kind == Preference::Kind::Indifferent) eq[i][j] = eq[j][i] = true;
+      }
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < n; ++j)
         if (eq[i][j] && i < j && (reach[i][j] || reach[j][i])) add({c[i], c[j]}, false, r);
@@ -132,7 +135,7 @@ std::vector<Contradiction> contradictions(const Analysis& a, const PreferenceTab
 // Better-cycles and `=` with `>`: authoring errors whatever the decision
 // procedure then selects (LANGUAGE.md section 7), each with its witness.
 void report_contradictions(const Program& p, const Analysis& a, const PreferenceTable& table,
-                           DiagnosticBag& diags) {
+                           const WitnessText& text, DiagnosticBag& diags) {
   for (const Contradiction& c : contradictions(a, table)) {
     const Region& r = *c.region;
     std::vector<Loc> prefs;
@@ -149,7 +152,7 @@ void report_contradictions(const Program& p, const Analysis& a, const Preference
     Diagnostic& d = diags.warning(
         "conflict", loc,
         fmt::format("preferences contradict each other: they {} when proposed together (there {}): {}",
-                    what, decision_text(p, r.outcome), r.description));
+                    what, decision_text(p, r.outcome), text(r.witness)));
     for (std::size_t i = 1; i < prefs.size(); ++i) d.notes.push_back({prefs[i], "this preference takes part"});
   }
 }
@@ -191,6 +194,7 @@ void report_chatter(const Program& p, const Analysis& a, DiagnosticBag& diags) {
 void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) {
   if (a.operators.empty()) return;  // a module of declarations only: nothing to decide
   PreferenceTable table(p);
+  const WitnessText text(p);
   auto op_loc = [&](Index op) { return p.productions[op].loc; };
   auto note_ops = [&](Diagnostic& d, const std::vector<Index>& ops) {
     for (Index o : ops) d.notes.push_back({op_loc(o), fmt::format("`{}` is declared here", p.productions[o].name)});
@@ -208,19 +212,19 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
     if (r.outcome.kind == Outcome::Kind::ConstraintFailure) failures.insert(r.outcome.involved);
   }
   // The first region's witness for each impasse (a large base has thousands).
-  std::map<std::pair<Outcome::Kind, std::vector<Index>>, const std::string*> first_witness;
+  std::map<std::pair<Outcome::Kind, std::vector<Index>>, const Region*> first_witness;
   for (const Region& r : a.regions)
-    first_witness.emplace(std::make_pair(r.outcome.kind, r.outcome.involved), &r.description);
+    first_witness.emplace(std::make_pair(r.outcome.kind, r.outcome.involved), &r);
   auto witness_of = [&](Outcome::Kind k, const std::vector<Index>& involved) {
     auto it = first_witness.find({k, involved});
-    return it == first_witness.end() ? std::string{} : *it->second;
+    return it == first_witness.end() ? std::string{} : text(it->second->witness);
   };
   // Pairs a binary preference relates, either way round.
   std::set<std::pair<Index, Index>> related_pairs;
   for (const auto& e : table.entries())
     if (e.kind == Preference::Kind::Better || e.kind == Preference::Kind::Indifferent)
       related_pairs.insert({std::min(e.left, e.right), std::max(e.left, e.right)});
-  report_contradictions(p, a, table, diags);
+  report_contradictions(p, a, table, text, diags);
   report_chatter(p, a, diags);
   for (const auto& set : failures) {
     Diagnostic& d = diags.warning(
@@ -233,16 +237,23 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
     note_ops(d, {set.begin() + 1, set.end()});
   }
   // Only the smallest tying sets: a set is left out when a smaller one
-  // inside it ties too (pairs, the usual case, are always kept).
+  // inside it ties too (pairs, the usual case, are always kept). A set
+  // inside another starts with one of its members, so the ties are looked
+  // up by their first member (a large base has thousands of them).
+  std::map<Index, std::vector<const std::vector<Index>*>> ties_by_first;
+  for (const auto& set : ties) ties_by_first[set[0]].push_back(&set);
   for (const auto& set : ties) {
     bool minimal = true;
-    if (set.size() >= 3)
-      for (const auto& other : ties)
-        if (other.size() < set.size() &&
-            std::includes(set.begin(), set.end(), other.begin(), other.end())) {
+    for (std::size_t k = 0; set.size() >= 3 && k < set.size() && minimal; ++k) {
+      auto it = ties_by_first.find(set[k]);
+      if (it == ties_by_first.end()) continue;
+      for (const std::vector<Index>* other : it->second)
+        if (other->size() < set.size() &&
+            std::includes(set.begin(), set.end(), other->begin(), other->end())) {
           minimal = false;
           break;
         }
+    }
     if (!minimal) continue;
     Diagnostic& d = diags.warning(
         "missing", op_loc(set[0]),
@@ -276,7 +287,7 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
       Diagnostic& d = diags.warning(
           "gap", op_loc(all_rejected->candidates[0]),
           fmt::format("every proposed operator ({}) is rejected or prohibited when: {}",
-                      names(p, all_rejected->candidates), all_rejected->description));
+                      names(p, all_rejected->candidates), text(all_rejected->witness)));
       d.fixit = p.behaviors.empty() ? "on none keep-previous"
                                     : fmt::format("on none {}", p.behaviors[0].name);
     }
@@ -284,7 +295,7 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
       Loc loc = op_loc(p.operators()[0]);
       Diagnostic& d = diags.warning(
           "gap", loc,
-          fmt::format("no operator is proposed when: {}", first->description));
+          fmt::format("no operator is proposed when: {}", text(first->witness)));
       // A few more, different, witnesses: boundaries (4 m exactly) and
       // interactions nothing handles show up here.
       for (const std::string& miss : a.near_misses) d.notes.push_back({Loc{}, "also when: " + miss});
@@ -311,20 +322,21 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
   const bool full = a.exact, pairs = a.exact || (a.pairwise && a.pairs_exact);
   if (!pairs) return;
 
-  // Unreachable and dead operators.
+  // Unreachable and dead operators, from one pass over the regions.
+  std::vector<bool> is_proposed(p.productions.size(), false), does_win(p.productions.size(), false);
+  for (const Region& r : a.regions) {
+    for (Index op : r.candidates) is_proposed[op] = true;
+    // An impasse an operator takes part in is reported already; a missing
+    // preference there may well make it win.
+    for (Index op : r.outcome.involved)
+      if (std::count(r.candidates.begin(), r.candidates.end(), op)) does_win[op] = true;
+    if (r.outcome.kind == Outcome::Kind::Selected || r.outcome.kind == Outcome::Kind::Indifferent)
+      for (Index op : r.outcome.winners)
+        if (std::count(r.candidates.begin(), r.candidates.end(), op)) does_win[op] = true;
+  }
   for (std::size_t i = 0; i < a.operators.size(); ++i) {
     Index op = a.operators[i];
-    bool proposed = false, wins = false;
-    for (const Region& r : a.regions) {
-      if (!std::count(r.candidates.begin(), r.candidates.end(), op)) continue;
-      proposed = true;
-      // An impasse it takes part in is reported already; a missing
-      // preference there may well make it win.
-      if (std::count(r.outcome.involved.begin(), r.outcome.involved.end(), op)) wins = true;
-      if ((r.outcome.kind == Outcome::Kind::Selected || r.outcome.kind == Outcome::Kind::Indifferent) &&
-          std::count(r.outcome.winners.begin(), r.outcome.winners.end(), op))
-        wins = true;
-    }
+    const bool proposed = is_proposed[op], wins = does_win[op];
     if (!proposed)
       diags.warning("unreachable", op_loc(op),
                     fmt::format("operator `{}` is never proposed: its conditions cannot hold together",

@@ -115,11 +115,28 @@ struct Domains {
 };
 Domains collect_domains(const Program& p);
 
+// What the searches over one program and one Domains share: each given
+// formula's quantifiers expanded over each set of objects, the value
+// domains, and the atoms' masks over them. The pairwise analysis asks
+// about each operator hundreds of times, and expanding (lowering the
+// bodies) was half of each search. A search with a cache returns what one
+// without it returns, step for step. The cache keeps every formula it has
+// seen alive, so no address it holds is ever reused.
+class SolveCache {
+ public:
+  SolveCache();
+  ~SolveCache();
+  SolveCache(const SolveCache&) = delete;
+  SolveCache& operator=(const SolveCache&) = delete;
+  struct Memo;
+  std::unique_ptr<Memo> memo;
+};
+
 // Finds a working memory that satisfies every formula, with at most
 // `max_objects` objects of each multiple input.
 // `work` is the analysis' remaining budget of search steps, shared by all
 // searches so that a run's extent does not depend on the machine.
 SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& formulas,
-                  int max_objects, long& work);
+                  int max_objects, long& work, SolveCache* cache = nullptr);
 
 }  // namespace norm::analysis

@@ -18,10 +18,25 @@ struct Binding {
 };
 using Bindings = std::vector<Binding>;
 
-// A candidate for an attribute: an object or a value.
+// A candidate for an attribute: an object or a value (not owned).
 struct Item {
   std::size_t object = kUnbound;
-  Value value;
+  const Value* value = nullptr;
+};
+
+// A callable passed down the backtracking without being copied or
+// allocated (a std::function per step was most of the matcher's time).
+class Continuation {
+ public:
+  template <typename F>
+  Continuation(F&& f)  // NOLINT: implicit, as a lambda is passed
+      : obj_(const_cast<void*>(static_cast<const void*>(&f))),
+        call_([](void* o, Bindings& b) { return (*static_cast<std::remove_reference_t<F>*>(o))(b); }) {}
+  bool operator()(Bindings& b) const { return call_(obj_, b); }
+
+ private:
+  void* obj_;
+  bool (*call_)(void*, Bindings&);
 };
 
 class Matcher {
@@ -31,20 +46,20 @@ class Matcher {
   // Calls `done` for every extension of `b` that satisfies conds[i..].
   // Returns true to stop early when `done` returns true.
   bool conds(const Production& pr, const std::vector<Condition>& cs, std::size_t i, Bindings& b,
-             const std::function<bool(Bindings&)>& done) {
+             Continuation done) {
     if (i == cs.size()) return done(b);
     const Condition& c = cs[i];
     switch (c.kind) {
       case Condition::Kind::Positive:
-        return pattern(pr, c.pattern, 0, b, [&](Bindings& nb) { return conds(pr, cs, i + 1, nb, done); });
+        return pattern(pr, c.pattern, 0, b,
+                       [&](Bindings& nb) { return conds(pr, cs, i + 1, nb, done); });
+      // (A pattern leaves the bindings as it found them.)
       case Condition::Kind::Negative: {
-        Bindings copy = b;
-        bool found = pattern(pr, c.pattern, 0, copy, [](Bindings&) { return true; });
+        bool found = pattern(pr, c.pattern, 0, b, [](Bindings&) { return true; });
         return found ? false : conds(pr, cs, i + 1, b, done);
       }
       case Condition::Kind::NegatedConjunction: {
-        Bindings copy = b;
-        bool found = conds(pr, c.conjunction, 0, copy, [](Bindings&) { return true; });
+        bool found = conds(pr, c.conjunction, 0, b, [](Bindings&) { return true; });
         return found ? false : conds(pr, cs, i + 1, b, done);
       }
     }
@@ -52,23 +67,26 @@ class Matcher {
   }
 
  private:
-  std::vector<Item> items(const Pattern& pat, std::size_t obj, Index attr) const {
-    std::vector<Item> out;
+  // Calls `f` with each candidate for the attribute, in order, until it
+  // returns true.
+  template <typename F>
+  bool each_item(const Pattern& pat, std::size_t obj, Index attr, F&& f) const {
     if (pat.type == kStateType) {
       const Attribute& a = p_.types[kStateType].attrs[attr];
       if (a.type.kind == TypeKind::Object) {
         for (std::size_t o = 0; o < wm_.objects.size(); ++o)
-          if (wm_.objects[o].type == a.type.id) out.push_back({o, {}});
+          if (wm_.objects[o].type == a.type.id && f(Item{o, nullptr})) return true;
       } else if (a.origin == AttrOrigin::Derived) {
-        for (const Value& v : wm_.derived[attr]) out.push_back({kUnbound, v});
+        for (const Value& v : wm_.derived[attr])
+          if (f(Item{kUnbound, &v})) return true;
       } else if (wm_.state[attr]) {
-        out.push_back({kUnbound, *wm_.state[attr]});
+        return f(Item{kUnbound, &*wm_.state[attr]});
       }
-      return out;
+      return false;
     }
     const WmObject& o = wm_.objects[obj];
-    if (attr < o.attrs.size() && o.attrs[attr]) out.push_back({kUnbound, *o.attrs[attr]});
-    return out;
+    if (attr < o.attrs.size() && o.attrs[attr]) return f(Item{kUnbound, &*o.attrs[attr]});
+    return false;
   }
 
   bool test(const ValueTest& t, const Item& it, Bindings& b) const {
@@ -76,7 +94,7 @@ class Matcher {
       Binding& v = b[t.var];
       if (t.binds && !v.bound()) {
         if (it.object != kUnbound) v.object = it.object;
-        else v.value = it.value;
+        else v.value = *it.value;
         return true;
       }
       if (!v.bound()) return false;
@@ -87,35 +105,46 @@ class Matcher {
         if (t.rel == Rel::SameType) return (it.object != kUnbound) == (v.object != kUnbound);
         return false;
       }
-      return compare(it.value, t.rel, shifted(*v.value, t.offset));
+      return compare(*it.value, t.rel, shifted(*v.value, t.offset));
     }
     if (it.object != kUnbound) return false;
     if (!t.disjuncts.empty()) {
       for (const Value& d : t.disjuncts)
-        if (compare(it.value, Rel::Eq, d)) return true;
+        if (compare(*it.value, Rel::Eq, d)) return true;
       return false;
     }
-    return compare(it.value, t.rel, t.value);
+    return compare(*it.value, t.rel, t.value);
   }
 
   bool pattern(const Production& pr, const Pattern& pat, std::size_t ai, Bindings& b,
-               const std::function<bool(Bindings&)>& done) {
+               Continuation done) {
     if (ai == pat.attrs.size()) return done(b);
     std::size_t obj = b[pat.id].object;
     if (pat.id == 0) obj = kStateObj;
     if (obj == kUnbound) return false;
     const AttrCondition& ac = pat.attrs[ai];
-    for (const Item& it : items(pat, obj, ac.attr)) {
-      Bindings nb = b;
+    if (ac.tests.size() > 64)  // (beyond the mask below: on a copy)
+      return each_item(pat, obj, ac.attr, [&](const Item& it) {
+        Bindings nb = b;
+        for (const ValueTest& t : ac.tests)
+          if (!test(t, it, nb)) return false;
+        return pattern(pr, pat, ai + 1, nb, done);
+      });
+    // In place: the variables a test binds here are unbound again after.
+    return each_item(pat, obj, ac.attr, [&](const Item& it) {
+      std::uint64_t bound = 0;
       bool ok = true;
-      for (const ValueTest& t : ac.tests)
-        if (!test(t, it, nb)) {
-          ok = false;
-          break;
-        }
-      if (ok && pattern(pr, pat, ai + 1, nb, done)) return true;
-    }
-    return false;
+      for (std::size_t k = 0; k < ac.tests.size() && ok; ++k) {
+        const ValueTest& t = ac.tests[k];
+        const bool was = t.is_var && b[t.var].bound();
+        ok = test(t, it, b);
+        if (t.is_var && !was && b[t.var].bound()) bound |= std::uint64_t{1} << k;
+      }
+      const bool found = ok && pattern(pr, pat, ai + 1, b, done);
+      for (std::size_t k = 0; k < ac.tests.size(); ++k)
+        if ((bound >> k) & 1) b[ac.tests[k].var] = Binding{};
+      return found;
+    });
   }
 
   const Program& p_;
@@ -127,7 +156,7 @@ bool for_each_instance(const Program& p, const Production& pr, const WorkingMemo
   Matcher m(p, wm);
   Bindings b(pr.vars.size());
   b[0].object = kStateObj;
-  return m.conds(pr, pr.conditions, 0, b, done);
+  return m.conds(pr, pr.conditions, 0, b, [&](Bindings& x) { return done(x); });
 }
 
 }  // namespace

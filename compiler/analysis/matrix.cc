@@ -10,6 +10,7 @@ namespace norm {
 Matrix build_matrix(const Program& p, const Analysis& a) {
   Matrix m;
   PreferenceTable table(p);
+  const WitnessText text(p);
   std::size_t n = a.operators.size();
   for (Index op : a.operators) m.names.push_back(p.productions[op].name);
   m.cell.assign(n, std::vector<std::string>(n));
@@ -23,7 +24,7 @@ Matrix build_matrix(const Program& p, const Analysis& a) {
           std::count(r.candidates.begin(), r.candidates.end(), y) &&
           (!best || r.candidates.size() < best->candidates.size()))
         best = &r;
-    return best ? best->description : std::string{};
+    return best ? text(best->witness) : std::string{};
   };
   // Whether some region proposes x and y with two of `>`, `<`, `=` between
   // them active at once.

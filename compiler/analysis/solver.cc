@@ -18,9 +18,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 #include "compiler/analysis/formula.h"
 #include "compiler/analysis/match.h"
@@ -31,13 +33,36 @@ namespace {
 // A set of domain positions: value i of a term's domain is bit i, and the
 // bit after the last value stands for "absent".
 struct Bits {
-  std::vector<std::uint64_t> w;
+  // Up to 128 positions in place (every bool and enum domain, most real
+  // ones): a search copies its domains at every split.
+  class Words {
+   public:
+    void assign(std::size_t n, std::uint64_t x) {
+      n_ = n;
+      if (n > 2) heap_.assign(n, x);
+      else heap_.clear();
+      small_[0] = small_[1] = x;
+    }
+    std::size_t size() const { return n_; }
+    std::uint64_t& operator[](std::size_t i) { return n_ > 2 ? heap_[i] : small_[i]; }
+    std::uint64_t operator[](std::size_t i) const { return n_ > 2 ? heap_[i] : small_[i]; }
+
+   private:
+    std::size_t n_ = 0;
+    std::uint64_t small_[2] = {0, 0};
+    std::vector<std::uint64_t> heap_;
+  };
+  Words w;
   void resize(std::size_t n) { w.assign((n + 63) / 64, 0); }
   void set(std::size_t i) { w[i >> 6] |= std::uint64_t{1} << (i & 63); }
+  void set_first(std::size_t n) {  // positions 0..n-1
+    for (std::size_t i = 0; i < n / 64; ++i) w[i] = ~std::uint64_t{0};
+    if (n % 64) w[n / 64] |= (std::uint64_t{1} << (n % 64)) - 1;
+  }
   bool test(std::size_t i) const { return (w[i >> 6] >> (i & 63)) & 1; }
   bool none() const {
-    for (auto x : w)
-      if (x) return false;
+    for (std::size_t i = 0; i < w.size(); ++i)
+      if (w[i]) return false;
     return true;
   }
   bool subset_of(const Bits& m) const {
@@ -76,9 +101,95 @@ struct Slot {  // one term's value in a model
 
 enum class Tv : std::uint8_t { False, True, Unknown };
 
+// A hash table from a 64-bit key (a node's address, a term) to a value, by
+// open addressing: a search fills a few dozen entries and clears them, and
+// a node-based map allocated for each one.
+template <typename V>
+class FlatTable {
+ public:
+  void clear() {
+    std::fill(used_.begin(), used_.end(), false);
+    size_ = 0;
+  }
+  V* find(std::uint64_t key) {
+    if (slots_.empty()) return nullptr;
+    for (std::size_t i = home(key);; i = (i + 1) & (slots_.size() - 1)) {
+      if (!used_[i]) return nullptr;
+      if (slots_[i].first == key) return &slots_[i].second;
+    }
+  }
+  V& at(std::uint64_t key) { return *find(key); }  // (the key must be there)
+  // The value for `key`, made from `init` when absent; true when made.
+  std::pair<V*, bool> try_emplace(std::uint64_t key, V init) {
+    if (V* v = find(key)) return {v, false};
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    std::size_t i = home(key);
+    while (used_[i]) i = (i + 1) & (slots_.size() - 1);
+    used_[i] = true;
+    slots_[i] = {key, std::move(init)};
+    ++size_;
+    return {&slots_[i].second, true};
+  }
+
+ private:
+  std::size_t home(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 32) & (slots_.size() - 1);
+  }
+  void grow() {
+    std::vector<std::pair<std::uint64_t, V>> old;
+    for (std::size_t i = 0; i < slots_.size(); ++i)
+      if (used_[i]) old.push_back(std::move(slots_[i]));
+    slots_.assign(std::max<std::size_t>(64, 2 * slots_.size()), {});
+    used_.assign(slots_.size(), false);
+    size_ = 0;
+    for (auto& [k, v] : old) try_emplace(k, std::move(v));
+  }
+  std::vector<std::pair<std::uint64_t, V>> slots_;
+  std::vector<bool> used_;
+  std::size_t size_ = 0;
+};
+
+std::uint64_t key_of(const void* p) { return reinterpret_cast<std::uintptr_t>(p); }
+
+}  // namespace
+
+// A formula's expansion over one list of object types, with what the
+// expansion did besides (the budget it took, the objects it may need, the
+// alternations it found), which a hit replays.
+struct SolveCache::Memo {
+  struct Expansion {
+    NodeP ground;
+    std::map<Index, int> need, inner;
+    bool alternation = false;
+    long cost = 0;
+  };
+  struct Formula {
+    NodeP keep;  // alive as long as the cache
+    // By the list of object types (a handful: one per number of agents);
+    // a deque, so that an expansion stays where it is.
+    std::deque<std::pair<std::vector<Index>, Expansion>> by_objects;
+  };
+  std::unordered_map<const Node*, Formula> formulas;
+  std::map<std::vector<Index>, NodeP> uniqueness;
+  std::map<std::tuple<int, int, Index, std::size_t>, std::vector<Value>> domains;
+  struct PairHash {
+    std::size_t operator()(const std::pair<const Node*, const std::vector<Value>*>& k) const {
+      return std::hash<const void*>()(k.first) * 31 + std::hash<const void*>()(k.second);
+    }
+  };
+  std::unordered_map<std::pair<const Node*, const std::vector<Value>*>, Bits, PairHash> masks;
+};
+
+SolveCache::SolveCache() : memo(std::make_unique<Memo>()) {}
+SolveCache::~SolveCache() = default;
+
+namespace {
+
 class Ground {
  public:
-  Ground(const Program& p, const Domains& d) : p_(p), d_(d) {
+  // With `memo`, expansions, domains and masks are shared with the other
+  // searches of the same cache.
+  Ground(const Program& p, const Domains& d, SolveCache::Memo* memo) : p_(p), d_(d), memo_(memo) {
     for (const Attribute& a : p.types[kStateType].attrs)
       if (a.type.kind == TypeKind::Object) multiple_[a.type.id] = a.multiple;
   }
@@ -116,6 +227,53 @@ class Ground {
   // over many agents, each an existential in its own branch, do not add
   // up); notes any ∀∃ alternation.
   NodeP expand(const NodeP& n, bool under_forall, Need& need) {
+    if (!memo_ || under_forall) return expand_here(n, under_forall, need);
+    auto f = memo_->formulas.find(n.get());
+    if (f == memo_->formulas.end()) return expand_here(n, under_forall, need);
+    auto& known = f->second.by_objects;
+    auto it = std::find_if(known.begin(), known.end(),
+                           [&](const auto& x) { return x.first == obj_type_; });
+    const bool fresh = it == known.end();
+    if (fresh) it = known.insert(known.end(), {obj_type_, {}});
+    SolveCache::Memo::Expansion& e = it->second;
+    if (fresh) {  // expand alone, then replay as a hit does
+      const long budget0 = budget;
+      const bool alternation0 = alternation;
+      std::map<Index, int> inner0;
+      inner0.swap(inner_existentials);
+      alternation = false;
+      e.ground = expand_here(n, false, e.need);
+      e.inner = inner_existentials;
+      e.alternation = alternation;
+      e.cost = budget0 - budget;
+      budget = budget0;
+      alternation = alternation0;
+      inner_existentials.swap(inner0);
+    }
+    budget -= e.cost;
+    need = e.need;
+    alternation = alternation || e.alternation;
+    for (const auto& [t, k] : e.inner) inner_existentials[t] += k;
+    return e.ground;
+  }
+
+  // Uniqueness among the objects of each multiple type.
+  NodeP uniqueness() {
+    if (!memo_) return uniqueness_here();
+    auto it = memo_->uniqueness.find(obj_type_);
+    if (it == memo_->uniqueness.end()) it = memo_->uniqueness.emplace(obj_type_, uniqueness_here()).first;
+    return it->second;
+  }
+
+  const std::vector<Index>& obj_type() const { return obj_type_; }
+  std::map<Index, int> inner_existentials;
+  bool alternation = false;
+  // Branches the search may take before it gives up (reported as capped).
+  long budget = 0;
+  bool exhausted = false;
+
+ private:
+  NodeP expand_here(const NodeP& n, bool under_forall, Need& need) {
     --budget;
     need.clear();
     switch (n->kind) {
@@ -157,8 +315,7 @@ class Ground {
     return n;
   }
 
-  // Uniqueness among the objects of each multiple type.
-  NodeP uniqueness() const {
+  NodeP uniqueness_here() const {
     std::vector<NodeP> out;
     for (ObjId x = 0; x < obj_type_.size(); ++x)
       for (ObjId y = 0; y < x; ++y) {
@@ -184,6 +341,8 @@ class Ground {
     return mk_and(std::move(out));
   }
 
+
+ public:
   // Solves the ground formula; fills `model` on success. A DPLL-style
   // search: conjunctions narrow the terms' domains, disjunctions that are
   // already decided by the domains are dropped or reduced (unit
@@ -192,6 +351,7 @@ class Ground {
   bool solve(const NodeP& f, std::map<std::pair<ObjId, Index>, Slot>& model) {
     terms_.clear();
     atoms_.clear();
+    term_ids_.clear();
     compared_.clear();
     index_atoms(f);
     compared_.resize(terms_.size(), false);
@@ -212,7 +372,7 @@ class Ground {
       vals_[i] = &domain(ti, same + 1);
       std::size_t nv = vals_[i]->size();
       root.dom[i].resize(nv + 1);
-      for (std::size_t v = 0; v < nv; ++v) root.dom[i].set(v);
+      root.dom[i].set_first(nv);
       if (p_.types[obj_type_[terms_[i].obj]].attrs[terms_[i].attr].may_be_absent()) root.dom[i].set(nv);
     }
     root.pending.push_back(f);
@@ -227,12 +387,6 @@ class Ground {
     return true;
   }
 
-  const std::vector<Index>& obj_type() const { return obj_type_; }
-  std::map<Index, int> inner_existentials;
-  bool alternation = false;
-  // Branches the search may take before it gives up (reported as capped).
-  long budget = 0;
-  bool exhausted = false;
 
  private:
   static constexpr int kUnassigned = -2;
@@ -240,21 +394,22 @@ class Ground {
   const Type& type_of(const Term& t) const { return p_.types[obj_type_[t.obj]].attrs[t.attr].type; }
 
 
+  // Terms are numbered in the order they are first met.
   std::size_t term_id(const Term& t) {
-    for (std::size_t i = 0; i < terms_.size(); ++i)
-      if (terms_[i] == t) return i;
-    terms_.push_back(t);
-    return terms_.size() - 1;
+    auto key = (static_cast<std::uint64_t>(t.obj) << 32) | t.attr;
+    auto [id, fresh] = term_ids_.try_emplace(key, terms_.size());
+    if (fresh) terms_.push_back(t);
+    return *id;
   }
 
   void index_atoms(const NodeP& n) {
     if (n->kind == Node::Kind::Atom) {
-      if (atoms_.count(n.get())) return;
+      if (atoms_.find(key_of(n.get()))) return;
       std::size_t a = term_id(n->atom.a);
       std::size_t b = n->atom.kind == Atom::Kind::CmpTerm ? term_id(n->atom.b) : a;
       compared_.resize(terms_.size(), false);
       if (n->atom.kind == Atom::Kind::CmpTerm) compared_[a] = compared_[b] = true;
-      atoms_[n.get()] = {a, b};
+      atoms_.try_emplace(key_of(n.get()), AtomInfo{a, b, nullptr});
       return;
     }
     for (const NodeP& k : n->kids) index_atoms(k);
@@ -267,15 +422,27 @@ class Ground {
 
   // The positions of a term's domain where a unary atom holds, once.
   const Bits& mask(const Node* n) {
+    AtomInfo& info = atoms_.at(key_of(n));
+    if (info.mask) return *info.mask;
+    std::size_t t = info.first;
+    if (memo_) {
+      auto key = std::make_pair(n, vals_[t]);
+      auto it = memo_->masks.find(key);
+      if (it == memo_->masks.end()) it = memo_->masks.emplace(key, mask_here(n, t)).first;
+      return *(info.mask = &it->second);
+    }
     auto it = masks_.find(n);
-    if (it != masks_.end()) return it->second;
-    std::size_t t = atoms_.at(n).first;
+    if (it == masks_.end()) it = masks_.emplace(n, mask_here(n, t)).first;
+    return *(info.mask = &it->second);
+  }
+
+  Bits mask_here(const Node* n, std::size_t t) const {
     std::size_t nv = vals_[t]->size();
     Bits m;
     m.resize(nv + 1);
     for (std::size_t v = 0; v <= nv; ++v)
       if (holds(n->atom, t, value_at(t, v))) m.set(v);
-    return masks_.emplace(n, std::move(m)).first->second;
+    return m;
   }
 
   struct Branch {
@@ -311,7 +478,7 @@ class Ground {
       case Node::Kind::False: return Tv::False;
       case Node::Kind::Atom: {
         // (plain variables: clang 14 cannot capture structured bindings)
-        const std::pair<std::size_t, std::size_t> ids = atoms_.at(n.get());
+        const AtomInfo& ids = atoms_.at(key_of(n.get()));
         const std::size_t ta = ids.first, tb = ids.second;
         if (n->atom.kind == Atom::Kind::CmpTerm) {
           // An offset moves the comparison off the domains' sample points:
@@ -380,7 +547,7 @@ class Ground {
               b.binary.push_back(n.get());
               break;
             }
-            std::size_t t = atoms_.at(n.get()).first;
+            std::size_t t = atoms_.at(key_of(n.get())).first;
             bool narrowed = b.dom[t].narrow(mask(n.get()));
             if (b.dom[t].none()) return false;
             changed = changed || narrowed;
@@ -463,17 +630,18 @@ class Ground {
       return t;
     };
     for (const Node* a : b.binary) {
-      auto [x, y] = atoms_.at(a);
-      group[root(x)] = root(y);
+      const AtomInfo& xy = atoms_.at(key_of(a));
+      group[root(xy.first)] = root(xy.second);
     }
     std::vector<bool> exact_group(n, false);
     for (const Node* a : b.binary)
-      if (a->atom.offset != 0) exact_group[root(atoms_.at(a).first)] = true;
+      if (a->atom.offset != 0) exact_group[root(atoms_.at(key_of(a)).first)] = true;
     std::map<std::size_t, std::vector<std::size_t>> exact_terms;
     std::map<std::size_t, std::vector<const Node*>> exact_atoms;
     std::vector<std::size_t> tied;
     for (const Node* a : b.binary) {
-      auto [x, y] = atoms_.at(a);
+      const AtomInfo& xy = atoms_.at(key_of(a));
+      const std::size_t x = xy.first, y = xy.second;
       std::size_t g = root(x);
       if (exact_group[g]) exact_atoms[g].push_back(a);
       for (std::size_t t : {x, y}) {
@@ -502,7 +670,7 @@ class Ground {
     // here: each comparison is checked once, when its later term is placed.
     std::vector<const Node*> here;
     for (const Node* a : b.binary) {
-      auto ids = atoms_.at(a);
+      auto ids = atoms_.at(key_of(a));
       if (ids.first != t && ids.second != t) continue;
       std::size_t other = ids.first == t ? ids.second : ids.first;
       // (a term compared with itself is checked as soon as it is placed)
@@ -516,7 +684,7 @@ class Ground {
       int v = value_at(t, bit);
       assign_[t] = v;
       for (const Node* a : here) {
-        auto ids = atoms_.at(a);
+        auto ids = atoms_.at(key_of(a));
         int vx = assign_[ids.first], vy = assign_[ids.second];
         if (vx < 0 || vy < 0 ||
             !compare((*vals_[ids.first])[static_cast<std::size_t>(vx)], a->atom.rel,
@@ -677,7 +845,7 @@ class Ground {
       if (iv.has_lo) add(k + 1, 0, -iv.lo, iv.lo_open);
     }
     for (const Node* a : atoms) {
-      std::size_t x = node(atoms_.at(a).first), y = node(atoms_.at(a).second);
+      std::size_t x = node(atoms_.at(key_of(a)).first), y = node(atoms_.at(key_of(a)).second);
       double off = a->atom.offset;
       Rel r = a->atom.rel;
       if (r == Rel::Ne) {
@@ -724,8 +892,8 @@ class Ground {
     // The numbers themselves must pass (rounding could break a strict
     // bound): if they do not, the search says it gave up rather than guess.
     for (const Node* a : atoms) {
-      const Value& x = vals[node(atoms_.at(a).first) - 1];
-      const Value& y = vals[node(atoms_.at(a).second) - 1];
+      const Value& x = vals[node(atoms_.at(key_of(a)).first) - 1];
+      const Value& y = vals[node(atoms_.at(key_of(a)).second) - 1];
       if (!compare(x, a->atom.rel, shifted(y, a->atom.offset))) {
         exhausted = true;
         budget = -1;
@@ -752,8 +920,9 @@ class Ground {
 
   const std::vector<Value>& domain(const Type& t, std::size_t points) const {
     auto key = std::make_tuple(static_cast<int>(t.kind), static_cast<int>(t.dim), t.id, points);
-    auto it = domains_.find(key);
-    if (it == domains_.end()) it = domains_.emplace(key, value_domain(t, points)).first;
+    auto& store = memo_ ? memo_->domains : domains_;
+    auto it = store.find(key);
+    if (it == store.end()) it = store.emplace(key, value_domain(t, points)).first;
     return it->second;
   }
 
@@ -847,10 +1016,18 @@ class Ground {
 
   const Program& p_;
   const Domains& d_;
+  SolveCache::Memo* memo_;
   std::map<Index, bool> multiple_;
   std::vector<Index> obj_type_;
   std::vector<Term> terms_;
-  std::map<const Node*, std::pair<std::size_t, std::size_t>> atoms_;
+  // An atom's terms (the second is the first's but for two-term
+  // comparisons) and its mask, once asked for (from masks_ or the memo).
+  struct AtomInfo {
+    std::size_t first = 0, second = 0;
+    const Bits* mask = nullptr;
+  };
+  FlatTable<AtomInfo> atoms_;                // by the atom's address
+  FlatTable<std::size_t> term_ids_;          // (object, attribute) -> its term
   std::vector<const std::vector<Value>*> vals_;
   std::vector<int> assign_;
   std::vector<std::optional<Value>> exact_;  // finish(): values the difference solver chose
@@ -932,9 +1109,15 @@ Domains collect_domains(const Program& p) {
 }
 
 SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& formulas,
-                  int max_objects, long& work) {
+                  int max_objects, long& work, SolveCache* cache) {
   SolveResult r;
-  Ground g(p, d);
+  SolveCache::Memo* memo = cache ? cache->memo.get() : nullptr;
+  if (memo) {
+    for (const NodeP& f : formulas) memo->formulas.try_emplace(f.get(), SolveCache::Memo::Formula{f, {}});
+    if (d.previous_axiom)
+      memo->formulas.try_emplace(d.previous_axiom.get(), SolveCache::Memo::Formula{d.previous_axiom, {}});
+  }
+  Ground g(p, d, memo);
   std::vector<Index> multi = g.multiple_types();
   NodeP all = mk_and(std::vector<NodeP>(formulas.begin(), formulas.end()));
   if (d.previous_axiom) all = mk_and({all, d.previous_axiom});

@@ -41,6 +41,7 @@
 #include <cstdio>
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -52,8 +53,10 @@
 
 #include "compiler/analysis/analysis.h"
 #include "compiler/analysis/findings.h"
+#include "compiler/analysis/formula.h"
 #include "compiler/analysis/match.h"
 #include "compiler/analysis/matrix.h"
+#include "compiler/analysis/screen.h"
 #include "tests/unit/rng.h"
 #include "tests/unit/test_util.h"
 
@@ -915,8 +918,10 @@ struct BruteForce {
 
 class Enumerator {
  public:
-  Enumerator(const Program& p, const Grid& g, std::size_t max_multiple)
-      : p_(p), g_(g), max_(max_multiple), ops_(p.operators()) {}
+  // `visit`, when given, sees every memory (elaborated) as well.
+  Enumerator(const Program& p, const Grid& g, std::size_t max_multiple,
+             std::function<void(const WorkingMemory&)> visit = nullptr)
+      : p_(p), g_(g), max_(max_multiple), ops_(p.operators()), visit_(std::move(visit)) {}
 
   // By the largest number of objects of one multiple input, so that the
   // first memory found for a key is a small one.
@@ -972,6 +977,7 @@ class Enumerator {
   void leaf(WorkingMemory& wm) {
     ++out_.memories;
     elaborate(p_, wm);
+    if (visit_) visit_(wm);
     std::vector<Index> cands = proposed(p_, wm);
     std::vector<bool> active = active_preferences(p_, wm);
     Mask cm = 0;
@@ -987,6 +993,7 @@ class Enumerator {
   std::size_t max_;
   std::size_t level_ = 0, at_level_ = 0;
   std::vector<Index> ops_;
+  std::function<void(const WorkingMemory&)> visit_;
   BruteForce out_;
 };
 
@@ -1754,4 +1761,119 @@ TEST_CASE("analysis property: offsets, ^previous and dwell times against brute f
   CHECK(kinds[static_cast<int>(Outcome::Kind::Selected)] > checked);
   CHECK(kinds[static_cast<int>(Outcome::Kind::Tie)] > checked / 4);
   CHECK(kinds[static_cast<int>(Outcome::Kind::None)] > checked / 4);
+}
+
+// The pairwise analysis takes each witness's operators from a screen that
+// refuses, by index, the operators none of whose values could pass
+// (compiler/analysis/screen.h), and asks the matcher about the rest. Its
+// answer must be the matcher's alone, on every memory of the brute-force
+// grid (the constants, the gaps between them, absent values, 0-3 agents).
+TEST_CASE("analysis property: the proposal screen gives the matcher's proposals on every grid memory") {
+  const std::size_t n = env_size("NORM_PROPERTY_SCREEN_PROGRAMS", 300);
+  const std::uint64_t seed = env_size("NORM_PROPERTY_SEED", 20240611) ^ 0x5c7ee9u;
+  std::size_t programs = 0, memories = 0, refused = 0, matched = 0, failed = 0;
+  std::string first_failure;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::string text = Generator(mix(seed, i)).program();
+    test::Result res = test::compile(text);
+    if (!res.program) continue;
+    const Program& p = *res.program;
+    const Sized sg = sized_grid(p);
+    if (!sg.grid.error.empty()) continue;
+    ++programs;
+    ProposalScreen screen(p);
+    Enumerator(p, sg.grid, sg.agents, [&](const WorkingMemory& wm) {
+      ++memories;
+      std::vector<Index> fast = screen.proposed(wm), plain = proposed(p, wm);
+      if (screen.active_preferences(wm) != active_preferences(p, wm) && failed++ == 0)
+        first_failure = "program " + std::to_string(i) + ":\n" + text + "memory: " + format_wm(p, wm) +
+                        "\nthe screen's active preferences differ from the matcher's";
+      if (fast != plain && failed++ == 0)
+        first_failure = "program " + std::to_string(i) + ":\n" + text + "memory: " + format_wm(p, wm) +
+                        "\nthe screen proposes " + join_indices(p, fast) + ", the matcher " +
+                        join_indices(p, plain);
+    }).run();
+    refused += screen.refused();
+    matched += screen.matched();
+  }
+  MESSAGE(programs << " programs, " << memories << " memories: the screen refused " << refused
+                   << " operators unmatched and matched " << matched << "; " << failed
+                   << " memories disagree");
+  CHECK_MESSAGE(failed == 0, first_failure);
+  CHECK(programs * 10 >= n * 9);
+  CHECK(memories > 100 * programs);
+  CHECK(refused > matched / 4);  // the index does refuse most of what cannot match
+}
+
+namespace {
+bool same_memory(const WorkingMemory& a, const WorkingMemory& b) {
+  if (a.state != b.state || a.derived != b.derived || a.objects.size() != b.objects.size())
+    return false;
+  for (std::size_t i = 0; i < a.objects.size(); ++i)
+    if (a.objects[i].type != b.objects[i].type || a.objects[i].attrs != b.objects[i].attrs)
+      return false;
+  return true;
+}
+}  // namespace
+
+// A search with a SolveCache (the analysis's: expansions, domains and masks
+// shared between searches) must return what a search without one returns,
+// the same model and the same steps, whatever was asked before it.
+TEST_CASE("analysis property: searches with a shared cache return what searches without one do") {
+  const std::size_t n = env_size("NORM_PROPERTY_CACHE_PROGRAMS", 300);
+  const std::uint64_t seed = env_size("NORM_PROPERTY_SEED", 20240611) ^ 0xcac4eu;
+  std::size_t programs = 0, searches = 0, models = 0, failed = 0;
+  std::string first_failure;
+  for (std::size_t i = 0; i < n; ++i) {
+    Generator gen(mix(seed, i));
+    std::string text = i % 2 ? gen.program() : gen.fragment_program();
+    test::Result res = test::compile(text);
+    if (!res.program) continue;
+    const Program& p = *res.program;
+    ++programs;
+    analysis::Lowering lower(p);
+    const analysis::Domains domains = analysis::collect_domains(p);
+    std::vector<analysis::NodeP> pos, neg;
+    for (Index op : p.operators()) {
+      pos.push_back(lower.instance(op));
+      neg.push_back(analysis::negate(pos.back()));
+    }
+    // Each operator, each pair, each pair with the others absent, and all
+    // absent: the pairwise analysis's queries, in an order that reuses.
+    std::vector<std::vector<analysis::NodeP>> queries;
+    for (std::size_t a = 0; a < pos.size(); ++a) queries.push_back({pos[a]});
+    for (std::size_t a = 0; a < pos.size(); ++a)
+      for (std::size_t b = a + 1; b < pos.size(); ++b) {
+        queries.push_back({pos[a], pos[b]});
+        std::vector<analysis::NodeP> f = {pos[a], pos[b]};
+        for (std::size_t c = 0; c < neg.size(); ++c)
+          if (c != a && c != b) f.push_back(neg[c]);
+        queries.push_back(f);
+      }
+    queries.push_back(neg);
+    analysis::SolveCache cache;
+    for (int round = 0; round < 2; ++round)  // the second round hits the cache throughout
+      for (const auto& q : queries) {
+        long work_plain = 200000, work_cached = 200000;
+        analysis::SolveResult plain = analysis::solve(p, domains, q, 3, work_plain);
+        analysis::SolveResult cached = analysis::solve(p, domains, q, 3, work_cached, &cache);
+        ++searches;
+        models += plain.model.has_value();
+        bool same = plain.model.has_value() == cached.model.has_value() &&
+                    plain.capped == cached.capped && work_plain == work_cached &&
+                    (!plain.model || same_memory(plain.model->wm, cached.model->wm));
+        if (!same && failed++ == 0)
+          first_failure = "program " + std::to_string(i) + ":\n" + text + "a query of " +
+                          std::to_string(q.size()) + " formulas, round " + std::to_string(round) +
+                          ": " + (plain.model ? format_wm(p, plain.model->wm) : "no model") +
+                          " in " + std::to_string(200000 - work_plain) + " steps; cached: " +
+                          (cached.model ? format_wm(p, cached.model->wm) : "no model") + " in " +
+                          std::to_string(200000 - work_cached);
+      }
+  }
+  MESSAGE(programs << " programs, " << searches << " searches (" << models << " with a model), "
+                   << failed << " differ");
+  CHECK_MESSAGE(failed == 0, first_failure);
+  CHECK(programs * 10 >= n * 9);
+  CHECK(models * 4 > searches);
 }
