@@ -162,7 +162,8 @@ class Enumerator : Search {
             if (work_ <= 0) return;
             std::vector<NodeP> f = none;
             f.push_back(lower_.instance_of(v));
-            analysis::SolveResult r = analysis::solve(p_, domains_, f, opts_.max_objects, work_, &cache_);
+            // (No cache: each variant's formula is asked about once.)
+            analysis::SolveResult r = analysis::solve(p_, domains_, f, opts_.max_objects, work_);
             if (!r.model || !proposed(p_, r.model->wm).empty()) continue;  // (checked concretely)
             const Attribute& attr = p_.types[pat.type].attrs[pat.attrs[a].attr];
             std::string test = vt.is_var

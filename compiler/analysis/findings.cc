@@ -191,134 +191,14 @@ void report_chatter(const Program& p, const Analysis& a, DiagnosticBag& diags) {
 
 }  // namespace
 
-void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) {
-  if (a.operators.empty()) return;  // a module of declarations only: nothing to decide
-  PreferenceTable table(p);
-  const WitnessText text(p);
+namespace {
+
+// What claims that something never happens: only an exact analysis (every
+// region found) may say so; the pairwise mode, when no query was cut short,
+// knows exactly which operators and pairs can be proposed (unreachable
+// operators, preferences on X cells), not more.
+void report_absences(const Program& p, const Analysis& a, DiagnosticBag& diags) {
   auto op_loc = [&](Index op) { return p.productions[op].loc; };
-  auto note_ops = [&](Diagnostic& d, const std::vector<Index>& ops) {
-    for (Index o : ops) d.notes.push_back({op_loc(o), fmt::format("`{}` is declared here", p.productions[o].name)});
-  };
-
-  if (!a.exact)
-    for (const std::string& u : a.unknowns)
-      diags.warning("analysis-unknown", Loc{}, fmt::format("the preference analysis is not exact: {}", u));
-
-  // Constraint failures and ties, once per set of operators involved; ties only for
-  // the smallest sets (a bigger set that contains a tying pair adds nothing).
-  std::set<std::vector<Index>> ties, failures;
-  for (const Region& r : a.regions) {
-    if (r.outcome.kind == Outcome::Kind::Tie) ties.insert(r.outcome.involved);
-    if (r.outcome.kind == Outcome::Kind::ConstraintFailure) failures.insert(r.outcome.involved);
-  }
-  // The first region's witness for each impasse (a large base has thousands).
-  std::map<std::pair<Outcome::Kind, std::vector<Index>>, const Region*> first_witness;
-  for (const Region& r : a.regions)
-    first_witness.emplace(std::make_pair(r.outcome.kind, r.outcome.involved), &r);
-  auto witness_of = [&](Outcome::Kind k, const std::vector<Index>& involved) {
-    auto it = first_witness.find({k, involved});
-    return it == first_witness.end() ? std::string{} : text(it->second->witness);
-  };
-  // Pairs a binary preference relates, either way round.
-  std::set<std::pair<Index, Index>> related_pairs;
-  for (const auto& e : table.entries())
-    if (e.kind == Preference::Kind::Better || e.kind == Preference::Kind::Indifferent)
-      related_pairs.insert({std::min(e.left, e.right), std::max(e.left, e.right)});
-  report_contradictions(p, a, table, text, diags);
-  report_chatter(p, a, diags);
-  for (const auto& set : failures) {
-    Diagnostic& d = diags.warning(
-        "conflict", op_loc(set[0]),
-        set.size() > 1
-            ? fmt::format("{} are all required and proposed together (a constraint failure) when: {}",
-                          names(p, set), witness_of(Outcome::Kind::ConstraintFailure, set))
-            : fmt::format("{} is required and prohibited (a constraint failure) when: {}",
-                          names(p, set), witness_of(Outcome::Kind::ConstraintFailure, set)));
-    note_ops(d, {set.begin() + 1, set.end()});
-  }
-  // Only the smallest tying sets: a set is left out when a smaller one
-  // inside it ties too (pairs, the usual case, are always kept). A set
-  // inside another starts with one of its members, so the ties are looked
-  // up by their first member (a large base has thousands of them).
-  std::map<Index, std::vector<const std::vector<Index>*>> ties_by_first;
-  for (const auto& set : ties) ties_by_first[set[0]].push_back(&set);
-  for (const auto& set : ties) {
-    bool minimal = true;
-    for (std::size_t k = 0; set.size() >= 3 && k < set.size() && minimal; ++k) {
-      auto it = ties_by_first.find(set[k]);
-      if (it == ties_by_first.end()) continue;
-      for (const std::vector<Index>* other : it->second)
-        if (other->size() < set.size() &&
-            std::includes(set.begin(), set.end(), other->begin(), other->end())) {
-          minimal = false;
-          break;
-        }
-    }
-    if (!minimal) continue;
-    Diagnostic& d = diags.warning(
-        "missing", op_loc(set[0]),
-        fmt::format("no preference decides between {} (a tie impasse) when: {}", names(p, set),
-                    witness_of(Outcome::Kind::Tie, set)));
-    note_ops(d, {set.begin() + 1, set.end()});
-    // A fix for each pair nothing orders.
-    std::string fix;
-    for (std::size_t i = 0; i < set.size(); ++i)
-      for (std::size_t j = i + 1; j < set.size(); ++j) {
-        bool related =
-            related_pairs.count({std::min(set[i], set[j]), std::max(set[i], set[j])}) > 0;
-        if (!related) fix += (fix.empty() ? "" : "\n       ") + suggestion(p, set[i], set[j]);
-      }
-    if (fix.empty() && set.size() > 2)
-      fix = fmt::format("prefer {} > {}    # `=` is binary: {} candidates are not all indifferent",
-                        p.productions[set[0]].name, p.productions[set[1]].name, set.size());
-    d.fixit = fix;
-  }
-
-  // Gaps: regions where nothing is proposed (or everything is rejected).
-  if (!p.policies.none_declared) {
-    const Region* first = nullptr;
-    const Region* all_rejected = nullptr;
-    for (const Region& r : a.regions)
-      if (r.outcome.kind == Outcome::Kind::None) {
-        if (r.candidates.empty() && !first) first = &r;
-        if (!r.candidates.empty() && !all_rejected) all_rejected = &r;
-      }
-    if (all_rejected) {
-      Diagnostic& d = diags.warning(
-          "gap", op_loc(all_rejected->candidates[0]),
-          fmt::format("every proposed operator ({}) is rejected or prohibited when: {}",
-                      names(p, all_rejected->candidates), text(all_rejected->witness)));
-      d.fixit = p.behaviors.empty() ? "on none keep-previous"
-                                    : fmt::format("on none {}", p.behaviors[0].name);
-    }
-    if (first) {
-      Loc loc = op_loc(p.operators()[0]);
-      Diagnostic& d = diags.warning(
-          "gap", loc,
-          fmt::format("no operator is proposed when: {}", text(first->witness)));
-      // A few more, different, witnesses: boundaries (4 m exactly) and
-      // interactions nothing handles show up here.
-      for (const std::string& miss : a.near_misses) d.notes.push_back({Loc{}, "also when: " + miss});
-      d.fixit = p.behaviors.empty() ? "on none keep-previous"
-                                    : fmt::format("on none {}", p.behaviors[0].name);
-    }
-  }
-
-  // Explicit preferences that override the tier order.
-  for (const auto& [x, y] : table.overridden()) {
-    for (const Preference& pf : p.preferences)
-      if ((pf.left == x && pf.right == y) || (pf.left == y && pf.right == x)) {
-        diags.report(Severity::Note, "tier-override", pf.loc,
-                     fmt::format("this preference overrides the tier order between `{}` and `{}`",
-                                 p.productions[x].name, p.productions[y].name));
-        break;
-      }
-  }
-
-  // What follows claims that something never happens: only an exact
-  // analysis (every region found) may say so; the pairwise mode, when no
-  // query was cut short, knows exactly which operators and pairs can be
-  // proposed (unreachable operators, preferences on X cells), not more.
   const bool full = a.exact, pairs = a.exact || (a.pairwise && a.pairs_exact);
   if (!pairs) return;
 
@@ -397,7 +277,146 @@ void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) 
       d.notes.push_back({it->second, "first stated here"});
     }
   }
+}
 
+}  // namespace
+
+namespace {
+
+// Constraint failures and ties that can happen, each with its witness.
+void report_impasses(const Program& p, const Analysis& a, const PreferenceTable& table,
+                     const WitnessText& text, DiagnosticBag& diags) {
+  auto op_loc = [&](Index op) { return p.productions[op].loc; };
+  auto note_ops = [&](Diagnostic& d, const std::vector<Index>& ops) {
+    for (Index o : ops) d.notes.push_back({op_loc(o), fmt::format("`{}` is declared here", p.productions[o].name)});
+  };
+  // Constraint failures and ties, once per set of operators involved; ties only for
+  // the smallest sets (a bigger set that contains a tying pair adds nothing).
+  std::set<std::vector<Index>> ties, failures;
+  for (const Region& r : a.regions) {
+    if (r.outcome.kind == Outcome::Kind::Tie) ties.insert(r.outcome.involved);
+    if (r.outcome.kind == Outcome::Kind::ConstraintFailure) failures.insert(r.outcome.involved);
+  }
+  // The first region's witness for each impasse (a large base has thousands).
+  std::map<std::pair<Outcome::Kind, std::vector<Index>>, const Region*> first_witness;
+  for (const Region& r : a.regions)
+    first_witness.emplace(std::make_pair(r.outcome.kind, r.outcome.involved), &r);
+  auto witness_of = [&](Outcome::Kind k, const std::vector<Index>& involved) {
+    auto it = first_witness.find({k, involved});
+    return it == first_witness.end() ? std::string{} : text(it->second->witness);
+  };
+  // Pairs a binary preference relates, either way round.
+  std::set<std::pair<Index, Index>> related_pairs;
+  for (const auto& e : table.entries())
+    if (e.kind == Preference::Kind::Better || e.kind == Preference::Kind::Indifferent)
+      related_pairs.insert({std::min(e.left, e.right), std::max(e.left, e.right)});
+  for (const auto& set : failures) {
+    Diagnostic& d = diags.warning(
+        "conflict", op_loc(set[0]),
+        set.size() > 1
+            ? fmt::format("{} are all required and proposed together (a constraint failure) when: {}",
+                          names(p, set), witness_of(Outcome::Kind::ConstraintFailure, set))
+            : fmt::format("{} is required and prohibited (a constraint failure) when: {}",
+                          names(p, set), witness_of(Outcome::Kind::ConstraintFailure, set)));
+    note_ops(d, {set.begin() + 1, set.end()});
+  }
+  // Only the smallest tying sets: a set is left out when a smaller one
+  // inside it ties too (pairs, the usual case, are always kept). A set
+  // inside another starts with one of its members, so the ties are looked
+  // up by their first member (a large base has thousands of them).
+  std::map<Index, std::vector<const std::vector<Index>*>> ties_by_first;
+  for (const auto& set : ties) ties_by_first[set[0]].push_back(&set);
+  for (const auto& set : ties) {
+    bool minimal = true;
+    for (std::size_t k = 0; set.size() >= 3 && k < set.size() && minimal; ++k) {
+      auto it = ties_by_first.find(set[k]);
+      if (it == ties_by_first.end()) continue;
+      for (const std::vector<Index>* other : it->second)
+        if (other->size() < set.size() &&
+            std::includes(set.begin(), set.end(), other->begin(), other->end())) {
+          minimal = false;
+          break;
+        }
+    }
+    if (!minimal) continue;
+    Diagnostic& d = diags.warning(
+        "missing", op_loc(set[0]),
+        fmt::format("no preference decides between {} (a tie impasse) when: {}", names(p, set),
+                    witness_of(Outcome::Kind::Tie, set)));
+    note_ops(d, {set.begin() + 1, set.end()});
+    // A fix for each pair nothing orders.
+    std::string fix;
+    for (std::size_t i = 0; i < set.size(); ++i)
+      for (std::size_t j = i + 1; j < set.size(); ++j) {
+        bool related =
+            related_pairs.count({std::min(set[i], set[j]), std::max(set[i], set[j])}) > 0;
+        if (!related) fix += (fix.empty() ? "" : "\n       ") + suggestion(p, set[i], set[j]);
+      }
+    if (fix.empty() && set.size() > 2)
+      fix = fmt::format("prefer {} > {}    # `=` is binary: {} candidates are not all indifferent",
+                        p.productions[set[0]].name, p.productions[set[1]].name, set.size());
+    d.fixit = fix;
+  }
+}
+
+}  // namespace
+
+void report_findings(const Program& p, const Analysis& a, DiagnosticBag& diags) {
+  if (a.operators.empty()) return;  // a module of declarations only: nothing to decide
+  PreferenceTable table(p);
+  const WitnessText text(p);
+  auto op_loc = [&](Index op) { return p.productions[op].loc; };
+
+  if (!a.exact)
+    for (const std::string& u : a.unknowns)
+      diags.warning("analysis-unknown", Loc{}, fmt::format("the preference analysis is not exact: {}", u));
+
+  report_contradictions(p, a, table, text, diags);
+  report_chatter(p, a, diags);
+  report_impasses(p, a, table, text, diags);
+
+  // Gaps: regions where nothing is proposed (or everything is rejected).
+  if (!p.policies.none_declared) {
+    const Region* first = nullptr;
+    const Region* all_rejected = nullptr;
+    for (const Region& r : a.regions)
+      if (r.outcome.kind == Outcome::Kind::None) {
+        if (r.candidates.empty() && !first) first = &r;
+        if (!r.candidates.empty() && !all_rejected) all_rejected = &r;
+      }
+    if (all_rejected) {
+      Diagnostic& d = diags.warning(
+          "gap", op_loc(all_rejected->candidates[0]),
+          fmt::format("every proposed operator ({}) is rejected or prohibited when: {}",
+                      names(p, all_rejected->candidates), text(all_rejected->witness)));
+      d.fixit = p.behaviors.empty() ? "on none keep-previous"
+                                    : fmt::format("on none {}", p.behaviors[0].name);
+    }
+    if (first) {
+      Loc loc = op_loc(p.operators()[0]);
+      Diagnostic& d = diags.warning(
+          "gap", loc,
+          fmt::format("no operator is proposed when: {}", text(first->witness)));
+      // A few more, different, witnesses: boundaries (4 m exactly) and
+      // interactions nothing handles show up here.
+      for (const std::string& miss : a.near_misses) d.notes.push_back({Loc{}, "also when: " + miss});
+      d.fixit = p.behaviors.empty() ? "on none keep-previous"
+                                    : fmt::format("on none {}", p.behaviors[0].name);
+    }
+  }
+
+  // Explicit preferences that override the tier order.
+  for (const auto& [x, y] : table.overridden()) {
+    for (const Preference& pf : p.preferences)
+      if ((pf.left == x && pf.right == y) || (pf.left == y && pf.right == x)) {
+        diags.report(Severity::Note, "tier-override", pf.loc,
+                     fmt::format("this preference overrides the tier order between `{}` and `{}`",
+                                 p.productions[x].name, p.productions[y].name));
+        break;
+      }
+  }
+
+  report_absences(p, a, diags);
 }
 
 }  // namespace norm

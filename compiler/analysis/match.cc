@@ -2,6 +2,8 @@
 #include "compiler/analysis/match.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <type_traits>
 #include <functional>
 
 namespace norm {
@@ -29,6 +31,7 @@ struct Item {
 class Continuation {
  public:
   template <typename F>
+    requires(!std::is_same_v<std::remove_cvref_t<F>, Continuation>)  // copies stay copies
   Continuation(F&& f)  // NOLINT: implicit, as a lambda is passed
       : obj_(const_cast<void*>(static_cast<const void*>(&f))),
         call_([](void* o, Bindings& b) { return (*static_cast<std::remove_reference_t<F>*>(o))(b); }) {}
@@ -108,12 +111,7 @@ class Matcher {
       return compare(*it.value, t.rel, shifted(*v.value, t.offset));
     }
     if (it.object != kUnbound) return false;
-    if (!t.disjuncts.empty()) {
-      for (const Value& d : t.disjuncts)
-        if (compare(*it.value, Rel::Eq, d)) return true;
-      return false;
-    }
-    return compare(*it.value, t.rel, t.value);
+    return passes_constant(t, *it.value);
   }
 
   bool pattern(const Production& pr, const Pattern& pat, std::size_t ai, Bindings& b,
@@ -160,6 +158,15 @@ bool for_each_instance(const Program& p, const Production& pr, const WorkingMemo
 }
 
 }  // namespace
+
+bool passes_constant(const ValueTest& t, const Value& v) {
+  if (!t.disjuncts.empty()) {
+    for (const Value& d : t.disjuncts)
+      if (compare(v, Rel::Eq, d)) return true;
+    return false;
+  }
+  return compare(v, t.rel, t.value);
+}
 
 bool compare(const Value& a, Rel rel, const Value& b) {
   if (rel == Rel::SameType) return a.kind == b.kind && a.dim == b.dim && a.enum_id == b.enum_id;

@@ -35,6 +35,11 @@ std::vector<Index> proposed(const Program& p, const WorkingMemory& wm);
 // has none).
 std::vector<bool> active_preferences(const Program& p, const WorkingMemory& wm);
 
+// Whether value `v` passes the constant test `t` (not a variable's): a
+// relation with its value, or one of its disjuncts. The matcher's test, and
+// the proposal screen's (screen.h), which must agree with it.
+bool passes_constant(const ValueTest& t, const Value& v);
+
 // Compares two values of the same type with a relation.
 bool compare(const Value& a, Rel rel, const Value& b);
 

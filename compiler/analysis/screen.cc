@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
 #include <map>
 
 #include "compiler/analysis/match.h"
@@ -9,19 +11,9 @@
 namespace norm {
 namespace {
 
-// The matcher's test of a constant against a value (match.cc, Matcher::test).
-bool passes(const ValueTest& t, const Value& v) {
-  if (!t.disjuncts.empty()) {
-    for (const Value& d : t.disjuncts)
-      if (compare(v, Rel::Eq, d)) return true;
-    return false;
-  }
-  return compare(v, t.rel, t.value);
-}
-
 bool passes_all(const std::vector<const ValueTest*>& tests, const Value& v) {
   for (const ValueTest* t : tests)
-    if (!passes(*t, v)) return false;
+    if (!passes_constant(*t, v)) return false;
   return true;
 }
 
@@ -115,9 +107,14 @@ void ProposalScreen::index_attribute(Indexed& x,
     std::sort(x.cuts.begin(), x.cuts.end());
     x.cuts.erase(std::unique(x.cuts.begin(), x.cuts.end()), x.cuts.end());
     const std::size_t k = x.cuts.size();
+    // (nextafter and midpoint: `c - 1` is `c` itself at 1e16, and a sum of
+    // two large constants overflows.)
+    const double inf = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i <= k; ++i) {
-      v.real = k == 0 ? 0 : i == 0 ? x.cuts[0] - 1 : i == k ? x.cuts[k - 1] + 1
-                                                         : (x.cuts[i - 1] + x.cuts[i]) / 2;
+      v.real = k == 0    ? 0
+               : i == 0 ? std::nextafter(x.cuts[0], -inf)
+               : i == k ? std::nextafter(x.cuts[k - 1], inf)
+                        : std::midpoint(x.cuts[i - 1], x.cuts[i]);
       reps.push_back(v);
       if (i < k) {
         v.real = x.cuts[i];

@@ -126,3 +126,25 @@ TEST_CASE("the proposal screen refuses by index what cannot match and asks the m
     CHECK(screen.matched() == 0);
   }
 }
+
+TEST_CASE("the proposal screen's value classes hold at large constants") {
+  // A point of a gap must lie inside it: `c - 1` is `c` itself at 1e16, and
+  // the sum of two constants near the largest double overflows.
+  test::Result r = test::compile(std::string(test::kSchema) + R"(
+operator below (state ^agent <a>) (<a> ^distance < 1e16 m) --> slowed
+operator above (state ^agent <a>) (<a> ^distance > 1e16 m) --> slowed
+operator between (state ^agent <a>) (<a> ^distance { > 1e308 m < 1.5e308 m }) --> slowed
+)");
+  REQUIRE_MESSAGE(r.program, r.text);
+  const Program& p = *r.program;
+  ProposalScreen screen(p);
+  for (double d : {5.0, 1e16, 2e16, 1.2e308, 1.6e308}) {
+    WorkingMemory wm = memory(p, "open", {{d, true, false}});
+    CAPTURE(d);
+    CHECK(screen.proposed(wm) == proposed(p, wm));
+  }
+  CHECK(names(p, screen.proposed(memory(p, "open", {{5.0, true, false}}))) ==
+        std::vector<std::string>{"below"});
+  CHECK(names(p, screen.proposed(memory(p, "open", {{1.2e308, true, false}}))) ==
+        std::vector<std::string>{"above", "between"});
+}

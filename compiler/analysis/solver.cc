@@ -157,6 +157,9 @@ std::uint64_t key_of(const void* p) { return reinterpret_cast<std::uintptr_t>(p)
 // expansion did besides (the budget it took, the objects it may need, the
 // alternations it found), which a hit replays.
 struct SolveCache::Memo {
+  // What it holds is of one program and one Domains: the first search's.
+  const Program* program = nullptr;
+  const Domains* constants = nullptr;
   struct Expansion {
     NodeP ground;
     std::map<Index, int> need, inner;
@@ -296,7 +299,8 @@ class Ground {
         bool ex = n->kind == Node::Kind::Exists;
         // A single input has exactly one object: quantifying over it
         // neither creates objects nor ranges over many.
-        bool single = !multiple_[n->type];
+        auto link = multiple_.find(n->type);
+        bool single = link == multiple_.end() || !link->second;
         if (ex && !single && under_forall) {
           alternation = true;
           ++inner_existentials[n->type];
@@ -340,7 +344,6 @@ class Ground {
       }
     return mk_and(std::move(out));
   }
-
 
  public:
   // Solves the ground formula; fills `model` on success. A DPLL-style
@@ -387,12 +390,10 @@ class Ground {
     return true;
   }
 
-
  private:
   static constexpr int kUnassigned = -2;
 
   const Type& type_of(const Term& t) const { return p_.types[obj_type_[t.obj]].attrs[t.attr].type; }
-
 
   // Terms are numbered in the order they are first met.
   std::size_t term_id(const Term& t) {
@@ -1013,7 +1014,6 @@ class Ground {
     return out;
   }
 
-
   const Program& p_;
   const Domains& d_;
   SolveCache::Memo* memo_;
@@ -1108,10 +1108,56 @@ Domains collect_domains(const Program& p) {
   return d;
 }
 
+namespace {
+
+// The model as a working memory; attributes no formula constrains get a
+// default value (they cannot change any outcome).
+Model model_of(const Program& p, const std::vector<Index>& obj_type,
+               const std::map<std::pair<ObjId, Index>, Slot>& found) {
+  Model m;
+  m.wm = WorkingMemory::empty(p);
+  std::map<ObjId, std::size_t> wm_index;
+  for (ObjId x = 1; x < obj_type.size(); ++x) {
+    wm_index[x] = m.wm.objects.size();
+    WmObject o;
+    o.type = obj_type[x];
+    o.attrs.resize(p.types[o.type].attrs.size());
+    m.wm.objects.push_back(std::move(o));
+  }
+  auto fill = [&](ObjId x, Index type, std::vector<std::optional<Value>>& attrs) {
+    const ObjectType& t = p.types[type];
+    for (Index a = 0; a < t.attrs.size(); ++a) {
+      const Attribute& at = t.attrs[a];
+      if (at.type.kind == TypeKind::Object || at.origin == AttrOrigin::Derived) continue;
+      auto it = found.find({x, a});
+      if (it != found.end()) {
+        if (it->second.present) attrs[a] = it->second.value;
+        continue;
+      }
+      if (at.initial) attrs[a] = *at.initial;
+      else if (!at.may_be_absent()) {
+        Value v;
+        v.kind = at.type.kind;
+        v.dim = at.type.dim;
+        v.enum_id = at.type.kind == TypeKind::Enum ? at.type.id : kNone;
+        attrs[a] = v;
+      }
+    }
+  };
+  fill(kStateObject, kStateType, m.wm.state);
+  for (auto& [x, i] : wm_index) fill(x, obj_type[x], m.wm.objects[i].attrs);
+  elaborate(p, m.wm);
+  return m;
+}
+
+}  // namespace
+
 SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& formulas,
                   int max_objects, long& work, SolveCache* cache) {
   SolveResult r;
   SolveCache::Memo* memo = cache ? cache->memo.get() : nullptr;
+  if (memo && !memo->program) memo->program = &p, memo->constants = &d;
+  if (memo && (memo->program != &p || memo->constants != &d)) memo = nullptr;  // another's cache
   if (memo) {
     for (const NodeP& f : formulas) memo->formulas.try_emplace(f.get(), SolveCache::Memo::Formula{f, {}});
     if (d.previous_axiom)
@@ -1165,49 +1211,7 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
     r.capped = alternation || need > max_objects || g.exhausted;
     return r;
   }
-  struct {
-    const std::vector<Index>& obj_type;
-  } f{g.obj_type()};
-  struct {
-    std::map<std::pair<ObjId, Index>, Slot>& model;
-  } s{found};
-  // The model as a working memory; attributes no formula constrains get a
-  // default value (they cannot change any outcome).
-  Model m;
-  m.wm = WorkingMemory::empty(p);
-  std::map<ObjId, std::size_t> wm_index;
-  for (ObjId x = 1; x < f.obj_type.size(); ++x) {
-    wm_index[x] = m.wm.objects.size();
-    WmObject o;
-    o.type = f.obj_type[x];
-    o.attrs.resize(p.types[o.type].attrs.size());
-    m.wm.objects.push_back(std::move(o));
-  }
-  auto fill = [&](ObjId x, Index type, std::vector<std::optional<Value>>& attrs) {
-    const ObjectType& t = p.types[type];
-    for (Index a = 0; a < t.attrs.size(); ++a) {
-      const Attribute& at = t.attrs[a];
-      if (at.type.kind == TypeKind::Object || at.origin == AttrOrigin::Derived) continue;
-      auto it = s.model.find({x, a});
-      if (it != s.model.end()) {
-        if (it->second.present) attrs[a] = it->second.value;
-        continue;
-      }
-      if (at.initial) attrs[a] = *at.initial;
-      else if (!at.may_be_absent()) {
-        Value v;
-        v.kind = at.type.kind;
-        v.dim = at.type.dim;
-        v.enum_id = at.type.kind == TypeKind::Enum ? at.type.id : kNone;
-        attrs[a] = v;
-      }
-    }
-  };
-  fill(kStateObject, kStateType, m.wm.state);
-  for (auto& [x, i] : wm_index) fill(x, f.obj_type[x], m.wm.objects[i].attrs);
-  elaborate(p, m.wm);
-
-  r.model = std::move(m);
+  r.model = model_of(p, g.obj_type(), found);
   return r;
 }
 

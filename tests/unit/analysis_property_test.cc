@@ -1785,13 +1785,12 @@ TEST_CASE("analysis property: the proposal screen gives the matcher's proposals 
     Enumerator(p, sg.grid, sg.agents, [&](const WorkingMemory& wm) {
       ++memories;
       std::vector<Index> fast = screen.proposed(wm), plain = proposed(p, wm);
-      if (screen.active_preferences(wm) != active_preferences(p, wm) && failed++ == 0)
-        first_failure = "program " + std::to_string(i) + ":\n" + text + "memory: " + format_wm(p, wm) +
-                        "\nthe screen's active preferences differ from the matcher's";
-      if (fast != plain && failed++ == 0)
+      const bool active_same = screen.active_preferences(wm) == active_preferences(p, wm);
+      if ((fast != plain || !active_same) && failed++ == 0)
         first_failure = "program " + std::to_string(i) + ":\n" + text + "memory: " + format_wm(p, wm) +
                         "\nthe screen proposes " + join_indices(p, fast) + ", the matcher " +
-                        join_indices(p, plain);
+                        join_indices(p, plain) +
+                        (active_same ? "" : "; their active preferences differ");
     }).run();
     refused += screen.refused();
     matched += screen.matched();
