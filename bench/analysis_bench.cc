@@ -4,8 +4,8 @@
 // ratio says what the analysis adds to `norm check`; from 100 to 800
 // operators (the pairwise mode) the ratios of the analysis to itself show
 // its growth (n^2 is 4x for twice the operators). The counters prove the
-// work: regions found, searches made, and the operators the proposal screen
-// refused per matcher call.
+// work: operators, regions found, searches made, steps, and whether the
+// pairwise mode ran.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 

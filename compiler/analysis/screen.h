@@ -31,7 +31,7 @@ class ProposalScreen {
   const std::vector<std::size_t>& conditional() const { return conditional_; }
 
   // How many operators the screen refused and how many reached the matcher
-  // since it was made (for --stats and the benchmark).
+  // since it was made (the tests check that the index does refuse).
   std::size_t refused() const { return refused_; }
   std::size_t matched() const { return matched_; }
 
