@@ -65,11 +65,15 @@ std::uint64_t hash_trace(const RunResult& r) {
 }  // namespace
 
 TEST_CASE("scenario 1 with each system: the thesis's orderings hold") {
-  // The means over three seeds, as the thesis's table and `norm experiment` give them.
+  // The means over ten seeds. (The thesis's table and `norm experiment`
+  // take three, but in the queue a run's duration is mostly waiting, which
+  // differs by 10 s from seed to seed: three seeds cannot order systems
+  // whose durations are 2 s apart, ten can.)
+  constexpr int kSeeds = 10;
   std::map<System, Metrics> m;
   for (System s : all_systems()) {
     Metrics mean;
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
       RunResult r = run(s, seed);
       CAPTURE(system_name(s));
       CAPTURE(seed);
@@ -77,7 +81,7 @@ TEST_CASE("scenario 1 with each system: the thesis's orderings hold") {
       CHECK(r.settled);
       for (const MetricInfo& i : metric_infos()) {
         CHECK(std::isfinite(r.metrics.*i.field));
-        mean.*i.field += r.metrics.*i.field / 3;
+        mean.*i.field += r.metrics.*i.field / kSeeds;
       }
     }
     m[s] = mean;

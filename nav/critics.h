@@ -34,7 +34,7 @@ using sim::Vec2;
 // one temperature weigh e times apart.
 struct CriticParams {
   // Goal: the target point ahead on the path (see carrot()).
-  double goal = 4.0;             // per m from the target at the trajectory's end
+  double goal = 6.0;             // per m from the target at the trajectory's end
   double lookahead_speed = 1.0;  // m/s: the target is this speed times the horizon ahead on the path
   // Path: the distance to the global plan.
   double path = 4.0;        // per m from the path, averaged over the trajectory
@@ -60,6 +60,11 @@ struct CriticParams {
   // Motion.
   double forward = 4.0;       // per m/s of reversing, per second
   double speed_limit = 40.0;  // per (m/s)^2 above the admissible speed, per second
+  // Acceleration (norm's own): the forward speed's mean acceleration over
+  // each `accel_stride` steps, squared: a plan that changes speed gently
+  // beats one that lurches (see acceleration_critic).
+  double accel = 30.0;        // per (m/s^2)^2, per second
+  int accel_stride = 8;       // steps (0.4 s) a change is measured over
   double path_angle = 1.6;    // per rad between the final heading and the way to the target ...
   double path_angle_from = 0.785;  // ... when the robot now faces more than this (rad) away from it
   double goal_angle = 1.2;         // per rad between the final heading and the goal's heading ...
@@ -79,6 +84,7 @@ struct Trajectories {
   long stride = 0;   // of x and y
   float dt = 0.05f;  // s per step
   long vstride = 0;  // of v
+  float v0 = 0;      // m/s, the base's speed at the start
   const float* X(int t) const { return x + t * stride; }
   const float* Y(int t) const { return y + t * stride; }
   const float* V(int t) const { return v + t * vstride; }
@@ -306,6 +312,27 @@ NORM_CRITIC void motion_critic(const Trajectories& r, double admissible, const C
       float excess = std::max(V[k] - adm, 0.0f);
       cost[k] += std::max(-V[k], 0.0f) * back + excess * excess * over;
     }
+  }
+}
+
+// Acceleration: the forward speed's change over each `accel_stride` steps
+// (from the base's speed now, `v0`, at the first), as a mean acceleration
+// a over that time T, costs `accel` a^2 T: over a maneuver, the integral
+// of the acceleration squared that the thesis's energy sums. Measured
+// over 0.4 s and not every step because each sample's noise makes its
+// speed a random walk: the squared steps of that walk would add a cost
+// that differs from sample to sample by chance (and so shrinks the
+// effective sample size), where the change over 0.4 s is mostly the plan.
+NORM_CRITIC void acceleration_critic(const Trajectories& r, const CriticParams& p, float* cost) {
+  const int stride = std::max(1, p.accel_stride);
+  if (p.accel <= 0 || stride > r.steps) return;
+  const float w = static_cast<float>(p.accel) / (r.dt * static_cast<float>(stride));  // (dv / T)^2 T = dv^2 / T
+  const float* V = r.V(stride - 1);
+  for (int k = 0; k < r.n; ++k) cost[k] += (V[k] - r.v0) * (V[k] - r.v0) * w;
+  for (int t = 2 * stride - 1; t < r.steps; t += stride) {
+    const float* P = r.V(t - stride);
+    V = r.V(t);
+    for (int k = 0; k < r.n; ++k) cost[k] += (V[k] - P[k]) * (V[k] - P[k]) * w;
   }
 }
 

@@ -159,6 +159,43 @@ TEST_CASE("collision, motion and the angle critics") {
   CHECK(ga[2] == doctest::Approx(1.2 * 1.5707963).epsilon(1e-5));
 }
 
+TEST_CASE("acceleration critic: the squared mean acceleration over each stride, times its time") {
+  CriticParams p;
+  p.accel = 36, p.accel_stride = 4;
+  // 12 steps of 0.05 s (three strides of 0.2 s), from 0.4 m/s now: sample 0
+  // keeps 0.4; sample 1 speeds up by 0.1 m/s each stride (0.5 m/s^2);
+  // sample 2 jumps to 0.6 at once and then holds; sample 3 wiggles within a
+  // stride (its speed at each stride's end is 0.4): unseen
+  const int T = 12;
+  std::vector<float> v(4 * T);
+  for (int t = 0; t < T; ++t) {
+    v[static_cast<std::size_t>(t * 4 + 0)] = 0.4f;
+    v[static_cast<std::size_t>(t * 4 + 1)] = 0.4f + 0.1f * static_cast<float>(t / 4 + 1) * ((t % 4 == 3) ? 1.0f : 0.5f);
+    v[static_cast<std::size_t>(t * 4 + 2)] = 0.6f;
+    v[static_cast<std::size_t>(t * 4 + 3)] = t % 4 == 3 ? 0.4f : 0.7f;
+  }
+  std::vector<float> xy(4 * T, 0.0f), c(4, 1.0f), s(4, 0.0f), cost(4, 0.0f);
+  Trajectories r{xy.data(), xy.data(), v.data(), c.data(), s.data(), 4, T, 4, 0.05f, 4, 0.4f};
+  acceleration_critic(r, p, cost.data());
+  CHECK(cost[0] == 0);
+  // each stride: a = 0.1 / 0.2 = 0.5 m/s^2, costing 36 * 0.25 * 0.2 = 1.8, three times
+  CHECK(cost[1] == doctest::Approx(3 * 1.8).epsilon(1e-4));
+  // one stride at 0.2 / 0.2 = 1 m/s^2: 36 * 1 * 0.2
+  CHECK(cost[2] == doctest::Approx(7.2).epsilon(1e-4));
+  CHECK(cost[3] == 0);
+  // a horizon shorter than one stride: nothing to measure
+  std::vector<float> none(4, 0.0f);
+  Trajectories shortr = r;
+  shortr.steps = 3;
+  acceleration_critic(shortr, p, none.data());
+  CHECK(none[1] == 0);
+  // off
+  p.accel = 0;
+  std::vector<float> off(4, 0.0f);
+  acceleration_critic(r, p, off.data());
+  CHECK(off[2] == 0);
+}
+
 TEST_CASE("the critics' exponential against libm's over its range") {
   double worst = 0;
   for (int i = 0; i <= 80000; ++i) {

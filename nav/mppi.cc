@@ -143,7 +143,7 @@ NORM_CRITIC void rollout_block(const KernelArgs& a, Scratch& b, int k0, int n) {
 
 // 5. Every critic, and the control cost, for the block.
 NORM_CRITIC void score_block(const KernelArgs& a, Scratch& b, int k0, int n) {
-  Trajectories r{b.x, b.y, a.v + k0, b.end_c, b.end_s, n, a.steps, n, a.dt, a.K};
+  Trajectories r{b.x, b.y, a.v + k0, b.end_c, b.end_s, n, a.steps, n, a.dt, a.K, static_cast<float>(a.s.v)};
   float cost[kBlock] = {}, collided[kBlock] = {}, scratch[kBlock];
   const CriticParams& p = *a.p;
   goal_critic(r, a.target, p, cost);
@@ -152,6 +152,7 @@ NORM_CRITIC void score_block(const KernelArgs& a, Scratch& b, int k0, int n) {
   social_critic(r, *a.people, a.radius, p, cost, collided);
   collision_critic(n, collided, p, cost);
   motion_critic(r, a.admissible, p, cost);
+  acceleration_critic(r, p, cost);
   if (a.path_angle) path_angle_critic(r, a.target, p, cost);
   if (a.goal_angle) goal_angle_critic(r, a.goal_heading, p, cost);
   for (int t = 0; t < a.steps; ++t) {
@@ -469,7 +470,7 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
   m.stats.people_scored = static_cast<int>(m.near.size());
   m.stats.path_angle = sa.path_angle;
   m.stats.goal_angle = sa.goal_angle;
-  m.stats.critics_active = 2 + (m.local.empty() ? 0 : 1) + (m.world.walls.empty() ? 0 : 1) +
+  m.stats.critics_active = 2 + (p.accel > 0 ? 1 : 0) + (m.local.empty() ? 0 : 1) + (m.world.walls.empty() ? 0 : 1) +
                            (m.near.empty() ? 0 : 1) + (sa.path_angle ? 1 : 0) + (sa.goal_angle ? 1 : 0);
   cmd.v = std::clamp(static_cast<double>(m.u_v[0]), m.limit > 0 ? std::min(m.v_min(), 0.0) : 0.0, m.admissible);
   cmd.w = std::clamp(static_cast<double>(m.u_w[0]), -m.w_max(), m.w_max());

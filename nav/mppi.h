@@ -14,7 +14,7 @@
 // moves toward the new limit on an S-curve, under acceleration and jerk
 // bounds; the command is clamped to it). A slowdown is met within
 // (v_old - v_new) / brake + 2 brake / brake_jerk seconds, plus one cycle
-// (2.0 s from 1.0 to 0.4 m/s with the defaults).
+// (2.65 s from 1.0 to 0.4 m/s with the defaults).
 #pragma once
 
 #include <cstdint>
@@ -36,7 +36,7 @@ struct MppiConfig {
   double dt = 0.05;          // s per step, and the control period (Nav2 model_dt)
   double temperature = 0.8;  // lambda of the softmax (Nav2: 0.3, with its own critic weights; see docs/navigation.md)
   double gamma = 0.003;      // control cost weight (Nav2: 0.015)
-  double v_std = 0.2;        // m/s, noise on v (Nav2 vx_std)
+  double v_std = 0.15;       // m/s, noise on v (Nav2 vx_std: 0.2; see docs/navigation.md)
   double w_std = 0.4;        // rad/s, noise on omega (Nav2 wz_std)
   double noise_correlation = 0.99;  // of each sample's noise from one step to the next (Nav2: 0, white)
   sim::RobotLimits robot;    // the base's radius, speeds and accelerations, for the rollouts and collisions
@@ -49,7 +49,7 @@ struct MppiConfig {
 struct CycleStats {
   double ess = 0;         // effective sample size of the softmax weights, 1 / sum w^2 (1 .. samples)
   int people_scored = 0;  // people within reach of a trajectory, scored by the social critic
-  int critics_active = 0; // critics that ran: goal, motion, and path, walls, people, the angles when on (collisions come with walls and people)
+  int critics_active = 0; // critics that ran: goal, motion, and acceleration, path, walls, people, the angles when on (collisions come with walls and people)
   bool path_angle = false, goal_angle = false;  // whether the two conditional critics ran
 };
 
@@ -62,9 +62,9 @@ enum class LimitMode : std::uint8_t { Immediate, Smooth };
 struct SpeedLimitConfig {
   LimitMode mode = LimitMode::Smooth;
   double accel = 0.4;       // m/s^2: how fast the admissible speed may rise
-  double jerk = 1.0;        // m/s^3: how fast a rise may start and end
+  double jerk = 0.6;        // m/s^3: how fast a rise may start and end
   double brake = 1.0;       // m/s^2: how fast it falls (a slowdown starts at once, from the robot's speed)
-  double brake_jerk = 1.5;  // m/s^3: how fast a fall may start and end
+  double brake_jerk = 1.0;  // m/s^3: how fast a fall may start and end
 };
 
 struct Command {

@@ -278,7 +278,7 @@ class Reader {
          }}};
     for (const char* c : {"ConstraintCritic", "CostCritic", "ObstaclesCritic", "GoalCritic", "PathFollowCritic",
                           "GoalAngleCritic", "PathAlignCritic", "PathAngleCritic", "PreferForwardCritic",
-                          "SocialCritic", "TwirlingCritic", "VelocityDeadbandCritic"})
+                          "SocialCritic", "AccelerationCritic", "TwirlingCritic", "VelocityDeadbandCritic"})
       h[c] = [this, c, name](const YamlNode& v) { critic(v, name + "." + c, c); };
     keys(n, name, h);
     if (plugin.empty()) error(n, "`" + name + "` has no plugin (" + kMppiPlugin + ")");
@@ -334,6 +334,7 @@ class Reader {
       h["predict_for"] = num("predict_for", 0, 30, c.predict_for);
       h["contact_margin"] = num("contact_margin", 0, 1, c.contact_margin);
     }
+    if (kind == "AccelerationCritic") h["trajectory_point_step"] = stride(c.accel_stride);  // norm's own critic
     keys(n, where, h);
   }
 
@@ -347,6 +348,7 @@ class Reader {
     if (kind == "PathAngleCritic") return &c.path_angle;
     if (kind == "PreferForwardCritic") return &c.forward;
     if (kind == "SocialCritic") return &c.social;
+    if (kind == "AccelerationCritic") return &c.accel;
     return nullptr;
   }
 
@@ -388,7 +390,7 @@ class Reader {
     if (critics_given_) {
       std::vector<std::string> known = {"ConstraintCritic", "CostCritic", "ObstaclesCritic", "GoalCritic",
                                         "PathFollowCritic", "GoalAngleCritic", "PathAlignCritic", "PathAngleCritic",
-                                        "PreferForwardCritic", "SocialCritic", "TwirlingCritic",
+                                        "PreferForwardCritic", "SocialCritic", "AccelerationCritic", "TwirlingCritic",
                                         "VelocityDeadbandCritic"};
       for (const std::string& k : critics_)
         if (std::find(known.begin(), known.end(), k) == known.end())

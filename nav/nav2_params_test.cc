@@ -32,6 +32,7 @@ const char* const kHead =
 TEST_CASE("the shipped nav2_params.yaml holds this navigator's defaults, key for key") {
   NavParams p;
   p.mppi.samples = 7, p.mppi.critics.goal = -1, p.smoother.jerk = -1, p.control_rate = 3;  // all overwritten
+  p.mppi.critics.accel = -1, p.mppi.critics.accel_stride = 1, p.mppi.v_std = -1;
   std::vector<std::string> errors, warnings;
   REQUIRE(load_nav2_params(NORM_SOURCE_DIR "/examples/office/nav2_params.yaml", p, errors, warnings));
   CHECK(errors.empty());
@@ -67,6 +68,8 @@ TEST_CASE("the shipped nav2_params.yaml holds this navigator's defaults, key for
   CHECK(c.contact_margin == e.contact_margin);
   CHECK(c.forward == e.forward);
   CHECK(c.speed_limit == e.speed_limit);
+  CHECK(c.accel == e.accel);
+  CHECK(c.accel_stride == e.accel_stride);
   CHECK(c.path_angle == e.path_angle);
   CHECK(c.path_angle_from == e.path_angle_from);
   CHECK(c.goal_angle == e.goal_angle);

@@ -14,13 +14,13 @@ controller_server:
       model_dt: 0.05
       batch_size: 1000
       iteration_count: 1
-      vx_std: 0.2
+      vx_std: 0.15              # Nav2: 0.2 (docs/navigation.md: with the acceleration critic)
       wz_std: 0.4
       temperature: 0.8          # Nav2: 0.3, with its own critic weights (docs/navigation.md)
       gamma: 0.003              # Nav2: 0.015
       noise_correlation: 0.99   # norm's own: each sample's noise from one step to the next (Nav2: white, 0)
       critics: ["ConstraintCritic", "ObstaclesCritic", "SocialCritic", "PathFollowCritic", "PathAlignCritic",
-                "PathAngleCritic", "GoalAngleCritic", "PreferForwardCritic"]
+                "PathAngleCritic", "GoalAngleCritic", "PreferForwardCritic", "AccelerationCritic"]
       ConstraintCritic:         # the admissible speed (the norms' limit): per (m/s)^2 above it, per second
         enabled: true
         cost_power: 1
@@ -45,7 +45,7 @@ controller_server:
       PathFollowCritic:         # the target ahead on the plan (Nav2's GoalCritic too: one critic here)
         enabled: true
         cost_power: 1
-        cost_weight: 4.0
+        cost_weight: 6.0
         lookahead_speed: 1.0    # norm's own: the target is this speed times the horizon ahead
       PathAlignCritic:          # the distance to the plan
         enabled: true
@@ -66,6 +66,11 @@ controller_server:
         enabled: true
         cost_power: 1
         cost_weight: 4.0
+      AccelerationCritic:       # norm's own: per (m/s^2)^2 of the mean acceleration over each trajectory_point_step steps, per second
+        enabled: true
+        cost_power: 1
+        cost_weight: 30.0
+        trajectory_point_step: 8
 
 velocity_smoother:
   ros__parameters:
