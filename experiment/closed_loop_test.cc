@@ -87,7 +87,8 @@ TEST_CASE("scenario 1 with each system: the thesis's orderings hold") {
     m[s] = mean;
     MESSAGE(std::string(system_name(s))
             << ": distance " << mean.distance << " m, duration " << mean.duration
-            << " s, violation " << mean.violation_share << " %, jerk energy " << mean.jerk_energy);
+            << " s, violation " << mean.violation_share << " %, jerk energy " << mean.jerk_energy
+            << ", around switches " << mean.window_jerk);
   }
   const Metrics &slow = m[System::BaselineSlow], &fast = m[System::BaselineFast],
                 &norms = m[System::Norms], &smooth = m[System::NormsSmooth];
@@ -103,9 +104,14 @@ TEST_CASE("scenario 1 with each system: the thesis's orderings hold") {
   CHECK(fast.violation_share > 5 * norms.violation_share);
   // norms: a small violation share, a duration between the baselines
   CHECK(norms.violation_share < 10);
-  // norms-smooth: about the same violation, far less jerk
+  // norms-smooth: about the same violation, far less jerk where the limit
+  // changes (the windows around its switches), less jerk over the run.
+  // (Over the run it was under half of norms' too, until the acceleration
+  // critic smoothed the immediate system's jumps as well: norms-smooth's
+  // run is now at the jerk of a run with no switch at all, baseline-fast's.)
   CHECK(smooth.violation_share < norms.violation_share + 5);
-  CHECK(smooth.jerk_energy < 0.5 * norms.jerk_energy);
+  CHECK(smooth.window_jerk < 0.5 * norms.window_jerk);
+  CHECK(smooth.jerk_energy < norms.jerk_energy);
   CHECK(smooth.duration < slow.duration);
 }
 

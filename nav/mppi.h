@@ -14,7 +14,7 @@
 // moves toward the new limit on an S-curve, under acceleration and jerk
 // bounds; the command is clamped to it). A slowdown is met within
 // (v_old - v_new) / brake + 2 brake / brake_jerk seconds, plus one cycle
-// (2.65 s from 1.0 to 0.4 m/s with the defaults).
+// (2.0 s from 1.0 to 0.4 m/s with the defaults).
 #pragma once
 
 #include <cstdint>
@@ -62,9 +62,9 @@ enum class LimitMode : std::uint8_t { Immediate, Smooth };
 struct SpeedLimitConfig {
   LimitMode mode = LimitMode::Smooth;
   double accel = 0.4;       // m/s^2: how fast the admissible speed may rise
-  double jerk = 0.6;        // m/s^3: how fast a rise may start and end
+  double jerk = 1.0;        // m/s^3: how fast a rise may start and end
   double brake = 1.0;       // m/s^2: how fast it falls (a slowdown starts at once, from the robot's speed)
-  double brake_jerk = 1.0;  // m/s^3: how fast a fall may start and end
+  double brake_jerk = 1.5;  // m/s^3: how fast a fall may start and end
 };
 
 struct Command {

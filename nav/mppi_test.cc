@@ -81,10 +81,10 @@ TEST_CASE("a lower speed limit is met within the documented time; a higher one i
   // near full speed by t = 5 s; the limit drops to 0.4 at 5 s, rises to 0.7 at 8 s
   Run r =
       drive(open, {{0, 0}, 0, 0, 0}, {60, 0}, 12, {}, LimitMode::Smooth, {{5.0, 0.4}, {8.0, 0.7}});
-  // documented: (1.0 - 0.4) / brake + 2 brake / brake_jerk, plus a cycle (2.65 s)
+  // documented: (1.0 - 0.4) / brake + 2 brake / brake_jerk, plus a cycle (1.98 s)
   SpeedLimitConfig lc;
   double within = (1.0 - 0.4) / lc.brake + 2 * lc.brake / lc.brake_jerk + 0.05;
-  CHECK(within == doctest::Approx(2.65).epsilon(1e-3));
+  CHECK(within == doctest::Approx(1.9833).epsilon(1e-3));
   std::size_t drop = 100, rise = 160,
               met = static_cast<std::size_t>(std::ceil((5.0 + within) / 0.05 - 1e-9));
   MESSAGE("speed before the drop " << r.speeds[drop - 1] << " m/s, at the end " << r.speeds.back()
