@@ -120,23 +120,56 @@ NORM_CRITIC float exp_neg(float e) {
   return p * scale;
 }
 
-// The bounding box of n points: {x min, y min, x max, y max}, with eight
-// lanes of minima and maxima so that the loop vectorizes (a plain min
-// reduction does not, without -ffast-math).
+// acos(x) for x in [-1, 1]: sqrt(1 - |x|) times a polynomial of degree 7
+// in |x| (Abramowitz and Stegun 4.4.46, absolute error under 2e-8 in exact
+// arithmetic), reflected about pi/2 for x < 0. Written so that it
+// vectorizes, as libm's acosf does not.
+NORM_CRITIC float acos_f(float x) {
+  float a = std::min(std::fabs(x), 1.0f);
+  float p = -0.0012624911f;
+  p = p * a + 0.0066700901f;
+  p = p * a - 0.0170881256f;
+  p = p * a + 0.0308918810f;
+  p = p * a - 0.0501743046f;
+  p = p * a + 0.0889789874f;
+  p = p * a - 0.2145988016f;
+  p = p * a + 1.5707963050f;
+  float r = std::sqrt(1 - a) * p;
+  return x < 0 ? 3.14159265f - r : r;
+}
+
+// Eight floats as one value (GCC's vector extension): each function that
+// inlines it compiles it for its own instruction set (two SSE registers,
+// or one AVX register). For the reductions below, which the compiler does
+// not vectorize from plain loops: a float min, max or sum has an order.
+#if defined(__GNUC__)
+typedef float f8 __attribute__((vector_size(32)));
+// (loaded through a reference: a vector returned by value would change the
+// calling convention between the clones, which GCC warns of)
+NORM_CRITIC void load8(f8& v, const float* p) { std::memcpy(&v, p, sizeof v); }
+#endif
+
+// The bounding box of n points: {x min, y min, x max, y max}, eight lanes
+// at a time.
 NORM_CRITIC void bounds(const float* X, const float* Y, int n, float* out) {
-  float lo_x[8], lo_y[8], hi_x[8], hi_y[8];
-  for (int j = 0; j < 8; ++j) lo_x[j] = hi_x[j] = X[0], lo_y[j] = hi_y[j] = Y[0];
+  float lo_x = X[0], lo_y = Y[0], hi_x = X[0], hi_y = Y[0];
   int k = 0;
-  for (; k + 8 <= n; k += 8)
-    for (int j = 0; j < 8; ++j) {
-      lo_x[j] = std::min(lo_x[j], X[k + j]), hi_x[j] = std::max(hi_x[j], X[k + j]);
-      lo_y[j] = std::min(lo_y[j], Y[k + j]), hi_y[j] = std::max(hi_y[j], Y[k + j]);
+#if defined(__GNUC__)
+  if (n >= 8) {
+    f8 lx, ly, x, y;
+    load8(lx, X), load8(ly, Y);
+    f8 hx = lx, hy = ly;
+    for (k = 8; k + 8 <= n; k += 8) {
+      load8(x, X + k), load8(y, Y + k);
+      lx = x < lx ? x : lx, hx = x > hx ? x : hx, ly = y < ly ? y : ly, hy = y > hy ? y : hy;
     }
+    for (int j = 0; j < 8; ++j)
+      lo_x = std::min(lo_x, lx[j]), hi_x = std::max(hi_x, hx[j]), lo_y = std::min(lo_y, ly[j]), hi_y = std::max(hi_y, hy[j]);
+  }
+#endif
   for (; k < n; ++k)
-    lo_x[0] = std::min(lo_x[0], X[k]), hi_x[0] = std::max(hi_x[0], X[k]), lo_y[0] = std::min(lo_y[0], Y[k]),
-    hi_y[0] = std::max(hi_y[0], Y[k]);
-  out[0] = *std::min_element(lo_x, lo_x + 8), out[1] = *std::min_element(lo_y, lo_y + 8);
-  out[2] = *std::max_element(hi_x, hi_x + 8), out[3] = *std::max_element(hi_y, hi_y + 8);
+    lo_x = std::min(lo_x, X[k]), hi_x = std::max(hi_x, X[k]), lo_y = std::min(lo_y, Y[k]), hi_y = std::max(hi_y, Y[k]);
+  out[0] = lo_x, out[1] = lo_y, out[2] = hi_x, out[3] = hi_y;
 }
 }  // namespace detail
 
@@ -206,19 +239,83 @@ NORM_CRITIC void clearance_at(const sim::DistanceField& field, const float* X, c
   for (int k = 0; k < n; ++k) out[k] = field.clearance_f(X[k], Y[k]);
 }
 
+// The walls near the robot, as the obstacle critic measures them: every
+// wall that a trajectory can come within reach of this cycle, as float
+// segments with their bounding boxes. On a cluttered map (more than
+// `kMost` such walls) the critic reads the distance field instead.
+struct NearWalls {
+  static constexpr std::size_t kMost = 32;
+  std::vector<float> ax, ay, dx, dy, inv;  // a, b - a, 1 / |b - a|^2 (0 for a point)
+  std::vector<float> lo_x, lo_y, hi_x, hi_y;
+  bool field = false;  // too many near walls: the distance field
+
+  // The walls within `reach` metres of `at` (a trajectory's whole reach:
+  // its top speed over the horizon, plus the robot's radius and the margin).
+  void select(const std::vector<sim::Segment>& walls, Vec2 at, double reach) {
+    for (auto* v : {&ax, &ay, &dx, &dy, &inv, &lo_x, &lo_y, &hi_x, &hi_y}) v->clear();
+    field = false;
+    for (const sim::Segment& w : walls) {
+      if (!(sim::distance(w, at) <= reach)) continue;
+      if (ax.size() == kMost) {
+        field = true;
+        return;
+      }
+      float x0 = static_cast<float>(w.a.x), y0 = static_cast<float>(w.a.y);
+      float ex = static_cast<float>(w.b.x) - x0, ey = static_cast<float>(w.b.y) - y0, len2 = ex * ex + ey * ey;
+      ax.push_back(x0), ay.push_back(y0), dx.push_back(ex), dy.push_back(ey), inv.push_back(len2 > 0 ? 1 / len2 : 0);
+      lo_x.push_back(std::min(x0, x0 + ex)), hi_x.push_back(std::max(x0, x0 + ex));
+      lo_y.push_back(std::min(y0, y0 + ey)), hi_y.push_back(std::max(y0, y0 + ey));
+    }
+  }
+};
+
+// The exact distance from n points to the nearest of the walls whose
+// bounding box comes within `within` of the points' box (the others are
+// farther than that from every point); at least `within` when none does.
+// Returns whether any wall came that near.
+NORM_CRITIC bool wall_distance(const NearWalls& walls, const float* X, const float* Y, int n, float within,
+                               float* out) {
+  float b[4];
+  detail::bounds(X, Y, n, b);
+  bool any = false;
+  for (int k = 0; k < n; ++k) out[k] = within * within;
+  for (std::size_t j = 0; j < walls.ax.size(); ++j) {
+    if (walls.lo_x[j] > b[2] + within || walls.hi_x[j] < b[0] - within || walls.lo_y[j] > b[3] + within ||
+        walls.hi_y[j] < b[1] - within)
+      continue;
+    any = true;
+    const float ax = walls.ax[j], ay = walls.ay[j], dx = walls.dx[j], dy = walls.dy[j], inv = walls.inv[j];
+    for (int k = 0; k < n; ++k) {
+      float rx = X[k] - ax, ry = Y[k] - ay;
+      float u = std::clamp((rx * dx + ry * dy) * inv, 0.0f, 1.0f);
+      float ex = rx - u * dx, ey = ry - u * dy;
+      out[k] = std::min(out[k], ex * ex + ey * ey);
+    }
+  }
+  if (any)
+    for (int k = 0; k < n; ++k) out[k] = std::sqrt(out[k]);
+  return any;
+}
+
 // Walls: every `wall_stride` steps, the depth inside the margin beyond the
 // robot's radius, times the weight, averaged over the trajectory (each
 // look stands for `wall_stride` steps); a clearance below the radius marks
 // the trajectory as colliding. Between two looks the clearance changes by
 // at most the distance moved (10 cm at 1 m/s), which the margin covers.
-NORM_CRITIC void obstacle_critic(const Trajectories& r, const sim::World& world, double radius,
+// The clearance is the exact distance to the near walls (NearWalls), and
+// a look whose points are all beyond the margin of every wall costs
+// nothing and is skipped; on a cluttered map it is the distance field's.
+NORM_CRITIC void obstacle_critic(const Trajectories& r, const NearWalls& near, const sim::World& world, double radius,
                                  const CriticParams& p, float* cost, float* collided, float* scratch) {
-  if (world.walls.empty()) return;
+  if (world.walls.empty() || (near.ax.empty() && !near.field)) return;
   const int stride = std::max(1, p.wall_stride);
   const float rad = static_cast<float>(radius), margin = static_cast<float>(p.obstacle_margin);
   const float w = static_cast<float>(p.obstacle) * static_cast<float>(stride) / static_cast<float>(r.steps);
   for (int t = stride - 1; t < r.steps; t += stride) {
-    clearance_at(world.field, r.X(t), r.Y(t), r.n, scratch);
+    if (near.field)
+      clearance_at(world.field, r.X(t), r.Y(t), r.n, scratch);
+    else if (!wall_distance(near, r.X(t), r.Y(t), r.n, rad + margin, scratch))
+      continue;
     for (int k = 0; k < r.n; ++k) {
       cost[k] += w * std::max(0.0f, margin - (scratch[k] - rad));
       collided[k] = std::max(collided[k], scratch[k] < rad ? 1.0f : 0.0f);
@@ -226,67 +323,118 @@ NORM_CRITIC void obstacle_critic(const Trajectories& r, const sim::World& world,
   }
 }
 
-// People: every `people_stride` steps, each person's personal space where
-// they will be then (rolled forward at their velocity for at most
-// `predict_for` seconds): an asymmetric Gaussian, sigma `social_front` (+
+// The people as the social critic scores them, prepared once a cycle
+// (the same for every block of samples): each person's frame and reach,
+// the looks (steps that score the Gaussian, contacts or both) and where
+// each person will be at each look (rolled forward at their velocity for
+// at most `predict_for` seconds, then held).
+struct PeopleLooks {
+  struct Person {
+    float ax, ay;           // unit vector of their walk (+x when standing)
+    float fax, fay;         // |ax|, |ay|
+    float inv_front, rr;    // 1 / (2 sigma_front^2); (the two radii + the margin)^2
+  };
+  struct Look {
+    int t;
+    bool gauss, touch;
+  };
+  std::vector<Person> people;
+  std::vector<Look> looks;
+  std::vector<float> bx, by;  // [person * looks.size() + look]
+  int steps = 0;
+
+  void prepare(const std::vector<PersonTrack>& tracks, double radius, const CriticParams& p, int steps_, float dt) {
+    steps = steps_;
+    people.clear(), looks.clear(), bx.clear(), by.clear();
+    const int stride = std::max(1, p.people_stride), cstride = std::max(1, p.contact_stride);
+    for (int t = std::min(stride, cstride) - 1; t < steps; t += std::min(stride, cstride)) {
+      bool gauss = (t + 1) % stride == 0, touch = (t + 1) % cstride == 0;
+      if (gauss || touch) looks.push_back({t, gauss, touch});
+    }
+    for (const PersonTrack& b : tracks) {
+      double speed = sim::length(b.vel);
+      bool walking = speed > 0.05;
+      float ax = walking ? static_cast<float>(b.vel.x / speed) : 1.0f, ay = walking ? static_cast<float>(b.vel.y / speed) : 0.0f;
+      double front = walking ? p.social_front + p.social_front_per_speed * speed : p.social_rear;
+      double reach = radius + b.radius + p.contact_margin;
+      people.push_back({ax, ay, std::fabs(ax), std::fabs(ay), static_cast<float>(1 / (2 * front * front)),
+                        static_cast<float>(reach * reach)});
+      for (const Look& l : looks) {
+        double ahead = std::min((l.t + 1) * static_cast<double>(dt), p.predict_for);
+        bx.push_back(static_cast<float>(b.pos.x + b.vel.x * ahead));
+        by.push_back(static_cast<float>(b.pos.y + b.vel.y * ahead));
+      }
+    }
+  }
+};
+
+// People: at each look, each person's personal space where they will be
+// then (PeopleLooks): an asymmetric Gaussian, sigma `social_front` (+
 // `social_front_per_speed` per m/s) ahead of a walking person and
 // `social_rear` behind and to a standing one's front, `social_side` to the
-// sides; times the weight, averaged over the trajectory. Every
-// `contact_stride` steps, nearer than the two radii plus `contact_margin`
-// marks the trajectory as colliding. A look at a block of samples all of
-// whose points lie where the Gaussian is cut off and no contact is
-// possible (a bounding-box test in the person's frame) is skipped: it
-// would add exactly nothing.
-NORM_CRITIC void social_critic(const Trajectories& r, const std::vector<PersonTrack>& people, double radius,
-                               const CriticParams& p, float* cost, float* collided) {
-  const int stride = std::max(1, p.people_stride), cstride = std::max(1, p.contact_stride);
+// sides; times the weight, averaged over the trajectory (a Gaussian every
+// `people_stride` steps). Every `contact_stride` steps, nearer than the
+// two radii plus `contact_margin` marks the trajectory as colliding. A
+// look at a block of samples all of whose points lie where the Gaussian
+// is cut off and no contact is possible (a bounding-box test in the
+// person's frame) is skipped: it would add exactly nothing.
+NORM_CRITIC void social_critic(const Trajectories& r, const PeopleLooks& pl, const CriticParams& p, float* cost,
+                               float* collided) {
+  if (pl.people.empty()) return;
+  const int stride = std::max(1, p.people_stride);
   const float w = static_cast<float>(p.social) * static_cast<float>(stride) / static_cast<float>(r.steps);
   const float cut = static_cast<float>(p.social_cutoff);
   const float inv_side = static_cast<float>(1 / (2 * p.social_side * p.social_side));
   const float inv_rear = static_cast<float>(1 / (2 * p.social_rear * p.social_rear));
-  // each look's bounding box of the block (the same for every person)
-  const int looks = std::min(stride, cstride);
-  std::vector<float> box(static_cast<std::size_t>(4 * (r.steps / looks + 1)));
-  for (int t = looks - 1, i = 0; t < r.steps; t += looks, i += 4) detail::bounds(r.X(t), r.Y(t), r.n, &box[static_cast<std::size_t>(i)]);
-  for (const PersonTrack& b : people) {
-    double speed = sim::length(b.vel);
-    bool walking = speed > 0.05;
-    float ax = walking ? static_cast<float>(b.vel.x / speed) : 1.0f, ay = walking ? static_cast<float>(b.vel.y / speed) : 0.0f;
-    double front = walking ? p.social_front + p.social_front_per_speed * speed : p.social_rear;
-    float inv_front = static_cast<float>(1 / (2 * front * front));
-    double reach = radius + b.radius + p.contact_margin;
-    float rr = static_cast<float>(reach * reach);
-    for (int t = looks - 1; t < r.steps; t += looks) {
-      bool gauss = (t + 1) % stride == 0, touch = (t + 1) % cstride == 0;
-      if (!gauss && !touch) continue;
-      double ahead = std::min((t + 1) * static_cast<double>(r.dt), p.predict_for);
-      float bx = static_cast<float>(b.pos.x + b.vel.x * ahead), by = static_cast<float>(b.pos.y + b.vel.y * ahead);
-      const float* X = r.X(t);
-      const float* Y = r.Y(t);
-      // the block's bounding box, in the person's frame
-      const float* bb = &box[static_cast<std::size_t>(4 * (t / looks))];
-      float x0 = bb[0], y0 = bb[1], x1 = bb[2], y1 = bb[3];
-      float a0 = 1e30f, a1 = -1e30f, s0 = 1e30f, s1 = -1e30f;
-      for (float cx : {x0, x1})
-        for (float cy : {y0, y1}) {
-          float along = (cx - bx) * ax + (cy - by) * ay, side = (cy - by) * ax - (cx - bx) * ay;
-          a0 = std::min(a0, along), a1 = std::max(a1, along), s0 = std::min(s0, side), s1 = std::max(s1, side);
-        }
+  // The block's bounding box at each look, as centre and half extents (1 mm
+  // of slack covers the rounding of its projection below); on the stack
+  // unless the horizon is very long.
+  const std::size_t nl = pl.looks.size();
+  constexpr std::size_t kStack = 64;
+  float stack[4 * kStack];
+  std::vector<float> heap;
+  float* box = stack;
+  if (nl > kStack) heap.resize(4 * nl), box = heap.data();
+  for (std::size_t i = 0; i < nl; ++i) {
+    float bb[4];
+    detail::bounds(r.X(pl.looks[i].t), r.Y(pl.looks[i].t), r.n, bb);
+    box[4 * i] = (bb[0] + bb[2]) * 0.5f, box[4 * i + 1] = (bb[1] + bb[3]) * 0.5f;
+    box[4 * i + 2] = (bb[2] - bb[0]) * 0.5f + 1e-3f, box[4 * i + 3] = (bb[3] - bb[1]) * 0.5f + 1e-3f;
+  }
+  for (std::size_t j = 0; j < pl.people.size(); ++j) {
+    const PeopleLooks::Person& q = pl.people[j];
+    const float ax = q.ax, ay = q.ay, inv_front = q.inv_front, rr = q.rr;
+    for (std::size_t i = 0; i < nl; ++i) {
+      const float bx = pl.bx[j * nl + i], by = pl.by[j * nl + i];
+      const float* c = box + 4 * i;
+      // the block's box in the person's frame: its centre's coordinates
+      // plus and minus the half extents projected on each axis
+      float dxc = c[0] - bx, dyc = c[1] - by;
+      float along = dxc * ax + dyc * ay, side = dyc * ax - dxc * ay;
+      float ha = c[2] * q.fax + c[3] * q.fay, hs = c[2] * q.fay + c[3] * q.fax;
+      float a0 = along - ha, a1 = along + ha, s0 = side - hs, s1 = side + hs;
       float an = a0 > 0 ? a0 : (a1 < 0 ? a1 : 0.0f), sn = s0 > 0 ? s0 : (s1 < 0 ? s1 : 0.0f);
       float e_low = (an > 0 ? an * an * inv_front : an * an * inv_rear) + sn * sn * inv_side;
       float d_low = an * an + sn * sn;  // a lower bound of the squared distance
-      gauss = gauss && e_low <= cut;
-      touch = touch && d_low < rr;
-      if (gauss) {
+      bool gauss = pl.looks[i].gauss && e_low <= cut, touch = pl.looks[i].touch && d_low < rr;
+      if (!gauss && !touch) continue;
+      const float* X = r.X(pl.looks[i].t);
+      const float* Y = r.Y(pl.looks[i].t);
+      auto gaussian = [&](int k, float dx, float dy) {
+        float al = dx * ax + dy * ay, sd = dy * ax - dx * ay;
+        float fa = std::max(al, 0.0f), ba = std::min(al, 0.0f);
+        float e = fa * fa * inv_front + ba * ba * inv_rear + sd * sd * inv_side;
+        cost[k] += e > cut ? 0.0f : w * detail::exp_neg(e);
+      };
+      if (gauss && touch)  // one pass for both
         for (int k = 0; k < r.n; ++k) {
           float dx = X[k] - bx, dy = Y[k] - by;
-          float along = dx * ax + dy * ay, side = dy * ax - dx * ay;
-          float fa = std::max(along, 0.0f), ba = std::min(along, 0.0f);
-          float e = fa * fa * inv_front + ba * ba * inv_rear + side * side * inv_side;
-          cost[k] += e > cut ? 0.0f : w * detail::exp_neg(e);
+          gaussian(k, dx, dy);
+          collided[k] = std::max(collided[k], dx * dx + dy * dy < rr ? 1.0f : 0.0f);
         }
-      }
-      if (touch)
+      else if (gauss)
+        for (int k = 0; k < r.n; ++k) gaussian(k, X[k] - bx, Y[k] - by);
+      else
         for (int k = 0; k < r.n; ++k) {
           float dx = X[k] - bx, dy = Y[k] - by;
           collided[k] = std::max(collided[k], dx * dx + dy * dy < rr ? 1.0f : 0.0f);
@@ -346,9 +494,8 @@ NORM_CRITIC void path_angle_critic(const Trajectories& r, Vec2 target, const Cri
   const float tx = static_cast<float>(target.x), ty = static_cast<float>(target.y), w = static_cast<float>(p.path_angle);
   for (int k = 0; k < r.n; ++k) {
     float gx = tx - X[k], gy = ty - Y[k], d = std::sqrt(gx * gx + gy * gy);
-    if (d < 1e-6f) continue;
-    float c = std::clamp((r.end_c[k] * gx + r.end_s[k] * gy) / d, -1.0f, 1.0f);
-    cost[k] += w * std::acos(c);
+    float c = std::clamp((r.end_c[k] * gx + r.end_s[k] * gy) / std::max(d, 1e-6f), -1.0f, 1.0f);
+    cost[k] += d < 1e-6f ? 0.0f : w * detail::acos_f(c);
   }
 }
 
@@ -359,7 +506,7 @@ NORM_CRITIC void goal_angle_critic(const Trajectories& r, double goal_heading, c
   const float gc = static_cast<float>(std::cos(goal_heading)), gs = static_cast<float>(std::sin(goal_heading));
   const float w = static_cast<float>(p.goal_angle);
   for (int k = 0; k < r.n; ++k)
-    cost[k] += w * std::acos(std::clamp(r.end_c[k] * gc + r.end_s[k] * gs, -1.0f, 1.0f));
+    cost[k] += w * detail::acos_f(std::clamp(r.end_c[k] * gc + r.end_s[k] * gs, -1.0f, 1.0f));
 }
 
 }  // namespace norm::nav

@@ -2,6 +2,8 @@
 // hand on a few trajectories laid out by hand.
 #include "nav/critics.h"
 
+#include "sim/random.h"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -35,6 +37,15 @@ struct Layout {
   std::vector<float> zeros() const { return std::vector<float>(static_cast<std::size_t>(n), 0.0f); }
 };
 
+// The social critic as the controller runs it: the people prepared for the
+// layout's horizon (PeopleLooks), then the block scored; robot radius 0.3 m.
+void score_people(const Layout& l, const std::vector<PersonTrack>& people, const CriticParams& p,
+                  std::vector<float>& cost, std::vector<float>& hit) {
+  PeopleLooks looks;
+  looks.prepare(people, 0.3, p, l.steps, 0.05f);
+  social_critic(l.view(), looks, p, cost.data(), hit.data());
+}
+
 }  // namespace
 
 TEST_CASE("goal critic: the weight times the end's distance to the target") {
@@ -65,23 +76,97 @@ TEST_CASE("path critic: the mean distance to the plan's segments, every path_str
 
 TEST_CASE("obstacle critic: the depth inside the margin, and a collision below the radius") {
   sim::World w;
-  w.walls = {{{-10, 0}, {10, 0}}};
+  w.walls = {{{-10, 0}, {10, 0}}, {{-10, 30}, {10, 30}}};  // the second is beyond reach
   w.finish();
   CriticParams p;
   p.obstacle = 16, p.obstacle_margin = 0.4, p.wall_stride = 2;
   // 4 steps: looks at steps 1 and 3, each for 2 of the 4, so the mean depth is the depth
-  Layout l({{0, 0.5}, {0, 2.0}, {0, 0.2}}, 4);
-  std::vector<float> cost = l.zeros(), hit = l.zeros(), scratch = l.zeros();
-  obstacle_critic(l.view(), w, 0.3, p, cost.data(), hit.data(), scratch.data());
-  CHECK(cost[0] == doctest::Approx(16 * 0.2).epsilon(1e-4));  // 0.5 from the wall: 0.2 inside 0.3 + 0.4
-  CHECK(cost[1] == 0);                                       // beyond the margin
-  CHECK(cost[2] == doctest::Approx(16 * 0.5).epsilon(1e-4));
-  CHECK(hit[0] == 0);
-  CHECK(hit[1] == 0);
-  CHECK(hit[2] == 1);  // 0.2 m from the wall, radius 0.3
+  Layout l({{0, 0.5}, {0, 2.0}, {0, 0.2}, {10.4, 0}}, 4);
+  NearWalls near;
+  near.select(w.walls, {0, 1}, 5.0);
+  CHECK(near.ax.size() == 1);
+  CHECK_FALSE(near.field);
+  // the exact distance to the near walls, and (a map too cluttered for
+  // that) the distance field: the same costs
+  for (bool field : {false, true}) {
+    CAPTURE(field);
+    near.field = field;
+    std::vector<float> cost = l.zeros(), hit = l.zeros(), scratch = l.zeros();
+    obstacle_critic(l.view(), near, w, 0.3, p, cost.data(), hit.data(), scratch.data());
+    CHECK(cost[0] == doctest::Approx(16 * 0.2).epsilon(1e-4));  // 0.5 from the wall: 0.2 inside 0.3 + 0.4
+    CHECK(cost[1] == 0);                                       // beyond the margin
+    CHECK(cost[2] == doctest::Approx(16 * 0.5).epsilon(1e-4));
+    CHECK(cost[3] == doctest::Approx(16 * 0.3).epsilon(1e-4));  // 0.4 beyond the wall's end
+    CHECK(hit[0] == 0);
+    CHECK(hit[1] == 0);
+    CHECK(hit[2] == 1);  // 0.2 m from the wall, radius 0.3
+    CHECK(hit[3] == 0);
+  }
+  // a block whose points are all beyond every wall's margin: nothing
+  Layout far({{0, 2.0}, {3, 1.5}}, 4);
+  near.field = false;
+  std::vector<float> cost = far.zeros(), hit = far.zeros(), scratch = far.zeros();
+  obstacle_critic(far.view(), near, w, 0.3, p, cost.data(), hit.data(), scratch.data());
+  CHECK(cost[0] == 0);
+  CHECK(cost[1] == 0);
   std::vector<float> none = l.zeros();
-  obstacle_critic(l.view(), sim::World{}, 0.3, p, none.data(), hit.data(), scratch.data());
+  NearWalls empty;
+  obstacle_critic(l.view(), empty, sim::World{}, 0.3, p, none.data(), hit.data(), scratch.data());
   CHECK(none[0] == 0);  // no walls, no cost
+}
+
+TEST_CASE("near walls: the walls within reach, and the field when there are too many") {
+  std::vector<sim::Segment> walls;
+  for (int i = 0; i < 40; ++i) walls.push_back({{static_cast<double>(i), -1}, {static_cast<double>(i), 1}});
+  NearWalls near;
+  near.select(walls, {0, 0}, 3.5);  // the walls at x = 0, 1, 2, 3
+  CHECK(near.ax.size() == 4);
+  CHECK_FALSE(near.field);
+  near.select(walls, {20, 0}, 100);
+  CHECK(near.field);
+  near.select(walls, {-50, 0}, 3);
+  CHECK(near.ax.empty());
+  CHECK_FALSE(near.field);
+}
+
+double uni(sim::Random& r, double lo, double hi) { return lo + (hi - lo) * r.uniform(); }
+
+// The exact distance (the critic's usual form) against the distance
+// field's bilinear interpolation (its form on a cluttered map), on random
+// points near office-like walls. The distance is 1-Lipschitz, so a
+// bilinear interpolant of its corner values is off by at most half a
+// cell's diagonal (3.5 cm at 5 cm cells); most points are far closer, the
+// largest gaps at the kinks (ridges between walls, ends of walls).
+TEST_CASE("wall distance: the exact form and the distance field agree on random points") {
+  sim::World w;
+  w.walls = {{{0, 0}, {20, 0}}, {{0, 3}, {8, 3}}, {{9.5, 3}, {20, 3}}, {{8, 3}, {8, 6}}, {{9.5, 3}, {9.5, 6}},
+             {{4, 0.8}, {4.6, 1.2}}};
+  w.finish();
+  NearWalls near;
+  near.select(w.walls, {10, 1.5}, 30);
+  REQUIRE(near.ax.size() == w.walls.size());
+  sim::Random rng(7);
+  const int n = 128;
+  double worst = 0;
+  int compared = 0;
+  for (int round = 0; round < 200; ++round) {
+    std::vector<float> X(n), Y(n), exact(n), field(n);
+    double cx = uni(rng, 1, 19), cy = uni(rng, 0.2, 5), spread = uni(rng, 0.05, 2);
+    for (int k = 0; k < n; ++k)
+      X[static_cast<std::size_t>(k)] = static_cast<float>(cx + uni(rng, -spread, spread)),
+      Y[static_cast<std::size_t>(k)] = static_cast<float>(cy + uni(rng, -spread, spread));
+    if (!wall_distance(near, X.data(), Y.data(), n, 0.7f, exact.data())) continue;
+    clearance_at(w.field, X.data(), Y.data(), n, field.data());
+    for (int k = 0; k < n; ++k) {
+      float e = exact[static_cast<std::size_t>(k)];
+      if (e >= 0.7f) continue;  // beyond the margin the critic reads neither
+      ++compared;
+      worst = std::max(worst, static_cast<double>(std::fabs(e - field[static_cast<std::size_t>(k)])));
+    }
+  }
+  MESSAGE("compared " << compared << " points, largest difference " << worst << " m");
+  CHECK(compared > 5000);
+  CHECK(worst <= w.field.config().resolution * std::sqrt(0.5));
 }
 
 TEST_CASE("social critic: an asymmetric Gaussian around where each person will be") {
@@ -93,7 +178,7 @@ TEST_CASE("social critic: an asymmetric Gaussian around where each person will b
   SUBCASE("standing: sigma 0.5 all round") {
     Layout l({{0, 0}, {0, 0.5}, {-0.5, 0}, {0.5, 0}, {5, 5}}, 2);
     std::vector<float> cost = l.zeros(), hit = l.zeros();
-    social_critic(l.view(), {{{0, 0}, {0, 0}, 0.25}}, 0.3, p, cost.data(), hit.data());
+    score_people(l, {{{0, 0}, {0, 0}, 0.25}}, p, cost, hit);
     CHECK(cost[0] == doctest::Approx(8.0));
     CHECK(cost[1] == doctest::Approx(8 * e05).epsilon(1e-5));  // one sigma to the side
     CHECK(cost[2] == doctest::Approx(8 * e05).epsilon(1e-5));  // behind
@@ -106,7 +191,7 @@ TEST_CASE("social critic: an asymmetric Gaussian around where each person will b
   SUBCASE("walking at 1 m/s: 2 m ahead, 0.5 m behind, measured from 0.1 s on") {
     Layout l({{2.1, 0}, {-0.4, 0}, {-1.9, 0}}, 2);
     std::vector<float> cost = l.zeros(), hit = l.zeros();
-    social_critic(l.view(), {{{0, 0}, {1, 0}, 0.25}}, 0.3, p, cost.data(), hit.data());
+    score_people(l, {{{0, 0}, {1, 0}, 0.25}}, p, cost, hit);
     CHECK(cost[0] == doctest::Approx(8 * e05).epsilon(1e-5));  // 2 m ahead of (0.1, 0)
     CHECK(cost[1] == doctest::Approx(8 * e05).epsilon(1e-5));  // 0.5 m behind it
     CHECK(cost[2] == doctest::Approx(8 * std::exp(-8.0)).epsilon(1e-4));  // 2 m behind: 4 sigma
@@ -118,13 +203,13 @@ TEST_CASE("social critic: an asymmetric Gaussian around where each person will b
     p.predict_for = 0.05;  // the look at 0.1 s sees them where they are at 0.05 s
     Layout l({{2.05, 0}}, 2);
     std::vector<float> cost = l.zeros(), hit = l.zeros();
-    social_critic(l.view(), {{{0, 0}, {1, 0}, 0.25}}, 0.3, p, cost.data(), hit.data());
+    score_people(l, {{{0, 0}, {1, 0}, 0.25}}, p, cost, hit);
     CHECK(cost[0] == doctest::Approx(8 * e05).epsilon(1e-5));
   }
   SUBCASE("each person adds") {
     Layout l({{0, 0}}, 2);
     std::vector<float> cost = l.zeros(), hit = l.zeros();
-    social_critic(l.view(), {{{0, 0}, {0, 0}, 0.25}, {{0, 0.5}, {0, 0}, 0.25}}, 0.3, p, cost.data(), hit.data());
+    score_people(l, {{{0, 0}, {0, 0}, 0.25}, {{0, 0.5}, {0, 0}, 0.25}}, p, cost, hit);
     CHECK(cost[0] == doctest::Approx(8 + 8 * e05).epsilon(1e-5));
   }
 }
@@ -208,4 +293,16 @@ TEST_CASE("the critics' exponential against libm's over its range") {
   CHECK(detail::exp_neg(0) == 1.0f);
   CHECK(detail::exp_neg(1e6f) == detail::exp_neg(80.0f));  // capped, never subnormal
   CHECK(std::isnormal(detail::exp_neg(1e6f)));
+}
+
+TEST_CASE("the critics' arc cosine against libm's over [-1, 1]") {
+  double worst = 0;
+  for (int i = -100000; i <= 100000; ++i) {
+    float x = static_cast<float>(i) * 1e-5f;
+    worst = std::max(worst, std::fabs(static_cast<double>(detail::acos_f(x)) - std::acos(static_cast<double>(x))));
+  }
+  MESSAGE("largest absolute error " << worst << " rad");
+  CHECK(worst < 2e-6);
+  CHECK(detail::acos_f(1.0f) == 0.0f);
+  CHECK(detail::acos_f(2.0f) == 0.0f);  // clamped
 }

@@ -1,6 +1,6 @@
-// MPPI, as named steps (nav/mppi.h): the controls of every sample held as
-// Eigen arrays (samples x time), the sampling, rollout and critics as one
-// vectorized kernel over blocks of samples.
+// MPPI, as named steps (nav/mppi.h): the sampling, rollout, critics and
+// the softmax's sums as one vectorized kernel over blocks of samples, one
+// time step of a block's samples at a time.
 #include "nav/mppi.h"
 
 #include <Eigen/Core>
@@ -14,26 +14,26 @@
 
 namespace norm::nav {
 
-// samples x time, column-major: one time step of every sample is contiguous,
-// so each step is computed for all samples at once (vectorized).
-using Batch = Eigen::Array<float, Eigen::Dynamic, Eigen::Dynamic>;
-
 namespace {
 
-// The kernel works on blocks of this many samples: it samples, rolls out
-// and scores a block from start to end, with the block's noise and
-// positions in a scratch of its own (about 115 KB at 56 steps: it stays
-// in the core's cache, where batches of every sample
-// would not), allocated once per call, so nothing is shared between
-// threads. Only the reachable controls (for the weighted average) and the
-// costs are written out.
+// The kernel works on blocks of this many samples: it samples, rolls out,
+// scores and weighs a block from start to end, with the block's speeds
+// and positions in a scratch of its own (about 115 KB at 56 steps: it stays
+// in the core's cache, where batches of every sample would not),
+// allocated once per call, so nothing is shared between threads. What
+// leaves a block is its share of the softmax: its best cost and its
+// weighted sums (BlockSums), so no batch of every sample's controls is
+// ever written.
 constexpr int kBlock = 128;
 
 // The kernel is compiled three times, for AVX-512, AVX2 and the portable
 // baseline, and the loader picks one by the processor's features (GCC's
 // function multi-versioning; an "arch=" clone would match the processor's
-// model only). Floating-point contraction is off (ISO C++) and the loops
-// are elementwise, so every version gives the same numbers.
+// model only). The AVX2 and AVX-512 versions fuse multiply-adds (GCC
+// contracts a * b + c where the instruction set has FMA), which the
+// portable one cannot: on a processor without AVX2 the commands differ in
+// the last bits (the same on every run there). -ffp-contract=off would
+// make all three agree, at 10-15 % of the cycle.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 #define NORM_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
@@ -51,81 +51,86 @@ struct KernelArgs {
   sim::RobotLimits robot;
   float dt = 0.05f;
   int steps = 0;
-  long K = 0;
-  float *v = nullptr, *w = nullptr;  // out: the reachable controls, samples x steps
   // 5. scoring
   const sim::World* world = nullptr;
+  const NearWalls* walls = nullptr;
   const CriticParams* p = nullptr;
-  const std::vector<PersonTrack>* people = nullptr;
+  const PeopleLooks* people = nullptr;
   const std::vector<Vec2>* local = nullptr;
   Vec2 target;
   double radius = 0.3, admissible = 1, goal_heading = 0;
   bool path_angle = false, goal_angle = false;
   float iv = 1, iw = 1, gamma = 0;  // the control cost: gamma sum_t (u_v eps_v iv + u_w eps_w iw)
-  float* cost = nullptr;            // out
+  // 6. the softmax's share of each block (out): see BlockSums
+  float inv_temperature = 1;
+  float* sums = nullptr;
+};
+
+// A block's share of the softmax, relative to its own best cost c0: with
+// e_k = exp(-(c_k - c0) / lambda) (0 below e^-80, which would be a
+// subnormal float), S = sum e_k, Q = sum e_k^2, and the e-weighted sums of
+// the speeds the base reaches at each step. update() scales the blocks to
+// the best of all and divides, which gives the softmax average of every
+// sample whatever the blocks are (an online softmax).
+struct BlockSums {
+  float* f;  // [c0, S, Q, sum e v (steps), sum e w (steps)]
+  int steps;
+  float& best() { return f[0]; }
+  float& S() { return f[1]; }
+  float& Q() { return f[2]; }
+  float* v() { return f + 3; }
+  float* w() { return f + 3 + steps; }
+  static std::size_t size(int steps) { return static_cast<std::size_t>(3 + 2 * steps); }
 };
 
 struct Scratch {
   std::vector<float> mem;
-  float *eps_v, *eps_w, *x, *y, *end_c, *end_s;
-  explicit Scratch(int steps) : mem(static_cast<std::size_t>((4 * steps + 2) * kBlock)) {
+  float *x, *y, *v, *w, *end_c, *end_s, *control, *cost;
+  explicit Scratch(int steps) : mem(static_cast<std::size_t>((4 * steps + 4) * kBlock)) {
     float* m = mem.data();
     std::size_t block = static_cast<std::size_t>(steps * kBlock);
-    eps_v = m, eps_w = m + block, x = m + 2 * block, y = m + 3 * block;
-    end_c = m + 4 * block, end_s = end_c + kBlock;
+    x = m, y = m + block, v = m + 2 * block, w = m + 3 * block;
+    end_c = m + 4 * block, end_s = end_c + kBlock, control = end_s + kBlock, cost = control + kBlock;
   }
 };
 
-// 3. Step t's noise of samples [k0, k0 + n) (AR(1) from step t - 1's) and
-// their controls within the limits. Sample 0 is the optimum itself.
-NORM_CRITIC void sample_block(const KernelArgs& a, Scratch& b, int k0, int n) {
+// 3. and 4., one time step of samples [k0, k0 + n) at a time: step t's
+// noise (AR(1) from step t - 1's), the controls within the limits and
+// their control cost; then the differential drive rolled forward with the
+// base's acceleration limits, the sampled controls replaced by the speeds
+// the base would reach. Sample 0 is the optimum itself. One pass, so that
+// the noise and the state stay in registers and the first cache level.
+NORM_CRITIC void sample_and_roll(const KernelArgs& a, Scratch& b, int k0, int n) {
   const float gv = a.sv * a.fresh, gw = a.sw * a.fresh;
-  for (int t = 0; t < a.steps; ++t) {
-    const float* nv = a.noise + a.off_v[t] + k0;
-    const float* nw = a.noise + a.off_w[t] + k0;
-    float* ev = b.eps_v + t * n;
-    float* ew = b.eps_w + t * n;
-    if (t == 0) {  // from the optimum itself: near steps vary least, as the base can follow
-      for (int k = 0; k < n; ++k) ev[k] = nv[k] * gv, ew[k] = nw[k] * gw;
-    } else {
-      const float* pv = ev - n;
-      const float* pw = ew - n;
-      for (int k = 0; k < n; ++k) ev[k] = pv[k] * a.rho + nv[k] * gv, ew[k] = pw[k] * a.rho + nw[k] * gw;
-    }
-    if (k0 == 0) ev[0] = ew[0] = 0;
-    float* vt = a.v + t * a.K + k0;
-    float* wt = a.w + t * a.K + k0;
-    const float uv = a.u_v[t], uw = a.u_w[t];
-    for (int k = 0; k < n; ++k) {
-      vt[k] = std::clamp(ev[k] + uv, a.vmin, a.vmax);
-      wt[k] = std::clamp(ew[k] + uw, -a.wmax, a.wmax);
-    }
-  }
-}
-
-// 4. Rolls the block through the differential drive with the base's
-// acceleration limits, one time step for all its samples at a time; the
-// sampled controls are replaced by the speeds the base would reach.
-NORM_CRITIC void rollout_block(const KernelArgs& a, Scratch& b, int k0, int n) {
   const float dt = a.dt, up = static_cast<float>(a.robot.accel) * dt, down = static_cast<float>(a.robot.decel) * dt,
               turn = static_cast<float>(a.robot.alpha) * dt;
-  float pv[kBlock], pw[kBlock], px[kBlock], py[kBlock], c[kBlock], sn[kBlock];
+  // the state in arrays of the function's own; the step's speeds and
+  // positions go to the scratch, which aliases none of them (ivdep: the
+  // compiler cannot know, and would not vectorize the step)
+  float ev[kBlock], ew[kBlock], pv[kBlock], pw[kBlock], px[kBlock], py[kBlock], c[kBlock], sn[kBlock], ctrl[kBlock];
   const float v0 = static_cast<float>(a.s.v), w0 = static_cast<float>(a.s.omega), x0 = static_cast<float>(a.s.pos.x),
               y0 = static_cast<float>(a.s.pos.y), c0 = std::cos(static_cast<float>(a.s.heading)),
               s0 = std::sin(static_cast<float>(a.s.heading));
-  for (int k = 0; k < n; ++k) pv[k] = v0, pw[k] = w0, px[k] = x0, py[k] = y0, c[k] = c0, sn[k] = s0;
+  for (int k = 0; k < n; ++k)
+    pv[k] = v0, pw[k] = w0, px[k] = x0, py[k] = y0, c[k] = c0, sn[k] = s0, ev[k] = ew[k] = ctrl[k] = 0;
   for (int t = 0; t < a.steps; ++t) {
-    float* vt = a.v + t * a.K + k0;
-    float* wt = a.w + t * a.K + k0;
-    float* xt = b.x + t * n;
-    float* yt = b.y + t * n;
+    const float* nv = a.noise + a.off_v[t] + k0;
+    const float* nw = a.noise + a.off_w[t] + k0;
+    // the first step from the optimum itself: near steps vary least, as the base can follow
+    const float rho = t == 0 ? 0.0f : a.rho;
+    for (int k = 0; k < n; ++k) ev[k] = ev[k] * rho + nv[k] * gv, ew[k] = ew[k] * rho + nw[k] * gw;
+    if (k0 == 0) ev[0] = ew[0] = 0;
+    const float uv = a.u_v[t], uw = a.u_w[t];
+    const float cv = a.gamma * uv * a.iv, cw = a.gamma * uw * a.iw;
+    float *vt = b.v + t * n, *wt = b.w + t * n, *xt = b.x + t * n, *yt = b.y + t * n;
+#pragma GCC ivdep
     for (int k = 0; k < n; ++k) {
-      // speeding up (|vt| > |pv|) is bounded by `up`, slowing by `down`
-      float step = std::fabs(vt[k]) > std::fabs(pv[k]) ? up : down;
-      pv[k] += std::clamp(vt[k] - pv[k], -step, step);
-      pw[k] += std::clamp(wt[k] - pw[k], -turn, turn);
-      vt[k] = pv[k];
-      wt[k] = pw[k];
+      ctrl[k] += ev[k] * cv + ew[k] * cw;
+      float sv = std::clamp(ev[k] + uv, a.vmin, a.vmax), sw = std::clamp(ew[k] + uw, -a.wmax, a.wmax);
+      // speeding up (|sv| > |pv|) is bounded by `up`, slowing by `down`
+      float step = std::fabs(sv) > std::fabs(pv[k]) ? up : down;
+      pv[k] += std::clamp(sv - pv[k], -step, step);
+      pw[k] += std::clamp(sw - pw[k], -turn, turn);
       // the heading turns by pw dt (small angle: a short series)
       float an = pw[k] * dt, a2 = an * an;
       float ca = 1 - a2 * 0.5f, sa = an * (1 - a2 * (1.0f / 6));
@@ -134,44 +139,75 @@ NORM_CRITIC void rollout_block(const KernelArgs& a, Scratch& b, int k0, int n) {
       c[k] = nc;
       px[k] += pv[k] * c[k] * dt;
       py[k] += pv[k] * sn[k] * dt;
-      xt[k] = px[k];
-      yt[k] = py[k];
+      vt[k] = pv[k], wt[k] = pw[k], xt[k] = px[k], yt[k] = py[k];
     }
   }
-  for (int k = 0; k < n; ++k) b.end_c[k] = c[k], b.end_s[k] = sn[k];
+  for (int k = 0; k < n; ++k) b.end_c[k] = c[k], b.end_s[k] = sn[k], b.control[k] = ctrl[k];
 }
 
 // 5. Every critic, and the control cost, for the block.
-NORM_CRITIC void score_block(const KernelArgs& a, Scratch& b, int k0, int n) {
-  Trajectories r{b.x, b.y, a.v + k0, b.end_c, b.end_s, n, a.steps, n, a.dt, a.K, static_cast<float>(a.s.v)};
-  float cost[kBlock] = {}, collided[kBlock] = {}, scratch[kBlock];
+NORM_CRITIC void score_block(const KernelArgs& a, Scratch& b, int n) {
+  Trajectories r{b.x, b.y, b.v, b.end_c, b.end_s, n, a.steps, n, a.dt, n, static_cast<float>(a.s.v)};
+  float cost[kBlock], collided[kBlock] = {}, scratch[kBlock];
+  for (int k = 0; k < n; ++k) cost[k] = b.control[k];
   const CriticParams& p = *a.p;
   goal_critic(r, a.target, p, cost);
   path_critic(r, *a.local, p, cost, scratch);
-  obstacle_critic(r, *a.world, a.radius, p, cost, collided, scratch);
-  social_critic(r, *a.people, a.radius, p, cost, collided);
+  obstacle_critic(r, *a.walls, *a.world, a.radius, p, cost, collided, scratch);
+  social_critic(r, *a.people, p, cost, collided);
   collision_critic(n, collided, p, cost);
   motion_critic(r, a.admissible, p, cost);
   acceleration_critic(r, p, cost);
   if (a.path_angle) path_angle_critic(r, a.target, p, cost);
   if (a.goal_angle) goal_angle_critic(r, a.goal_heading, p, cost);
-  for (int t = 0; t < a.steps; ++t) {
-    const float* ev = b.eps_v + t * n;
-    const float* ew = b.eps_w + t * n;
-    const float cv = a.gamma * a.u_v[t] * a.iv, cw = a.gamma * a.u_w[t] * a.iw;
-    for (int k = 0; k < n; ++k) cost[k] += ev[k] * cv + ew[k] * cw;
-  }
-  for (int k = 0; k < n; ++k) a.cost[k0 + k] = cost[k];
+  for (int k = 0; k < n; ++k) b.cost[k] = cost[k];
 }
 
-// Samples [k0, k1): 3. sample, 4. roll out, 5. score, a block at a time.
+// sum a_k b_k over n, eight lanes at a time (a plain float sum does not
+// vectorize: its order is fixed); the same order for every block of n.
+NORM_CRITIC float dot(const float* a, const float* b, int n) {
+  float sum = 0;
+  int k = 0;
+#if defined(__GNUC__)
+  if (n >= 8) {
+    detail::f8 acc, x, y;
+    detail::load8(acc, a), detail::load8(y, b);
+    acc *= y;
+    for (k = 8; k + 8 <= n; k += 8) detail::load8(x, a + k), detail::load8(y, b + k), acc += x * y;
+    sum = ((acc[0] + acc[4]) + (acc[1] + acc[5])) + ((acc[2] + acc[6]) + (acc[3] + acc[7]));
+  }
+#endif
+  for (; k < n; ++k) sum += a[k] * b[k];
+  return sum;
+}
+
+// 6. (the block's part) Its share of the softmax: BlockSums.
+NORM_CRITIC void weigh_block(const KernelArgs& a, Scratch& b, int n, BlockSums out) {
+  float lanes[16];
+  for (int j = 0; j < 16; ++j) lanes[j] = b.cost[0];
+  int k = 0;
+  for (; k + 16 <= n; k += 16)
+    for (int j = 0; j < 16; ++j) lanes[j] = std::min(lanes[j], b.cost[k + j]);
+  for (; k < n; ++k) lanes[0] = std::min(lanes[0], b.cost[k]);
+  const float best = *std::min_element(lanes, lanes + 16);
+  float e[kBlock], one[kBlock];
+  for (k = 0; k < n; ++k) {
+    float z = (b.cost[k] - best) * a.inv_temperature;
+    e[k] = z > 80 ? 0.0f : detail::exp_neg(z);
+    one[k] = 1;
+  }
+  out.best() = best, out.S() = dot(e, one, n), out.Q() = dot(e, e, n);
+  for (int t = 0; t < a.steps; ++t) out.v()[t] = dot(e, b.v + t * n, n), out.w()[t] = dot(e, b.w + t * n, n);
+}
+
+// Samples [k0, k1): 3. sample and 4. roll out, 5. score, a block at a time.
 NORM_KERNEL void run_samples(const KernelArgs& a, int k0, int k1) {
   Scratch b(a.steps);
   for (int k = k0; k < k1; k += kBlock) {
     int n = std::min(kBlock, k1 - k);
-    sample_block(a, b, k, n);
-    rollout_block(a, b, k, n);
-    score_block(a, b, k, n);
+    sample_and_roll(a, b, k, n);
+    score_block(a, b, n);
+    weigh_block(a, b, n, BlockSums{a.sums + static_cast<std::size_t>(k / kBlock) * BlockSums::size(a.steps), a.steps});
   }
 }
 
@@ -183,8 +219,7 @@ struct Mppi::Impl {
   SpeedLimitConfig lim;
   double limit = 1.0, admissible = 1.0, admissible_rate = 0;  // m/s, m/s, m/s^2
   Eigen::ArrayXf u_v, u_w;       // the optimal sequence (time)
-  Batch v, w;                    // the sampled controls, then the speeds the base would reach
-  Eigen::ArrayXf cost, weight;   // per sample
+  std::vector<float> sums;       // each block's BlockSums
   std::vector<float> noise;      // a table of N(0, 1) draws, indexed at random each cycle
   std::vector<std::uint32_t> off_v, off_w;  // this cycle's place in the table, per step
   sim::Random rng;
@@ -195,9 +230,7 @@ struct Mppi::Impl {
     int K = cfg.samples, T = cfg.steps;
     u_v = Eigen::ArrayXf::Zero(T);
     u_w = Eigen::ArrayXf::Zero(T);
-    for (Batch* b : {&v, &w}) b->resize(K, T);
-    cost.resize(K);
-    weight.resize(K);
+    sums.resize(static_cast<std::size_t>((K + kBlock - 1) / kBlock) * BlockSums::size(T));
     off_v.resize(static_cast<std::size_t>(T));
     off_w.resize(static_cast<std::size_t>(T));
     std::size_t table = 1 << 16;  // draws; at least four times the samples
@@ -287,7 +320,9 @@ struct Mppi::Impl {
   // 4. Roll out, 5. score: over the samples split among the threads. Each
   // sample's work is its own, so the result does not depend on the split.
   std::vector<PersonTrack> near;
+  PeopleLooks looks;  // the near people at each look of the social critic
   std::vector<Vec2> local;
+  NearWalls walls;
   std::unique_ptr<WorkerPool> pool;  // threads > 1: started at the first cycle
   void prepare(const std::vector<Vec2>& path, const std::vector<sim::Body>& people, Vec2 start) {
     // Only people within reach of a trajectory matter: the robot's reach
@@ -296,6 +331,11 @@ struct Mppi::Impl {
     double reach = std::max(1.0, std::fabs(admissible) * horizon) + 3.0;
     near.clear();
     local.clear();
+    // A trajectory goes at most the base's top speed (either way) for the
+    // horizon; a wall farther than that plus the radius and the margin
+    // can cost nothing.
+    double top = std::max(cfg.robot.max_speed, cfg.robot.max_reverse) * horizon;
+    walls.select(world.walls, start, top + cfg.robot.radius + cfg.critics.obstacle_margin + 0.1);
     for (const sim::Body& b : people)
       if (sim::length(b.pos - start) < reach + sim::length(b.vel) * std::min(horizon, cfg.critics.predict_for))
         near.push_back({b.pos, b.vel, b.radius});
@@ -319,12 +359,11 @@ struct Mppi::Impl {
   void roll_and_score(const KernelArgs& a) {
     int K = cfg.samples, n = std::clamp(cfg.threads, 1, 64);
     if (n == 1) return run_samples(a, 0, K);
-    // Chunks start at multiples of 16 samples, so every sample goes through
-    // the same (vector or scalar) arithmetic as with one thread: the same
-    // result, bit for bit.
+    // Chunks start at multiples of a block, so every block holds the same
+    // samples as with one thread: the same result, bit for bit.
     if (!pool || pool->parts() != n) pool = std::make_unique<WorkerPool>(n);
     pool->run([&](int i) {
-      int k0 = (K * i / n) / 16 * 16, k1 = i + 1 == n ? K : (K * (i + 1) / n) / 16 * 16;
+      int k0 = (K * i / n) / kBlock * kBlock, k1 = i + 1 == n ? K : (K * (i + 1) / n) / kBlock * kBlock;
       run_samples(a, k0, k1);
     });
   }
@@ -332,18 +371,29 @@ struct Mppi::Impl {
   // 6. Softmax weights (and their effective sample size), the weighted
   // average, and Savitzky-Golay smoothing.
   void update() {
-    int T = cfg.steps;
-    float best = cost.minCoeff();
-    // Weights below e^-80 are 0: they would be subnormal floats, whose
-    // arithmetic is a hundred times slower, for nothing.
-    Eigen::ArrayXf z = (-(cost - best) / static_cast<float>(cfg.temperature)).max(-80.0f);
-    weight = (z > -80.0f).select(z.exp(), 0.0f);
-    weight /= weight.sum();
-    stats.ess = 1.0 / static_cast<double>(weight.square().sum());
+    int T = cfg.steps, blocks = (cfg.samples + kBlock - 1) / kBlock;
+    auto block = [&](int i) { return BlockSums{sums.data() + static_cast<std::size_t>(i) * BlockSums::size(T), T}; };
+    float best = block(0).best();
+    for (int i = 1; i < blocks; ++i) best = std::min(best, block(i).best());
+    // each block's sums scaled from its best cost to the best of all, in
+    // double (a block far behind scales by e^-100 and more)
+    std::vector<double> scale(static_cast<std::size_t>(blocks));
+    double S = 0, Q = 0;
+    for (int i = 0; i < blocks; ++i) {
+      double f = std::exp(-static_cast<double>(block(i).best() - best) / cfg.temperature);
+      scale[static_cast<std::size_t>(i)] = f;
+      S += f * static_cast<double>(block(i).S()), Q += f * f * static_cast<double>(block(i).Q());
+    }
+    stats.ess = S * S / Q;
     // The average of the sampled controls as the base would follow them.
     for (int t = 0; t < T; ++t) {
-      u_v[t] = (weight * v.col(t)).sum();
-      u_w[t] = (weight * w.col(t)).sum();
+      double sv = 0, sw = 0;
+      for (int i = 0; i < blocks; ++i) {
+        double f = scale[static_cast<std::size_t>(i)];
+        sv += f * static_cast<double>(block(i).v()[t]), sw += f * static_cast<double>(block(i).w()[t]);
+      }
+      u_v[t] = static_cast<float>(sv / S);
+      u_w[t] = static_cast<float>(sw / S);
     }
     savitzky_golay(u_v, hist_v);
     savitzky_golay(u_w, hist_w);
@@ -441,12 +491,11 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
   sa.robot = m.cfg.robot;
   sa.dt = static_cast<float>(m.cfg.dt);
   sa.steps = m.cfg.steps;
-  sa.K = m.cfg.samples;
-  sa.v = m.v.data();
-  sa.w = m.w.data();
   sa.world = &m.world;
+  sa.walls = &m.walls;
   sa.p = &p;
-  sa.people = &m.near;
+  m.looks.prepare(m.near, m.cfg.robot.radius, p, m.cfg.steps, static_cast<float>(m.cfg.dt));
+  sa.people = &m.looks;
   sa.local = &m.local;
   sa.target = target;
   sa.radius = m.cfg.robot.radius;
@@ -464,7 +513,8 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
   sa.iv = static_cast<float>(1 / (m.cfg.v_std * m.cfg.v_std));
   sa.iw = static_cast<float>(1 / (m.cfg.w_std * m.cfg.w_std));
   sa.gamma = static_cast<float>(m.cfg.gamma);
-  sa.cost = m.cost.data();
+  sa.inv_temperature = static_cast<float>(1 / m.cfg.temperature);
+  sa.sums = m.sums.data();
   m.roll_and_score(sa);
   m.update();
   m.stats.people_scored = static_cast<int>(m.near.size());

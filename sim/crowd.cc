@@ -141,11 +141,12 @@ void Crowd::step(double dt, const std::vector<Body>& others) {
   double cs = grid_cell_;
   // others[0], when given, is the robot (see step()'s comment in crowd.h)
   const std::size_t robot = others.empty() ? all_.size() : people_.size();
+  clear_.resize(people_.size());
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const Body& me = people_[i].body;
     Vec2 f = driving_force(desired_velocity(i, others), me.vel, p_);
     if (!sc_.world.walls.empty()) {
-      double c = sc_.world.field.clearance(me.pos);
+      double c = clear_[i] = sc_.world.field.clearance(me.pos);
       if (c <= me.radius + 6 * p_.wall_range) f = f + wall_force(c, sc_.world.field.gradient(me.pos), me.radius, p_);
     }
     long cx = static_cast<long>((me.pos.x - grid_origin_.x) / cs), cy = static_cast<long>((me.pos.y - grid_origin_.y) / cs);
@@ -174,7 +175,8 @@ void Crowd::step(double dt, const std::vector<Body>& others) {
       // does not get through. Near a wall, a step that would cross one is
       // not taken, and a body is kept a little off the wall's line.
       const DistanceField& f = sc_.world.field;
-      if (f.clearance(b.pos) < b.radius + length(b.vel) * dt + 0.1 && sc_.world.blocked(b.pos, next)) {
+      // (the frozen step's position: its clearance is known)
+      if (clear_[i] < b.radius + length(b.vel) * dt + 0.1 && sc_.world.blocked(b.pos, next)) {
         next = b.pos;
         b.vel = {};
       }

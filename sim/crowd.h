@@ -64,6 +64,7 @@ class Crowd {
   std::vector<Pedestrian> people_;
   std::vector<std::vector<std::size_t>> queues_;  // members, front first
   std::vector<Vec2> force_;                       // the frozen step's forces
+  std::vector<double> clear_;                     // each person's clearance in the frozen step (walls only)
   // uniform grid over all bodies (people first, then others)
   std::vector<Body> all_;
   std::vector<std::uint32_t> cell_start_, cell_items_, cell_fill_;
