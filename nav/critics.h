@@ -171,6 +171,17 @@ NORM_CRITIC void bounds(const float* X, const float* Y, int n, float* out) {
     lo_x = std::min(lo_x, X[k]), hi_x = std::max(hi_x, X[k]), lo_y = std::min(lo_y, Y[k]), hi_y = std::max(hi_y, Y[k]);
   out[0] = lo_x, out[1] = lo_y, out[2] = hi_x, out[3] = hi_y;
 }
+// best[k] = min(best[k], the squared distance from point k to the segment
+// from (ax, ay) along (dx, dy)); inv = 1 / |(dx, dy)|^2, or 0 for a point.
+NORM_CRITIC void segment_dist2_min(const float* X, const float* Y, int n, float ax, float ay, float dx, float dy,
+                                   float inv, float* best) {
+  for (int k = 0; k < n; ++k) {
+    float rx = X[k] - ax, ry = Y[k] - ay;
+    float u = std::clamp((rx * dx + ry * dy) * inv, 0.0f, 1.0f);
+    float ex = rx - u * dx, ey = ry - u * dy;
+    best[k] = std::min(best[k], ex * ex + ey * ey);
+  }
+}
 }  // namespace detail
 
 // Goal: the distance from each trajectory's end to the target, times the weight.
@@ -204,12 +215,7 @@ NORM_CRITIC void path_critic(const Trajectories& r, const std::vector<Vec2>& loc
       float ax = static_cast<float>(local[j - 1].x), ay = static_cast<float>(local[j - 1].y);
       float dx = static_cast<float>(local[j].x) - ax, dy = static_cast<float>(local[j].y) - ay;
       float len2 = dx * dx + dy * dy, inv = len2 > 0 ? 1 / len2 : 0;
-      for (int k = 0; k < r.n; ++k) {
-        float rx = X[k] - ax, ry = Y[k] - ay;
-        float u = std::clamp((rx * dx + ry * dy) * inv, 0.0f, 1.0f);
-        float ex = rx - u * dx, ey = ry - u * dy;
-        best[k] = std::min(best[k], ex * ex + ey * ey);
-      }
+      detail::segment_dist2_min(X, Y, r.n, ax, ay, dx, dy, inv, best);
     }
     for (int k = 0; k < r.n; ++k) cost[k] += w * std::sqrt(best[k]);
   }
@@ -284,13 +290,7 @@ NORM_CRITIC bool wall_distance(const NearWalls& walls, const float* X, const flo
         walls.hi_y[j] < b[1] - within)
       continue;
     any = true;
-    const float ax = walls.ax[j], ay = walls.ay[j], dx = walls.dx[j], dy = walls.dy[j], inv = walls.inv[j];
-    for (int k = 0; k < n; ++k) {
-      float rx = X[k] - ax, ry = Y[k] - ay;
-      float u = std::clamp((rx * dx + ry * dy) * inv, 0.0f, 1.0f);
-      float ex = rx - u * dx, ey = ry - u * dy;
-      out[k] = std::min(out[k], ex * ex + ey * ey);
-    }
+    detail::segment_dist2_min(X, Y, n, walls.ax[j], walls.ay[j], walls.dx[j], walls.dy[j], walls.inv[j], out);
   }
   if (any)
     for (int k = 0; k < n; ++k) out[k] = std::sqrt(out[k]);
