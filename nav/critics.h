@@ -341,10 +341,8 @@ struct PeopleLooks {
   std::vector<Person> people;
   std::vector<Look> looks;
   std::vector<float> bx, by;  // [person * looks.size() + look]
-  int steps = 0;
 
-  void prepare(const std::vector<PersonTrack>& tracks, double radius, const CriticParams& p, int steps_, float dt) {
-    steps = steps_;
+  void prepare(const std::vector<PersonTrack>& tracks, double radius, const CriticParams& p, int steps, float dt) {
     people.clear(), looks.clear(), bx.clear(), by.clear();
     const int stride = std::max(1, p.people_stride), cstride = std::max(1, p.contact_stride);
     for (int t = std::min(stride, cstride) - 1; t < steps; t += std::min(stride, cstride)) {
@@ -389,7 +387,8 @@ NORM_CRITIC void social_critic(const Trajectories& r, const PeopleLooks& pl, con
   // The block's bounding box at each look, as centre and half extents (1 mm
   // of slack covers the rounding of its projection below); on the stack
   // unless the horizon is very long.
-  const std::size_t nl = pl.looks.size();
+  std::size_t nl = pl.looks.size();
+  while (nl > 0 && pl.looks[nl - 1].t >= r.steps) --nl;  // prepared for a longer horizon: its looks beyond this one's
   constexpr std::size_t kStack = 64;
   float stack[4 * kStack];
   std::vector<float> heap;
@@ -405,7 +404,7 @@ NORM_CRITIC void social_critic(const Trajectories& r, const PeopleLooks& pl, con
     const PeopleLooks::Person& q = pl.people[j];
     const float ax = q.ax, ay = q.ay, inv_front = q.inv_front, rr = q.rr;
     for (std::size_t i = 0; i < nl; ++i) {
-      const float bx = pl.bx[j * nl + i], by = pl.by[j * nl + i];
+      const float bx = pl.bx[j * pl.looks.size() + i], by = pl.by[j * pl.looks.size() + i];
       const float* c = box + 4 * i;
       // the block's box in the person's frame: its centre's coordinates
       // plus and minus the half extents projected on each axis

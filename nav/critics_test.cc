@@ -206,6 +206,17 @@ TEST_CASE("social critic: an asymmetric Gaussian around where each person will b
     score_people(l, {{{0, 0}, {1, 0}, 0.25}}, p, cost, hit);
     CHECK(cost[0] == doctest::Approx(8 * e05).epsilon(1e-5));
   }
+  SUBCASE("prepared for a longer horizon: the looks beyond the block's are not read") {
+    // 40 steps laid out on the person, a block of the first 2 of them
+    Layout l({{0, 0}}, 40);
+    Trajectories two = l.view();
+    two.steps = 2;
+    std::vector<float> cost = l.zeros(), hit = l.zeros();
+    PeopleLooks looks;
+    looks.prepare({{{0, 0}, {0, 0}, 0.25}}, 0.3, p, 40, 0.05f);  // 20 looks; the block has 1
+    social_critic(two, looks, p, cost.data(), hit.data());
+    CHECK(cost[0] == doctest::Approx(8.0));  // one look, at step 1, for both steps (20 looks would give 160)
+  }
   SUBCASE("each person adds") {
     Layout l({{0, 0}}, 2);
     std::vector<float> cost = l.zeros(), hit = l.zeros();
