@@ -119,11 +119,12 @@ void report_percentiles(benchmark::State& st, std::vector<double>& ns) {
 
 // range(0): people perceived (the followed one and others); 3 by default,
 // 50 for a crowd (the joins look up a person's elements by object id).
-void BM_ThesisRete(benchmark::State& st) {
+void thesis_cycles(benchmark::State& st, bool beta_index) {
   const Compiled& c = thesis();
   rt::AgentOptions ao;
   ao.timing = false;  // the benchmark times the whole cycle itself
   ao.jit = st.range(1) != 0;
+  ao.beta_index = beta_index;
   rt::Agent agent(c.net, ao);
   rt::AttrRef topo = agent.attr("environment", "topology"), dens = agent.attr("environment", "density");
   rt::AttrRef dist = agent.attr("agent", "distance"), target = agent.attr("agent", "target"),
@@ -170,10 +171,15 @@ void BM_ThesisRete(benchmark::State& st) {
   st.counters["allocs/cycle"] = static_cast<double>(g_allocs.load() - a0) / static_cast<double>(cycles);
   report_percentiles(st, ns);
 }
+void BM_ThesisRete(benchmark::State& st) { thesis_cycles(st, true); }
 BENCHMARK(BM_ThesisRete)
     ->Name("cycle/thesis/rete")
     ->ArgNames({"people", "jit"})
     ->ArgsProduct({{3, 50}, {0, 1}});
+// The baseline of the beta index, in the same run: right activations scan
+// whole memories (AgentOptions::beta_index off).
+void BM_ThesisScan(benchmark::State& st) { thesis_cycles(st, false); }
+BENCHMARK(BM_ThesisScan)->Name("cycle/thesis/rete-scan")->ArgNames({"people", "jit"})->Args({50, 0});
 
 void BM_ThesisReference(benchmark::State& st) {
   const Compiled& c = thesis();
@@ -258,11 +264,12 @@ BENCHMARK(BM_Compile)->Name("compile")->Arg(100)->Arg(1000)->Arg(10000)->Unit(be
 // 20 people with 6 numeric attributes and an environment with 8 enums: 168
 // input values. range(1) = how many change per cycle (2 = 1%, 17 = 10%):
 // a numeric value drifts by 0.1 m, an enum takes a random value.
-void BM_ScaleCycle(benchmark::State& st) {
+void scale_cycles(benchmark::State& st, bool beta_index) {
   const Compiled& c = base(static_cast<int>(st.range(0)));
   rt::AgentOptions ao;
   ao.timing = false;
   ao.jit = st.range(3) != 0;
+  ao.beta_index = beta_index;
   rt::Agent agent(c.net, ao);
   rt::ObjectId env;
   agent.add_object("env", &env);
@@ -326,6 +333,17 @@ void BM_ScaleCycle(benchmark::State& st) {
   st.counters["alpha_tests/cycle"] =
       static_cast<double>(agent.alpha_tests() - tests0) / static_cast<double>(cycles);
 }
+void BM_ScaleCycle(benchmark::State& st) { scale_cycles(st, true); }
+void BM_ScaleScan(benchmark::State& st) { scale_cycles(st, false); }
+// The beta index's baseline (whole-memory scans), in the same run.
+BENCHMARK(BM_ScaleScan)
+    ->Name("cycle-scan")
+    ->ArgNames({"ops", "changes", "others", "jit"})
+    ->Args({100, 2, 1, 0})
+    ->Args({10000, 2, 1, 0})
+    ->Args({100, 2, 0, 0})
+    ->Args({1000, 2, 0, 0})
+    ->Args({10000, 2, 0, 0});
 // (operators, changes per cycle, only others change)
 BENCHMARK(BM_ScaleCycle)
     ->Name("cycle")
@@ -379,6 +397,18 @@ int main(int argc, char** argv) {
              "10,000 vs 100 operators, 1% of inputs change"},
            R{"cycle/ops:10000/changes:2/others:1/jit:0", "cycle/ops:100/changes:2/others:1/jit:0",
              "the same, changes that no operator's match depends on"},
+           R{"cycle-scan/ops:10000/changes:2/others:1/jit:0", "cycle-scan/ops:100/changes:2/others:1/jit:0",
+             "the same without the beta index (scans)"},
+           R{"cycle-scan/ops:10000/changes:2/others:1/jit:0", "cycle/ops:10000/changes:2/others:1/jit:0",
+             "the beta index's speed-up there, 10,000 operators"},
+           R{"cycle-scan/ops:100/changes:2/others:0/jit:0", "cycle/ops:100/changes:2/others:0/jit:0",
+             "the beta index's speed-up, 100 operators, 1% change"},
+           R{"cycle-scan/ops:1000/changes:2/others:0/jit:0", "cycle/ops:1000/changes:2/others:0/jit:0",
+             "the beta index's speed-up, 1,000 operators, 1% change"},
+           R{"cycle-scan/ops:10000/changes:2/others:0/jit:0", "cycle/ops:10000/changes:2/others:0/jit:0",
+             "the beta index's speed-up, 10,000 operators, 1% change"},
+           R{"cycle/thesis/rete-scan/people:50/jit:0", "cycle/thesis/rete/people:50/jit:0",
+             "the beta index's speed-up, thesis norms, 50 people"},
            R{"cycle/ops:1000/changes:17/others:0/jit:0", "cycle/ops:1000/changes:2/others:0/jit:0",
              "1,000 operators: 10% vs 1% of inputs change"},
            R{"cycle/ops:1000/changes:2/others:0/jit:0", "cycle/ops:1000/changes:2/others:0/jit:1",
@@ -390,6 +420,5 @@ int main(int argc, char** argv) {
            R{"cycle/ops:10000/changes:17/others:0/jit:0",
              "cycle/ops:10000/changes:17/others:0/jit:1",
              "the JIT's speed-up, 10,000 operators, 10% change"}},
-          "reference figure: Soar 9.6.3, same nine operators: 3-10 us kernel, 25-35 us per "
-          "decision with I/O"));
+          "Soar 9.6 is not run by this benchmark: no figure of it is quoted"));
 }

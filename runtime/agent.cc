@@ -41,6 +41,7 @@ bool Decision::impasse() const {
 Agent::Impl::Impl(NetworkPtr n, AgentOptions o)
     : net(std::move(n)), opts(o), rete(*net, this), decider(*net), rng(o.seed) {
   rete.set_string_order(string_order, this);
+  rete.set_beta_index(o.beta_index);
   if (o.jit) {
     jit = Jit::compile(*net, jit_error);
     if (jit) rete.set_alpha_code(jit->alpha().data()), rete.set_join_code(jit->joins().data());

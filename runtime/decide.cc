@@ -29,6 +29,10 @@ Decider::Decider(const Network& net) : net_(net) {
   }
   rem_.reserve(n);
   tmp_.reserve(n);
+  tiers_.reserve(n);
+  last_cands_.reserve(n);
+  last_set_.reserve(n);
+  last_weights_.reserve(n);
 }
 
 bool Decider::unary(std::uint32_t op, PrefKind k) const {
@@ -41,8 +45,10 @@ bool Decider::explicit_pair(std::uint32_t a, std::uint32_t b) const {
   return std::binary_search(paired_[a].begin(), paired_[a].end(), b);
 }
 
+std::uint32_t Decider::tier(std::uint32_t op) const { return net_.productions[net_.operators[op]].tier; }
+
 bool Decider::tier_better(std::uint32_t a, std::uint32_t b) const {
-  std::uint32_t ta = net_.productions[net_.operators[a]].tier, tb = net_.productions[net_.operators[b]].tier;
+  std::uint32_t ta = tier(a), tb = tier(b);
   return ta != kNil && tb != kNil && ta < tb && !explicit_pair(a, b);
 }
 
@@ -62,13 +68,43 @@ bool Decider::mark_dominated() {
       dominated_[pos_[p.right]] = 1;
       any = true;
     }
-    for (std::size_t j = 0; j < k; ++j)
-      if (i != j && tier_better(rem_[i], rem_[j])) {
-        dominated_[j] = 1;
-        any = true;
-      }
   }
+  any = mark_tier_dominated() || any;
   for (std::uint32_t c : rem_) pos_[c] = kNil;
+  return any;
+}
+
+// By tiers: b is dominated when some remaining a has a lower tier and no
+// explicit preference between the two (tier_better). Counted instead of
+// tried pair by pair: of the candidates below b's tier, as many as b has
+// explicit partners among them are exempt; any more dominate it. The
+// same verdicts as every pair, in O(k log k) plus b's partners.
+bool Decider::mark_tier_dominated() {
+  tiers_.clear();
+  for (std::uint32_t c : rem_) {
+    std::uint32_t t = tier(c);
+    if (t != kNil) tiers_.push_back(t);
+  }
+  if (tiers_.size() < 2) return false;
+  std::sort(tiers_.begin(), tiers_.end());
+  bool any = false;
+  for (std::size_t j = 0; j < rem_.size(); ++j) {
+    std::uint32_t tb = tier(rem_[j]);
+    if (tb == kNil) continue;
+    auto below = static_cast<std::size_t>(std::lower_bound(tiers_.begin(), tiers_.end(), tb) - tiers_.begin());
+    if (below == 0) continue;
+    std::size_t exempt = 0;
+    if (below <= paired_[rem_[j]].size())
+      for (std::uint32_t o : paired_[rem_[j]]) {
+        if (pos_[o] == kNil) continue;
+        std::uint32_t to = tier(o);
+        exempt += to != kNil && to < tb;
+      }
+    if (below > exempt) {
+      dominated_[j] = 1;
+      any = true;
+    }
+  }
   return any;
 }
 

@@ -25,11 +25,32 @@ class Decider {
   // operators of the impasse (Conflict: every remaining candidate, all
   // dominated, as Soar reports it); `weights` the summed numeric indifference
   // of each in `set` (Indifferent only).
+  //
+  // The procedure is a function of the candidates and of which conditional
+  // preferences apply, so when neither changed since the last call, the
+  // last answer is given again (Soar runs it anew each decision; the
+  // result is the same): a cycle that changes nothing the decision reads
+  // costs a comparison, not a decision over every candidate.
   template <class Active>
   OutcomeKind decide(const std::vector<std::uint32_t>& cands, Active&& active, std::vector<std::uint32_t>& set,
                      std::vector<double>& weights) {
-    for (std::uint32_t i : conditional_) on_[i] = active(net_.preferences[i].when);
-    return run(cands, set, weights);
+    bool same = have_last_ && cands == last_cands_;
+    for (std::uint32_t i : conditional_) {
+      std::uint8_t on = active(net_.preferences[i].when) ? 1 : 0;
+      same = same && on == on_[i];
+      on_[i] = on;
+    }
+    if (same) {
+      set.assign(last_set_.begin(), last_set_.end());
+      weights.assign(last_weights_.begin(), last_weights_.end());
+      return last_kind_;
+    }
+    last_kind_ = run(cands, set, weights);
+    last_cands_.assign(cands.begin(), cands.end());
+    last_set_.assign(set.begin(), set.end());
+    last_weights_.assign(weights.begin(), weights.end());
+    have_last_ = true;
+    return last_kind_;
   }
   // Whether preference i applied in the last decision.
   bool was_on(std::uint32_t pref) const { return on_[pref] != 0; }
@@ -42,6 +63,8 @@ class Decider {
   bool unary(std::uint32_t op, PrefKind k) const;
   bool explicit_pair(std::uint32_t a, std::uint32_t b) const;
   bool mark_dominated();
+  bool mark_tier_dominated();
+  std::uint32_t tier(std::uint32_t op) const;  // its production's tier, or kNil
   // Whether `op` has an active numeric indifference; adds the weights to *sum.
   bool numeric(std::uint32_t op, double* sum) const;
   bool binary_indifferent(std::uint32_t a, std::uint32_t b) const;
@@ -55,6 +78,12 @@ class Decider {
   std::vector<std::uint32_t> pos_;  // by operator: its position among the candidates, or kNil
   std::vector<std::uint8_t> dominated_;  // by position in rem_
   std::vector<std::uint32_t> rem_, tmp_;
+  std::vector<std::uint32_t> tiers_;
+  // the last call's inputs and answer (decide)
+  bool have_last_ = false;
+  OutcomeKind last_kind_ = OutcomeKind::None;
+  std::vector<std::uint32_t> last_cands_, last_set_;
+  std::vector<double> last_weights_;  // mark_tier_dominated's scratch: the remaining candidates' tiers, sorted
 };
 
 }  // namespace norm::rt

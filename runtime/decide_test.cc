@@ -70,40 +70,70 @@ std::vector<std::string> sorted(std::vector<std::string> v) {
   return v;
 }
 
+// One case through both implementations.
+void check(const char* schema, const Case& c) {
+  CAPTURE(c.prefs);
+  test::Result r = test::compile(std::string(schema) + c.prefs);
+  REQUIRE_MESSAGE(r.program.has_value(), r.text);
+  const Program& p = *r.program;
+
+  // The runtime, as it runs.
+  rt::Agent ag(std::make_shared<const rt::Network>(lower(p, nullptr)));
+  rt::Frame f;
+  f.objects.push_back({"env", {{"go", rt::Val::boolean(true)}}, {}});
+  rt::Status s = ag.set_frame(f);
+  REQUIRE_MESSAGE(s.ok(), s.error);
+  const rt::Decision& d = ag.step();
+  std::vector<std::string> got;
+  bool winners = d.outcome == rt::OutcomeKind::Selected || d.outcome == rt::OutcomeKind::Indifferent;
+  if (d.outcome == rt::OutcomeKind::Selected) got.emplace_back(ag.operator_name(d.selected));
+  else if (!winners)
+    for (std::uint32_t o : d.involved) got.emplace_back(ag.operator_name(o));
+  CHECK(std::string(rt::outcome_text(d.outcome)) == c.kind);
+  if (d.outcome != rt::OutcomeKind::Indifferent) CHECK(sorted(got) == c.set);
+
+  // The analysis: the region where all three are proposed.
+  Analysis an = analyze(p);
+  const Region* all = nullptr;
+  for (const Region& reg : an.regions)
+    if (reg.candidates.size() == 3) all = &reg;
+  REQUIRE(all != nullptr);
+  CHECK(std::string(outcome_kind_text(all->outcome.kind)) == c.kind);
+  std::vector<std::string> predicted;
+  for (Index o : winners ? all->outcome.winners : all->outcome.involved)
+    predicted.push_back(p.productions[o].name);
+  CHECK(sorted(predicted) == c.set);
+}
+
 }  // namespace
 
 TEST_CASE("the decision procedure is Soar 9.6's, in the runtime and in the analysis") {
-  for (const Case& c : kCases) {
-    CAPTURE(c.prefs);
-    test::Result r = test::compile(std::string(kSchema) + c.prefs);
-    REQUIRE_MESSAGE(r.program.has_value(), r.text);
-    const Program& p = *r.program;
+  for (const Case& c : kCases) check(kSchema, c);
+}
 
-    // The runtime, as it runs.
-    rt::Agent ag(std::make_shared<const rt::Network>(lower(p, nullptr)));
-    rt::Frame f;
-    f.objects.push_back({"env", {{"go", rt::Val::boolean(true)}}, {}});
-    rt::Status s = ag.set_frame(f);
-    REQUIRE_MESSAGE(s.ok(), s.error);
-    const rt::Decision& d = ag.step();
-    std::vector<std::string> got;
-    bool winners = d.outcome == rt::OutcomeKind::Selected || d.outcome == rt::OutcomeKind::Indifferent;
-    if (d.outcome == rt::OutcomeKind::Selected) got.emplace_back(ag.operator_name(d.selected));
-    else if (!winners)
-      for (std::uint32_t o : d.involved) got.emplace_back(ag.operator_name(o));
-    CHECK(std::string(rt::outcome_text(d.outcome)) == c.kind);
-    if (d.outcome != rt::OutcomeKind::Indifferent) CHECK(sorted(got) == c.set);
-
-    // The analysis: the region where all three are proposed.
-    Analysis an = analyze(p);
-    const Region* all = nullptr;
-    for (const Region& reg : an.regions)
-      if (reg.candidates.size() == 3) all = &reg;
-    REQUIRE(all != nullptr);
-    CHECK(std::string(outcome_kind_text(all->outcome.kind)) == c.kind);
-    std::vector<std::string> predicted;
-    for (Index o : winners ? all->outcome.winners : all->outcome.involved)
-      predicted.push_back(p.productions[o].name);
-    CHECK(sorted(predicted) == c.set);
-  }
+// Tiers: a lower tier is better than a higher one, unless the two have an
+// explicit preference between them (of either kind, active or not). The
+// runtime counts the candidates below each one's tier against its explicit
+// partners among them; these cases make the count decide.
+TEST_CASE("tiers dominate unless an explicit preference pairs the two") {
+  const char* schema = R"(
+input env { ^go bool }
+output { ^max-speed speed = 1 m/s }
+tiers t1 > t2 > t3
+operator a in t1 (state ^env.go true) --> (^max-speed 0.1 m/s)
+operator b in t2 (state ^env.go true) --> (^max-speed 0.2 m/s)
+operator c in t3 (state ^env.go true) --> (^max-speed 0.3 m/s)
+)";
+  const std::vector<Case> cases = {
+      {"", "selected", {"a"}},
+      // b is exempt from a; c is below both: a = b stay, indifferent
+      {"prefer b = a\n", "indifferent", {"a", "b"}},
+      // c beats a explicitly and is exempt from it, but b's tier beats c, a's beats b
+      {"prefer c > a\n", "conflict", {"a", "b", "c"}},
+      // c exempt from both: a falls to c, b to a's tier
+      {"prefer c > a\nprefer c = b\n", "selected", {"c"}},
+      // c exempt from a only: b's tier still beats it
+      {"prefer c = a\n", "selected", {"a"}},
+  };
+  for (const Case& c : cases) check(schema, c);
 }

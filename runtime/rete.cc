@@ -8,7 +8,6 @@ namespace norm::rt {
 Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(listener) {
   node_state_.resize(net.nodes.size());
   amem_state_.resize(net.alpha.size());
-  amem_stamp_.assign(net.alpha.size(), 0);
   slot_amems_.resize(net.slots.size());
   amem_nodes_.resize(net.alpha.size());
   for (std::uint32_t a = 0; a < net.alpha.size(); ++a) slot_amems_[net.alpha[a].slot].push_back(a);
@@ -39,8 +38,18 @@ Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(l
     if (net.nodes[n].kind == NodeKind::Join) dependents_[net.nodes[n].parent].push_back(n);
     if (net.nodes[n].kind == NodeKind::Negative) dependents_[n].push_back(n);
   }
+  amem_indexed_.resize(net.alpha.size());
+  obj_live_at_.resize(net.alpha.size());
+  for (std::size_t a = 0; a < net.alpha.size(); ++a)
+    for (std::uint32_t n : amem_nodes_[a])
+      if (id_test_[n] != kNil) amem_indexed_[a].push_back(n);  // amem_nodes_'s order: deepest first
+  indexed_pos_.assign(net.nodes.size(), kNil);
+  for (std::size_t a = 0; a < net.alpha.size(); ++a)
+    for (std::size_t i = 0; i < amem_indexed_[a].size(); ++i) indexed_pos_[amem_indexed_[a][i]] = static_cast<std::uint32_t>(i);
+  build_beta_classes();
   for (const auto& v : amem_nodes_) widest = std::max(widest, v.size());
   snapshot_.reserve(widest);
+  mine_.reserve(widest);
   root_token_ = new_token(0, kNil, kNil);
   find_value_reads();
   build_slot_index();
@@ -187,12 +196,120 @@ TokenId Rete::new_token(std::uint32_t node, TokenId parent, WmeId w) {
     if (wm.tokens != kNil) tokens_[wm.tokens].wme_prev = t;
     wm.tokens = t;
   }
+  if (beta_index_)
+    for (std::uint32_t c : mem_classes_[node]) beta_insert(c, t);
   ++live_tokens_;
   ++token_activity_;
   return t;
 }
 
+void Rete::set_beta_index(bool on) {
+  beta_index_ = on;
+  std::fill(live_dirty_.begin(), live_dirty_.end(), 1);  // the plain lists take in or leave out the indexed nodes
+}
+
+// Class c's list for `object` filled (or emptied): its nodes join (or
+// leave) the object's live sets that exist.
+void Rete::obj_live_update(const BetaClass& c, std::uint32_t object, bool filled) {
+  for (std::uint32_t n : c.nodes) {
+    const std::vector<std::uint32_t>& at = obj_live_at_[net_.nodes[n].amem];
+    if (object >= at.size() || at[object] == kNil) continue;
+    std::uint64_t& word = obj_live_[at[object]].bits[indexed_pos_[n] / 64];
+    std::uint64_t bit = std::uint64_t{1} << (indexed_pos_[n] % 64);
+    word = filled ? word | bit : word & ~bit;
+  }
+}
+
+// The live set of (memory a, object), made when first asked for.
+Rete::ObjLive& Rete::obj_live(std::uint32_t a, std::uint32_t object) {
+  std::vector<std::uint32_t>& at = obj_live_at_[a];
+  if (object >= at.size()) at.resize(object + 1, kNil);  // grows to the largest object id once
+  if (at[object] == kNil) {
+    at[object] = static_cast<std::uint32_t>(obj_live_.size());
+    obj_live_.emplace_back();
+    std::vector<std::uint64_t>& bits = obj_live_.back().bits;
+    bits.assign((amem_indexed_[a].size() + 63) / 64, 0);
+    for (std::size_t i = 0; i < amem_indexed_[a].size(); ++i)
+      if (beta_first(amem_indexed_[a][i], object) != kNil) bits[i / 64] |= std::uint64_t{1} << (i % 64);
+  }
+  return obj_live_[at[object]];
+}
+
+// The classes: one per (memory, where the binding is), in node order.
+void Rete::build_beta_classes() {
+  class_of_.assign(net_.nodes.size(), kNil);
+  mem_classes_.resize(net_.nodes.size());
+  for (std::uint32_t n = 0; n < net_.nodes.size(); ++n) {
+    if (id_test_[n] == kNil) continue;
+    const Node& nd = net_.nodes[n];
+    const JoinTest& jt = net_.join_tests[id_test_[n]];
+    BetaClass want;
+    want.from_parent = nd.kind == NodeKind::Negative;
+    want.memory = want.from_parent ? n : nd.parent;
+    want.levels_up = jt.levels_up;
+    want.other = jt.other;
+    std::uint32_t c = kNil;
+    for (std::uint32_t k : mem_classes_[want.memory]) {
+      const BetaClass& b = classes_[k];
+      if (b.levels_up == want.levels_up && b.other == want.other && b.from_parent == want.from_parent) c = k;
+    }
+    if (c == kNil) {
+      c = static_cast<std::uint32_t>(classes_.size());
+      classes_.push_back(want);
+      mem_classes_[want.memory].push_back(c);
+    }
+    class_of_[n] = c;
+    classes_[c].nodes.push_back(n);
+  }
+}
+
+// Files token t under the object its class's binding holds. A token whose
+// binding is not an object can join no element there (an element's id is
+// always one) and is not filed.
+void Rete::beta_insert(std::uint32_t c, TokenId t) {
+  BetaClass& cls = classes_[c];
+  TokenId from = cls.from_parent ? tokens_[t].parent : t;
+  Val scratch;
+  const Val* bound = field(from, cls.levels_up, cls.other, scratch);
+  if (!bound || bound->kind != VKind::Object || bound->integer < 0 || bound->integer >= kNil) return;
+  const auto key = static_cast<std::uint32_t>(bound->integer);
+  std::uint32_t b = pool_take(beta_items_, free_beta_, &BetaItem::next);
+  if (key >= cls.heads.size()) cls.heads.resize(key + 1, kNil);  // grows to the largest object id once
+  const bool filled = cls.heads[key] == kNil;
+  BetaItem& bi = beta_items_[b];
+  bi.token = t, bi.cls = c, bi.key = key;
+  bi.next = cls.heads[key];
+  if (cls.heads[key] != kNil) beta_items_[cls.heads[key]].prev = b;
+  cls.heads[key] = b;
+  bi.tok_next = tokens_[t].beta;
+  tokens_[t].beta = b;
+  if (filled) obj_live_update(cls, key, true);
+}
+
+void Rete::beta_unlink_all(TokenId t) {
+  for (std::uint32_t b = tokens_[t].beta; b != kNil;) {
+    BetaItem& bi = beta_items_[b];
+    BetaClass& cls = classes_[bi.cls];
+    std::uint32_t next = bi.tok_next;
+    (bi.prev != kNil ? beta_items_[bi.prev].next : cls.heads[bi.key]) = bi.next;
+    if (bi.next != kNil) beta_items_[bi.next].prev = bi.prev;
+    if (cls.heads[bi.key] == kNil) obj_live_update(cls, bi.key, false);
+    bi.next = free_beta_;
+    free_beta_ = b;
+    b = next;
+  }
+  tokens_[t].beta = kNil;
+}
+
+// The entry of the first of the tokens node x scans that are filed under
+// `object` (newest first, as its memory's own list), or kNil.
+std::uint32_t Rete::beta_first(std::uint32_t x, std::uint32_t object) const {
+  const std::vector<std::uint32_t>& heads = classes_[class_of_[x]].heads;
+  return object < heads.size() ? heads[object] : kNil;
+}
+
 void Rete::free_token(TokenId t) {
+  if (tokens_[t].beta != kNil) beta_unlink_all(t);
   Token& tk = tokens_[t];
   NodeState& ns = node_state_[tk.node];
   (tk.prev != kNil ? tokens_[tk.prev].next : ns.head) = tk.next;
@@ -322,6 +439,10 @@ bool Rete::join_passes(std::uint32_t node, TokenId parent, WmeId wid) const {
 
 bool Rete::alpha_passes(std::uint32_t amem, const Val& v) const {
   ++alpha_tests_;
+  return verdict(amem, v);
+}
+
+bool Rete::verdict(std::uint32_t amem, const Val& v) const {
   if (alpha_code_ && alpha_code_[amem]) return alpha_code_[amem](&v);
   const AlphaMem& am = net_.alpha[amem];
   for (std::uint32_t i = am.first_test; i < am.first_test + am.n_tests; ++i) {
@@ -451,9 +572,20 @@ void Rete::for_each_match(std::uint32_t node, TokenId parent, F&& f) {
 
 void Rete::right_activate(std::uint32_t node, WmeId w) {
   const Node& nd = net_.nodes[node];
+  // With the beta index, only the tokens filed under w's object: the others
+  // fail the id test (and would be passed over below).
+  const bool hashed = beta_index_ && id_test_[node] != kNil;
+  std::uint32_t b = hashed ? beta_first(node, wmes_[w].id) : kNil;
+  auto next_of = [&](TokenId t) -> TokenId {
+    if (!hashed) return tokens_[t].next;
+    b = beta_items_[b].next;
+    return b == kNil ? kNil : beta_items_[b].token;
+  };
+  TokenId first = hashed ? (b == kNil ? kNil : beta_items_[b].token)
+                         : node_state_[nd.kind == NodeKind::Join ? nd.parent : node].head;
   if (nd.kind == NodeKind::Join) {
-    for (TokenId t = node_state_[nd.parent].head; t != kNil;) {
-      TokenId next = tokens_[t].next;
+    for (TokenId t = first; t != kNil;) {
+      TokenId next = next_of(t);
       bool open = tokens_[t].n_results == 0;  // blocked negative/NCC tokens pass nothing on
       if (open && join_passes(node, t, w))
         for (std::uint32_t c = nd.first_child; c < nd.first_child + nd.n_children; ++c)
@@ -463,8 +595,8 @@ void Rete::right_activate(std::uint32_t node, WmeId w) {
     return;
   }
   // Negative: every token it holds that the element matches is now blocked.
-  for (TokenId t = node_state_[node].head; t != kNil;) {
-    TokenId next = tokens_[t].next;
+  for (TokenId t = first; t != kNil;) {
+    TokenId next = next_of(t);
     if (join_passes(node, tokens_[t].parent, w)) {
       if (tokens_[t].n_results == 0) delete_children(t);
       add_neg_result(t, w);
@@ -524,6 +656,7 @@ void Rete::alpha_insert(std::uint32_t a, WmeId w) {
   as.head = it;
   ++as.count;
   ai.wme_next = wmes_[w].items;
+  if (wmes_[w].items != kNil) items_[wmes_[w].items].wme_prev = it;
   wmes_[w].items = it;
   if (net_.slots[net_.alpha[a].slot].type != 0) {
     std::vector<std::uint32_t>& heads = by_id_[a];
@@ -536,16 +669,30 @@ void Rete::alpha_insert(std::uint32_t a, WmeId w) {
   // Only nodes whose memory holds tokens (most nodes of a large base sit
   // below a condition that fails). A snapshot: activations may link nodes,
   // which then have already seen w through their left activation.
+  // With the beta index, the indexed nodes come from the element's
+  // object's list instead, merged in (both are deepest first).
   if (live_dirty_[a]) {
     std::vector<std::uint32_t>& live = amem_live_[a];
     live.clear();
     for (std::uint32_t n : amem_nodes_[a]) {
       const Node& nd = net_.nodes[n];
+      if (beta_index_ && id_test_[n] != kNil) continue;
       if (node_state_[nd.kind == NodeKind::Join ? nd.parent : n].count != 0) live.push_back(n);
     }
     live_dirty_[a] = 0;
   }
-  snapshot_.assign(amem_live_[a].begin(), amem_live_[a].end());
+  const std::vector<std::uint32_t>& plain = amem_live_[a];
+  if (beta_index_ && !amem_indexed_[a].empty()) {
+    const std::vector<std::uint64_t>& bits = obj_live(a, wmes_[w].id).bits;
+    mine_.clear();
+    for (std::size_t k = 0; k < bits.size(); ++k)
+      for (std::uint64_t b = bits[k]; b != 0; b &= b - 1)
+        mine_.push_back(amem_indexed_[a][k * 64 + static_cast<std::size_t>(__builtin_ctzll(b))]);
+    snapshot_.resize(plain.size() + mine_.size());
+    std::merge(plain.begin(), plain.end(), mine_.begin(), mine_.end(), snapshot_.begin(), std::greater<>());
+  } else {
+    snapshot_.assign(plain.begin(), plain.end());
+  }
   for (std::uint32_t n : snapshot_) right_activate(n, w);
 }
 
@@ -579,13 +726,26 @@ void Rete::alpha_unlink(std::uint32_t it) {
   free_item_ = it;
 }
 
+// w's entry in memory a: among the memory's entries for w's object when
+// it keeps them by object (an object has an element or a few per slot),
+// else among all of its entries.
+std::uint32_t Rete::find_item(std::uint32_t a, WmeId w) const {
+  const std::vector<std::uint32_t>& heads = by_id_[a];
+  const bool by_object = net_.slots[net_.alpha[a].slot].type != 0;
+  const std::uint32_t obj = wmes_[w].id;
+  std::uint32_t it = by_object ? (obj < heads.size() ? heads[obj] : kNil) : amem_state_[a].head;
+  while (it != kNil && items_[it].wme != w) it = by_object ? items_[it].id_next : items_[it].next;
+  return it;
+}
+
 // Takes w out of one alpha memory, with the tokens its joins made from it
 // and the blocks its negative nodes hold.
 bool Rete::alpha_drop(std::uint32_t a, WmeId w) {
-  std::uint32_t prev_link = kNil, it = wmes_[w].items;
-  while (it != kNil && items_[it].amem != a) prev_link = it, it = items_[it].wme_next;
+  std::uint32_t it = find_item(a, w);
   if (it == kNil) return false;
-  (prev_link != kNil ? items_[prev_link].wme_next : wmes_[w].items) = items_[it].wme_next;
+  AlphaItem& ai = items_[it];
+  (ai.wme_prev != kNil ? items_[ai.wme_prev].wme_next : wmes_[w].items) = ai.wme_next;
+  if (ai.wme_next != kNil) items_[ai.wme_next].wme_prev = ai.wme_prev;
   alpha_unlink(it);
   // Tokens made by a join on this memory (searched afresh after each
   // deletion: deleting one may delete or create others).
@@ -630,11 +790,11 @@ WmeId Rete::modify(WmeId w, const Val& v) {
   }
   const Val old = wmes_[w].value;
   wmes_[w].value = v;
-  // Which memories hold it now: one pass over its entries, marked by stamp.
-  if (++stamp_ == 0) std::fill(amem_stamp_.begin(), amem_stamp_.end(), 0), stamp_ = 1;
-  for (std::uint32_t it = wmes_[w].items; it != kNil; it = items_[it].wme_next) amem_stamp_[items_[it].amem] = stamp_;
+  // A memory holds exactly the elements its tests pass, so whether it
+  // holds w is its verdict on the old value: no walk over all the
+  // memories w is in (at 10,000 operators, hundreds), only the candidates.
   auto retest = [&](std::uint32_t a) {
-    bool was = amem_stamp_[a] == stamp_, now = alpha_passes(a, v);
+    bool was = verdict(a, old), now = alpha_passes(a, v);
     if (was && !now) alpha_drop(a, w);
     else if (!was && now) alpha_insert(a, w);
   };

@@ -39,6 +39,7 @@ struct Token {
   std::uint32_t n_results = 0;
   std::uint32_t owner = kNil;                  // NccPartner results: the Ncc token they block
   std::uint32_t res_prev = kNil, res_next = kNil;
+  std::uint32_t beta = kNil;  // its entries in the beta index (Rete::BetaItem::tok_next)
   bool live = false;
 };
 
@@ -90,7 +91,7 @@ class Rete {
   // Whether the join/negative node's tests pass for a parent token and an
   // element (for explanations).
   bool join_passes(std::uint32_t node, TokenId parent, WmeId w) const;
-  bool alpha_passes(std::uint32_t amem, const Val& v) const;
+  bool alpha_passes(std::uint32_t amem, const Val& v) const;  // counted in alpha_tests()
 
   // How strings order (for < on strings): set by the agent.
   void set_string_order(StringOrder order, const void* ctx) { order_ = order, order_ctx_ = ctx; }
@@ -101,6 +102,9 @@ class Rete {
   // The same for join nodes' tests: 0 fails, 1 passes, 2 interpret.
   using JoinFn = std::uint8_t (*)(const void*, const void*, std::uint32_t, std::uint32_t);
   void set_join_code(const JoinFn* code) { join_code_ = code; }
+  // Off: right activations scan whole memories (the plain form, which the
+  // tests compare with). Call before start().
+  void set_beta_index(bool on);
 
  private:
   struct NodeState {
@@ -114,7 +118,7 @@ class Rete {
     WmeId wme = kNil;
     std::uint32_t amem = 0;
     std::uint32_t prev = kNil, next = kNil;
-    std::uint32_t wme_next = kNil;
+    std::uint32_t wme_prev = kNil, wme_next = kNil;  // in the element's list of its entries
     std::uint32_t id_prev = kNil, id_next = kNil;  // in the memory's list for the element's object
   };
   struct NegResult {
@@ -170,12 +174,57 @@ class Rete {
   // ^attr ...)` looks only at <a>'s elements. by_id_[amem][object] = head.
   std::vector<std::vector<std::uint32_t>> by_id_;
   std::vector<std::uint32_t> id_test_;  // by node: its `id = <var>` join test, or kNil
+  // Hashed joins, beta side: the tokens a node with such a test scans in
+  // its right activation (a join's parent memory, a negative node's own
+  // tokens) are also filed by the object the variable is bound to, so an
+  // element of object X meets only the tokens waiting for X: a change to
+  // one person costs the same among 3 people or 50. The nodes that scan one
+  // memory with the same binding share one filing (a class): a token is
+  // filed once, however many joins hang below its memory.
+  struct BetaClass {
+    std::uint32_t memory = 0;      // the token node whose tokens it files
+    std::uint16_t levels_up = 0;   // where the binding is, from the token (or its parent)
+    Field other = Field::Value;
+    bool from_parent = false;      // negative nodes: from the token's parent
+    std::vector<std::uint32_t> heads;  // by object: the newest token's entry
+    std::vector<std::uint32_t> nodes;  // the nodes it files for
+  };
+  struct BetaItem {
+    TokenId token = kNil;
+    std::uint32_t cls = 0, key = 0;
+    std::uint32_t prev = kNil, next = kNil;  // in the class's list for the key
+    std::uint32_t tok_next = kNil;           // the token's next entry
+  };
+  std::vector<BetaClass> classes_;
+  std::vector<std::uint32_t> class_of_;                 // by node: its class, or kNil
+  std::vector<std::vector<std::uint32_t>> mem_classes_;  // by token node: the classes that file its tokens
+  std::vector<BetaItem> beta_items_;
+  std::uint32_t free_beta_ = kNil;
+  void build_beta_classes();
+  bool beta_index_ = true;
+  // Right unlinking by object: per alpha memory and object, its indexed
+  // nodes that hold tokens filed under that object (deepest first), so an
+  // element of an object no token waits for right-activates none of them.
+  // Made when first asked for, then kept: a class's list for the object
+  // filling or emptying adds or drops the class's nodes (obj_live_update).
+  struct ObjLive {
+    std::vector<std::uint64_t> bits;  // by position in amem_indexed_: the node holds tokens for the object
+  };
+  std::vector<std::uint32_t> indexed_pos_;  // by node: its position in amem_indexed_[its memory]
+  std::vector<std::uint32_t> mine_;         // alpha_insert's scratch: the object's live nodes
+  std::vector<std::vector<std::uint32_t>> obj_live_at_;  // by alpha memory, by object: index in obj_live_, or kNil
+  std::vector<ObjLive> obj_live_;
+  std::vector<std::vector<std::uint32_t>> amem_indexed_;  // by alpha memory: its indexed nodes, deepest first
+  void obj_live_update(const BetaClass& c, std::uint32_t object, bool filled);
+  ObjLive& obj_live(std::uint32_t amem, std::uint32_t object);
+  void beta_insert(std::uint32_t cls, TokenId t);
+  void beta_unlink_all(TokenId t);
+  std::uint32_t beta_first(std::uint32_t node, std::uint32_t object) const;  // a BetaItem, or kNil
   void alpha_unlink(std::uint32_t item);
   template <class F>
   void for_each_match(std::uint32_t node, TokenId parent, F&& f);
   void mark_dirty(std::uint32_t memory);  // it emptied or filled: its nodes' lists need a rebuild
   std::vector<std::uint8_t> slot_value_read_;
-  std::vector<std::uint32_t> amem_stamp_;  // modify(): memories that hold the element
   // modify()'s index of the constant tests (by slot): a memory's verdict
   // can flip between an old and a new value of the same kind only if one of
   // its constants lies between the two (inclusive), so a change looks up
@@ -194,8 +243,10 @@ class Rete {
   void build_slot_index();
   template <class F>
   void each_flip_candidate(std::uint32_t slot, const Val& from, const Val& to, F&& f);
-  std::uint32_t stamp_ = 0;  // by slot: some node or binding reads element values
+  // by slot: some node or binding reads element values
   void find_value_reads();
+  bool verdict(std::uint32_t amem, const Val& v) const;  // alpha_passes, uncounted
+  std::uint32_t find_item(std::uint32_t amem, WmeId w) const;  // w's entry in the memory, or kNil
   void alpha_insert(std::uint32_t amem, WmeId w);
   bool alpha_drop(std::uint32_t amem, WmeId w);  // false when w is not in it
   std::uint64_t timetag_ = 0;

@@ -55,6 +55,10 @@ struct AgentOptions {
   std::uint32_t max_elaborations = 100;  // rule waves per phase before "runaway rules"
   bool timing = true;                    // fill Decision::nanos (two clock reads a cycle)
   bool jit = false;  // native code for the network's tests (when the build has the JIT)
+  // Joins on an object variable look up the tokens waiting for the element's
+  // object instead of scanning their memory (the same matches; off: the
+  // plain scan, for comparison).
+  bool beta_index = true;
 };
 
 using ObjectId = std::uint32_t;
