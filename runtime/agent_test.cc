@@ -332,13 +332,22 @@ TEST_CASE("a clash of unique values in a large frame is named as the pairwise se
 
 TEST_CASE("why and why-not name the first failing condition") {
   rt::Agent a(thesis());
-  run(a, {"corridor", "sparse", "following", 2});
-  std::string why = a.why("corridor-follow");
-  CHECK(why.find("`corridor-follow` matches (1 instance)") == 0);
+  // far from the person in a corridor: pursuit's person conditions hold
+  // (they come first in its network), its topology fails
+  run(a, {"corridor", "sparse", "following", 6});
+  std::string why = a.why("corridor-pursuit");
+  CHECK(why.find("`corridor-pursuit` matches (1 instance)") == 0);
   std::string not_ = a.why_not("pursuit");
   CHECK(not_.find("`pursuit` does not match") == 0);
-  CHECK(not_.find("2. (<*2> ^topology open)   0 matches   <- the first condition that fails") != std::string::npos);
+  CHECK(not_.find("3. (<a> ^distance > 4 m)   1 match") != std::string::npos);
+  CHECK(not_.find("5. (<*2> ^topology open)   0 matches   <- the first condition that fails") != std::string::npos);
   CHECK(not_.find("(E1 ^topology corridor)   fails the test") != std::string::npos);
+  // and near the person, the distance is the first to fail
+  run(a, {"corridor", "sparse", "following", 2});
+  std::string near = a.why_not("pursuit");
+  CHECK(near.find("3. (<a> ^distance > 4 m)   0 matches   <- the first condition that fails") != std::string::npos);
+  CHECK(near.find("(A2 ^distance 2 m)   fails the test") != std::string::npos);
+  CHECK(near.find("5. (<*2> ^topology open)   (not reached)") != std::string::npos);
   std::string chain = a.preference_chain();
   CHECK(chain.find("outcome: selected, applied corridor-follow") != std::string::npos);
 }

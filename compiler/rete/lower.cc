@@ -268,6 +268,24 @@ class Lowerer {
     return true;
   }
 
+  // An item that binds the object a unique equality then keeps one of
+  // (`(state ^agent <a>)` before `(<a> ^target true)`) ranks just below
+  // that equality: the pair goes before tests on the state, so a change of
+  // the state (the topology) meets one token, not one per perceived person.
+  int lookahead_score(const std::vector<Item>& items, std::size_t i, const Scope& sc) const {
+    int s = score(items[i]);
+    if (items[i].kind != Item::Kind::Pos) return s;
+    std::vector<VarId> b;
+    collect_binds(items[i], b);
+    if (b.empty()) return s;
+    Scope after = sc;
+    for (VarId v : b) after.depth[v] = 1;
+    for (std::size_t j = 0; j < items.size(); ++j)
+      if (j != i && !feasible(items[j], sc) && feasible(items[j], after) && score(items[j]) >= 2000)
+        return std::max(s, 1999);
+    return s;
+  }
+
   std::vector<Item> reorder(std::vector<Item> items, Scope sc) const {
     if (!o_.reorder) return items;
     std::vector<Item> out;
@@ -276,7 +294,7 @@ class Lowerer {
       int best_score = 0;
       for (std::size_t i = 0; i < items.size(); ++i) {
         if (!feasible(items[i], sc)) continue;
-        int s = score(items[i]);
+        int s = lookahead_score(items, i, sc);
         if (best == items.size() || s > best_score) best = i, best_score = s;
       }
       if (best == items.size()) best = 0;  // cannot happen for checked programs
