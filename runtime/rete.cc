@@ -214,20 +214,20 @@ void Rete::obj_live_update(const BetaClass& c, std::uint32_t object, bool filled
   for (std::uint32_t n : c.nodes) {
     const std::vector<std::uint32_t>& at = obj_live_at_[net_.nodes[n].amem];
     if (object >= at.size() || at[object] == kNil) continue;
-    std::uint64_t& word = obj_live_[at[object]].bits[indexed_pos_[n] / 64];
+    std::uint64_t& word = obj_live_[at[object]][indexed_pos_[n] / 64];
     std::uint64_t bit = std::uint64_t{1} << (indexed_pos_[n] % 64);
     word = filled ? word | bit : word & ~bit;
   }
 }
 
 // The live set of (memory a, object), made when first asked for.
-Rete::ObjLive& Rete::obj_live(std::uint32_t a, std::uint32_t object) {
+const std::vector<std::uint64_t>& Rete::obj_live(std::uint32_t a, std::uint32_t object) {
   std::vector<std::uint32_t>& at = obj_live_at_[a];
   if (object >= at.size()) at.resize(object + 1, kNil);  // grows to the largest object id once
   if (at[object] == kNil) {
     at[object] = static_cast<std::uint32_t>(obj_live_.size());
     obj_live_.emplace_back();
-    std::vector<std::uint64_t>& bits = obj_live_.back().bits;
+    std::vector<std::uint64_t>& bits = obj_live_.back();
     bits.assign((amem_indexed_[a].size() + 63) / 64, 0);
     for (std::size_t i = 0; i < amem_indexed_[a].size(); ++i)
       if (beta_first(amem_indexed_[a][i], object) != kNil) bits[i / 64] |= std::uint64_t{1} << (i % 64);
@@ -245,18 +245,18 @@ void Rete::build_beta_classes() {
     const JoinTest& jt = net_.join_tests[id_test_[n]];
     BetaClass want;
     want.from_parent = nd.kind == NodeKind::Negative;
-    want.memory = want.from_parent ? n : nd.parent;
+    const std::uint32_t memory = want.from_parent ? n : nd.parent;
     want.levels_up = jt.levels_up;
     want.other = jt.other;
     std::uint32_t c = kNil;
-    for (std::uint32_t k : mem_classes_[want.memory]) {
+    for (std::uint32_t k : mem_classes_[memory]) {
       const BetaClass& b = classes_[k];
       if (b.levels_up == want.levels_up && b.other == want.other && b.from_parent == want.from_parent) c = k;
     }
     if (c == kNil) {
       c = static_cast<std::uint32_t>(classes_.size());
       classes_.push_back(want);
-      mem_classes_[want.memory].push_back(c);
+      mem_classes_[memory].push_back(c);
     }
     class_of_[n] = c;
     classes_[c].nodes.push_back(n);
@@ -683,7 +683,7 @@ void Rete::alpha_insert(std::uint32_t a, WmeId w) {
   }
   const std::vector<std::uint32_t>& plain = amem_live_[a];
   if (beta_index_ && !amem_indexed_[a].empty()) {
-    const std::vector<std::uint64_t>& bits = obj_live(a, wmes_[w].id).bits;
+    const std::vector<std::uint64_t>& bits = obj_live(a, wmes_[w].id);
     mine_.clear();
     for (std::size_t k = 0; k < bits.size(); ++k)
       for (std::uint64_t b = bits[k]; b != 0; b &= b - 1)

@@ -182,7 +182,6 @@ class Rete {
   // memory with the same binding share one filing (a class): a token is
   // filed once, however many joins hang below its memory.
   struct BetaClass {
-    std::uint32_t memory = 0;      // the token node whose tokens it files
     std::uint16_t levels_up = 0;   // where the binding is, from the token (or its parent)
     Field other = Field::Value;
     bool from_parent = false;      // negative nodes: from the token's parent
@@ -207,16 +206,13 @@ class Rete {
   // element of an object no token waits for right-activates none of them.
   // Made when first asked for, then kept: a class's list for the object
   // filling or emptying adds or drops the class's nodes (obj_live_update).
-  struct ObjLive {
-    std::vector<std::uint64_t> bits;  // by position in amem_indexed_: the node holds tokens for the object
-  };
   std::vector<std::uint32_t> indexed_pos_;  // by node: its position in amem_indexed_[its memory]
   std::vector<std::uint32_t> mine_;         // alpha_insert's scratch: the object's live nodes
   std::vector<std::vector<std::uint32_t>> obj_live_at_;  // by alpha memory, by object: index in obj_live_, or kNil
-  std::vector<ObjLive> obj_live_;
+  std::vector<std::vector<std::uint64_t>> obj_live_;  // bits by position in amem_indexed_: the node holds tokens for the object
   std::vector<std::vector<std::uint32_t>> amem_indexed_;  // by alpha memory: its indexed nodes, deepest first
   void obj_live_update(const BetaClass& c, std::uint32_t object, bool filled);
-  ObjLive& obj_live(std::uint32_t amem, std::uint32_t object);
+  const std::vector<std::uint64_t>& obj_live(std::uint32_t amem, std::uint32_t object);
   void beta_insert(std::uint32_t cls, TokenId t);
   void beta_unlink_all(TokenId t);
   std::uint32_t beta_first(std::uint32_t node, std::uint32_t object) const;  // a BetaItem, or kNil
@@ -224,7 +220,7 @@ class Rete {
   template <class F>
   void for_each_match(std::uint32_t node, TokenId parent, F&& f);
   void mark_dirty(std::uint32_t memory);  // it emptied or filled: its nodes' lists need a rebuild
-  std::vector<std::uint8_t> slot_value_read_;
+  std::vector<std::uint8_t> slot_value_read_;  // by slot: some node or binding reads element values
   // modify()'s index of the constant tests (by slot): a memory's verdict
   // can flip between an old and a new value of the same kind only if one of
   // its constants lies between the two (inclusive), so a change looks up
@@ -243,7 +239,6 @@ class Rete {
   void build_slot_index();
   template <class F>
   void each_flip_candidate(std::uint32_t slot, const Val& from, const Val& to, F&& f);
-  // by slot: some node or binding reads element values
   void find_value_reads();
   bool verdict(std::uint32_t amem, const Val& v) const;  // alpha_passes, uncounted
   std::uint32_t find_item(std::uint32_t amem, WmeId w) const;  // w's entry in the memory, or kNil
