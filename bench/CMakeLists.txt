@@ -8,7 +8,7 @@ target_link_libraries(norm_gen_base PRIVATE norm_bench_gen)
 norm_warnings(norm_gen_base)
 
 add_executable(norm_check_bench check_bench.cc)
-target_link_libraries(norm_check_bench PRIVATE norm_sema norm_bench_gen benchmark::benchmark)
+target_link_libraries(norm_check_bench PRIVATE norm_rete norm_bench_gen benchmark::benchmark)
 target_compile_definitions(norm_check_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 norm_warnings(norm_check_bench)
 

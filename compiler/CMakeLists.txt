@@ -14,7 +14,8 @@ target_compile_options(norm_syntax_gen PRIVATE -w)
 # char8_t: it is compiled as C++17.
 set_target_properties(norm_syntax_gen PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_STANDARD 17)
 
-add_library(norm_syntax syntax/ast.cc syntax/parse.cc syntax/ast_builder.cc syntax/syntax_errors.cc
+add_library(norm_syntax syntax/ast.cc syntax/lexer.cc syntax/descent.cc syntax/parse.cc syntax/ast_builder.cc
+            syntax/syntax_errors.cc
             $<TARGET_OBJECTS:norm_syntax_gen>)
 target_include_directories(norm_syntax SYSTEM PRIVATE ${NORM_GEN_DIR} ${NORM_ANTLR_INCLUDE_DIRS})
 target_link_libraries(norm_syntax PUBLIC norm_diag PRIVATE antlr4_shared)

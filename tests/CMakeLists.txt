@@ -9,7 +9,7 @@ file(GLOB_RECURSE NORM_UNIT_TESTS CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/tests/unit/*_test.cc)
 add_executable(norm_unit_tests unit/main.cc ${NORM_UNIT_TESTS})
 target_link_libraries(norm_unit_tests PRIVATE norm_soar norm_analysis norm_rete norm_sim norm_nav norm_experiment norm_cli_io
-                      doctest::doctest)
+                      norm_bench_gen doctest::doctest)
 target_compile_definitions(norm_unit_tests PRIVATE
   NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NORM_BINARY="$<TARGET_FILE:norm>")
 norm_warnings(norm_unit_tests)

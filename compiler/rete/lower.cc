@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <map>
-#include <unordered_map>
+#include <string_view>
 
 namespace norm {
 namespace {
@@ -95,6 +95,54 @@ std::vector<Item> flatten(const std::vector<Condition>& cs) {
   return out;
 }
 
+// The network's symbol table: the index of each distinct string in
+// `symbols`. Open addressing over (hash, index) pairs that compare against
+// the strings themselves, so each string is stored once and a probe reads
+// 8 bytes: a large base has hundreds of thousands of symbols (a text and a
+// place per condition), and a map of string keys made lowering slower per
+// operator as the base grew.
+class Symbols {
+ public:
+  explicit Symbols(std::vector<std::string>& symbols) : symbols_(symbols) { slots_.assign(1024, kEmpty); }
+
+  std::uint32_t intern(std::string_view s) {
+    std::size_t h = std::hash<std::string_view>{}(s);
+    auto h32 = static_cast<std::uint32_t>(h >> 32) | 1u;  // never 0, so 0 marks an empty slot
+    std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = h & mask;; i = (i + 1) & mask) {
+      Slot& slot = slots_[i];
+      if (slot.hash == 0) {
+        slot = {h32, static_cast<std::uint32_t>(symbols_.size())};
+        symbols_.emplace_back(s);
+        if (2 * symbols_.size() > slots_.size()) grow();
+        return static_cast<std::uint32_t>(symbols_.size() - 1);
+      }
+      if (slot.hash == h32 && symbols_[slot.index] == s) return slot.index;
+    }
+  }
+
+ private:
+  struct Slot {
+    std::uint32_t hash, index;
+  };
+  static constexpr Slot kEmpty{0, 0};
+
+  void grow() {
+    std::vector<Slot> old(2 * slots_.size(), kEmpty);
+    old.swap(slots_);
+    std::size_t mask = slots_.size() - 1;
+    for (const Slot& o : old) {
+      if (o.hash == 0) continue;
+      std::size_t i = std::hash<std::string_view>{}(symbols_[o.index]) & mask;
+      while (slots_[i].hash != 0) i = (i + 1) & mask;
+      slots_[i] = o;
+    }
+  }
+
+  std::vector<std::string>& symbols_;
+  std::vector<Slot> slots_;
+};
+
 class Lowerer {
  public:
   Lowerer(const Program& p, const SourceManager* sm, const LowerOptions& o) : p_(p), sm_(sm), o_(o) {}
@@ -114,11 +162,7 @@ class Lowerer {
   }
 
  private:
-  std::uint32_t sym(const std::string& s) {
-    auto [it, fresh] = syms_.try_emplace(s, static_cast<std::uint32_t>(n_.symbols.size()));
-    if (fresh) n_.symbols.push_back(s);
-    return it->second;
-  }
+  std::uint32_t sym(std::string_view s) { return syms_.intern(s); }
   std::uint32_t loc(const Loc& l) {
     if (!l.known()) return rt::kNil;
     std::string file = sm_ && l.file < sm_->size() ? sm_->path(l.file) : "?";
@@ -588,7 +632,7 @@ class Lowerer {
   const SourceManager* sm_;
   LowerOptions o_;
   rt::Network n_;
-  std::unordered_map<std::string, std::uint32_t> syms_;
+  Symbols syms_{n_.symbols};
   std::map<std::string, std::uint32_t> alpha_index_;
   std::vector<std::vector<std::uint32_t>> kids_;
   std::map<Index, std::uint32_t> op_number_;

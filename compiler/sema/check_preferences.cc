@@ -10,9 +10,9 @@ namespace {
 // The operator a preference names, or kNone (reported).
 Index find_operator(Context& cx, const ast::Name& name) {
   const Program& p = cx.program;
-  Index i = p.find_production(name.text, Production::Kind::Operator);
+  Index i = find_production(cx, name.text, Production::Kind::Operator);
   if (i != kNone) return i;
-  if (p.find_production(name.text, Production::Kind::Rule) != kNone) {
+  if (find_production(cx, name.text, Production::Kind::Rule) != kNone) {
     cx.diags.error("unknown-operator", name.loc,
                    fmt::format("`{}` is a rule, not an operator: preferences order operators",
                                name.text));

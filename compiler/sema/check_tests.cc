@@ -93,7 +93,7 @@ void check_tests(Context& cx) {
         }
         case ast::TestStep::Kind::ExpectOperator: {
           step.kind = UnitTest::Step::Kind::ExpectOperator;
-          step.target = p.find_production(s.name.text, Production::Kind::Operator);
+          step.target = find_production(cx, s.name.text, Production::Kind::Operator);
           if (step.target == kNone) {
             std::vector<std::string> ops;
             for (Index o : p.operators()) ops.push_back(p.productions[o].name);
@@ -135,7 +135,7 @@ void check_tests(Context& cx) {
             continue;
           }
           for (const ast::Name& c : s.candidates) {
-            Index o = p.find_production(c.text, Production::Kind::Operator);
+            Index o = find_production(cx, c.text, Production::Kind::Operator);
             if (o == kNone) {
               std::vector<std::string> ops;
               for (Index op : p.operators()) ops.push_back(p.productions[op].name);

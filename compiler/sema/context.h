@@ -60,6 +60,17 @@ std::string describe_type(const Program& p, const Type& t);
 // Resolves a type name: bool, int, string, a dimension, or an enum.
 std::optional<Type> resolve_type(Context& cx, const ast::Name& name);
 
+// Program::find_production through the declared names (a map) instead of
+// a walk over every production: preferences and tests name operators, so
+// the walk made checking a large base quadratic.
+inline Index find_production(const Context& cx, std::string_view name, Production::Kind kind) {
+  auto it = cx.productions.find(name);
+  if (it != cx.productions.end() && it->second.index != kNone &&
+      cx.program.productions[it->second.index].kind == kind)
+    return it->second.index;
+  return cx.program.find_production(name, kind);  // not declared so, or not checked: the walk decides
+}
+
 // The passes, in the order pipeline.cc runs them.
 void declare_names(Context& cx);
 void build_schema(Context& cx);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <unordered_set>
 
 #include "compiler/diag/suggest.h"
 #include "compiler/sema/context.h"
@@ -71,9 +72,9 @@ void attr_modifiers(Context& cx, const ast::Schema& s, const ast::AttrDecl& d, A
 void add_previous(Context& cx, ObjectType& state) {
   Program& p = cx.program;
   EnumType ops{"operator", {}, Loc{}};
+  std::unordered_set<std::string_view> seen;  // a duplicate is reported elsewhere; one value each
   cx.each<ast::Production>([&](const ast::Production& pr) {
-    if (pr.kind == ast::Production::Kind::Operator &&
-        std::find(ops.values.begin(), ops.values.end(), pr.name.text) == ops.values.end())
+    if (pr.kind == ast::Production::Kind::Operator && seen.insert(pr.name.text).second)
       ops.values.push_back(pr.name.text);
   });
   if (ops.values.empty()) return;

@@ -1,5 +1,6 @@
 // The syntax tree of one .norm file: plain value types with source ranges.
-// Nothing here knows about ANTLR; names are unresolved strings. The checker
+// Nothing here knows about ANTLR; names are unresolved strings. Trees compare
+// with == (the two parsers' trees are compared in descent_test.cc). The checker
 // (compiler/sema) turns a set of these into a checked Program.
 #pragma once
 
@@ -15,6 +16,7 @@ namespace norm::ast {
 struct Name {
   std::string text;
   Loc loc;
+  friend bool operator==(const Name&, const Name&) = default;
 };
 
 // A number with its unit as written ("0.4 m/s"); unit == "" when none.
@@ -25,6 +27,7 @@ struct Quantity {
   std::string unit;
   Loc loc;       // the whole quantity
   Loc unit_loc;  // the unit alone
+  friend bool operator==(const Quantity&, const Quantity&) = default;
 };
 
 struct Value {
@@ -33,11 +36,13 @@ struct Value {
   bool boolean = false;
   std::string text;  // the string's contents, or the symbol
   Loc loc;
+  friend bool operator==(const Value&, const Value&) = default;
 };
 
 struct Var {
   std::string name;  // without the angle brackets
   Loc loc;
+  friend bool operator==(const Var&, const Var&) = default;
 };
 
 enum class Relation { Eq, Ne, Lt, Le, Gt, Ge, SameType };
@@ -48,6 +53,7 @@ struct Offset {
   bool minus = false;
   Value amount;  // a number with its unit, or a constant's name
   Loc loc;  // the operator and the amount
+  friend bool operator==(const Offset&, const Offset&) = default;
 };
 
 // One test on an attribute's value: relation and operand, or a disjunction.
@@ -59,12 +65,14 @@ struct SimpleTest {
   std::optional<Offset> offset;  // `<t> + 2 s`; `2 s + <t>` is stored the same way
   std::vector<Value> disjuncts;
   Loc loc;
+  friend bool operator==(const SimpleTest&, const SimpleTest&) = default;
 };
 
 struct AttrTest {
   std::vector<Name> path;         // ^environment.density: two names
   std::vector<SimpleTest> tests;  // more than one: a conjunctive test { ... }
   Loc loc;
+  friend bool operator==(const AttrTest&, const AttrTest&) = default;
 };
 
 struct Condition {
@@ -75,12 +83,14 @@ struct Condition {
   std::vector<AttrTest> attrs;
   std::vector<Condition> conjunction;  // NegatedConjunction
   Loc loc;
+  friend bool operator==(const Condition&, const Condition&) = default;
 };
 
 struct ActionAttr {
   Name attr;
   std::variant<Var, Value> value;
   Loc loc;
+  friend bool operator==(const ActionAttr&, const ActionAttr&) = default;
 };
 
 struct Action {
@@ -90,6 +100,7 @@ struct Action {
   std::optional<Var> id;   // absent and !on_state: an output setting
   std::vector<ActionAttr> attrs;
   Loc loc;
+  friend bool operator==(const Action&, const Action&) = default;
 };
 
 struct AttrDecl {
@@ -98,24 +109,28 @@ struct AttrDecl {
   std::vector<Name> modifiers;  // "unique"
   std::optional<Value> default_value;
   Loc loc;
+  friend bool operator==(const AttrDecl&, const AttrDecl&) = default;
 };
 
 struct Import {
   std::string module;  // "std.proxemics", or the path when quoted
   bool is_path = false;
   Loc loc;
+  friend bool operator==(const Import&, const Import&) = default;
 };
 
 struct Const {
   Name name;
   Value value;
   Loc loc;
+  friend bool operator==(const Const&, const Const&) = default;
 };
 
 struct Enum {
   Name name;
   std::vector<Name> values;
   Loc loc;
+  friend bool operator==(const Enum&, const Enum&) = default;
 };
 
 // input NAME [multiple] { ... }, derived { ... }, memory { ... }, output { ... }
@@ -125,12 +140,14 @@ struct Schema {
   std::optional<Name> modifier;  // "multiple"
   std::vector<AttrDecl> attrs;
   Loc loc;
+  friend bool operator==(const Schema&, const Schema&) = default;
 };
 
 struct Setting {
   Name attr;
   Value value;
   Loc loc;
+  friend bool operator==(const Setting&, const Setting&) = default;
 };
 
 struct Behavior {
@@ -138,6 +155,7 @@ struct Behavior {
   std::string doc;
   std::vector<Setting> settings;
   Loc loc;
+  friend bool operator==(const Behavior&, const Behavior&) = default;
 };
 
 struct Production {
@@ -149,6 +167,7 @@ struct Production {
   std::vector<Action> actions;
   Loc loc;
   Loc arrow;
+  friend bool operator==(const Production&, const Production&) = default;
 };
 
 struct Preference {
@@ -159,23 +178,27 @@ struct Preference {
   Quantity weight;    // NumericIndifferent
   std::vector<Condition> when;
   Loc loc;
+  friend bool operator==(const Preference&, const Preference&) = default;
 };
 
 struct Tiers {
   std::vector<Name> order;  // highest first
   Loc loc;
+  friend bool operator==(const Tiers&, const Tiers&) = default;
 };
 
 struct Policy {
   Name situation;  // tie, conflict, none
   Name choice;     // keep-previous, first, error, or a behavior (none)
   Loc loc;
+  friend bool operator==(const Policy&, const Policy&) = default;
 };
 
 struct GivenObject {
   Name type;
   std::vector<Setting> attrs;
   Loc loc;
+  friend bool operator==(const GivenObject&, const GivenObject&) = default;
 };
 
 struct TestStep {
@@ -186,12 +209,14 @@ struct TestStep {
   std::optional<Value> value;        // ExpectOutput
   std::vector<Name> candidates;      // ExpectImpasse { a b }
   Loc loc;
+  friend bool operator==(const TestStep&, const TestStep&) = default;
 };
 
 struct Test {
   std::string name;
   std::vector<TestStep> steps;
   Loc loc;
+  friend bool operator==(const Test&, const Test&) = default;
 };
 
 // pragma warning CODE off|note|warning|error
@@ -200,6 +225,7 @@ struct Pragma {
   Name code;
   Name level;
   Loc loc;
+  friend bool operator==(const Pragma&, const Pragma&) = default;
 };
 
 using Decl = std::variant<Import, Const, Enum, Schema, Behavior, Production, Preference, Tiers,
@@ -210,6 +236,7 @@ struct File {
   std::optional<Name> module;  // norm NAME "doc"
   std::string doc;
   std::vector<Decl> decls;
+  friend bool operator==(const File&, const File&) = default;
 };
 
 }  // namespace norm::ast

@@ -1,5 +1,6 @@
 // Lexing, pre-checks on the token stream, and parsing. The tree walk that
-// builds the AST is in ast_builder.cc.
+// builds the AST is in ast_builder.cc; the fast parser tried first is in
+// descent.cc.
 #include "compiler/syntax/parse.h"
 
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 #include "NormParser.h"
 #include "compiler/diag/utf8.h"
 #include "compiler/syntax/ast_builder.h"
+#include "compiler/syntax/descent.h"
 #include "compiler/syntax/syntax_errors.h"
 
 namespace norm {
@@ -222,6 +224,8 @@ std::optional<ast::File> parse_checked(const SourceManager& sm, FileId id, Diagn
 std::optional<ast::File> parse_file(const SourceManager& sm, FileId id, DiagnosticBag& diags,
                                     ParseLimits limits) {
   if (!check_text(sm, id, diags) || soar_syntax(sm, id, diags)) return std::nullopt;
+  if (limits.parser == ParseLimits::Parser::Fast)
+    if (std::optional<ast::File> f = syntax::parse_descent(sm, id, limits.max_nesting)) return f;
   // The generated lexer and parser share their DFA and prediction caches
   // between all instances, and ANTLR 4.9's C++ runtime (Debian 12's)
   // updates some of that shared state without synchronization (the DFA's

@@ -12,6 +12,11 @@ struct ParseLimits {
   // Deeper nesting of ( { << is refused before parsing: the recursive-descent
   // parser must never run out of stack on hostile input.
   std::size_t max_nesting = 64;
+  // Which parser reads the file. Fast: the hand-written parser
+  // (descent.h), with the ANTLR one as the fallback for files it declines,
+  // which gives every diagnostic. Antlr: the ANTLR parser alone, the
+  // reference descent_test.cc compares the fast one against.
+  enum class Parser { Fast, Antlr } parser = Parser::Fast;
 };
 
 // Parses the file `id` of `sm`. Lexical and syntax errors go to `diags`;
