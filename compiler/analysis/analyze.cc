@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <unordered_set>
 
 #include "compiler/analysis/analysis.h"
 #include "compiler/analysis/formula.h"
@@ -454,7 +455,16 @@ class PairwiseSearch : Search {
   std::vector<std::vector<Index>> beaten_;
   std::vector<std::vector<bool>> related_, impasse_;
   std::vector<std::map<std::pair<Index, Index>, std::uint64_t>> allowed_;
-  std::set<std::pair<std::vector<Index>, std::vector<bool>>> seen_;  // candidates, conditional ones active
+  // The regions found: candidates, and which conditional preferences are
+  // active. A hash set: a base of 800 operators finds 55,000.
+  struct RegionKeyHash {
+    std::size_t operator()(const std::pair<std::vector<Index>, std::vector<bool>>& k) const {
+      std::size_t h = std::hash<std::vector<bool>>{}(k.second);
+      for (Index i : k.first) h = (h ^ i) * 0x100000001b3ull;
+      return h;
+    }
+  };
+  std::unordered_set<std::pair<std::vector<Index>, std::vector<bool>>, RegionKeyHash> seen_;
   bool cut_ = false;  // a query was cut short: the pairs are not all decided
 };
 

@@ -175,12 +175,24 @@ struct SolveCache::Memo {
   std::unordered_map<const Node*, Formula> formulas;
   std::map<std::vector<Index>, NodeP> uniqueness;
   std::map<std::tuple<int, int, Index, std::size_t>, std::vector<Value>> domains;
-  struct PairHash {
-    std::size_t operator()(const std::pair<const Node*, const std::vector<Value>*>& k) const {
-      return std::hash<const void*>()(k.first) * 31 + std::hash<const void*>()(k.second);
-    }
+  // An atom's mask over one domain: by the atom's address, a short list
+  // (one entry per domain it met, rarely more than two) in a deque, so a
+  // mask stays where it is. A map keyed by the pair cost a node and a
+  // hash of two pointers per mask; pairwise searches ask for hundreds of
+  // thousands.
+  struct Mask {
+    const std::vector<Value>* domain;
+    std::uint32_t next;  // the atom's next entry + 1, or 0
+    Bits bits;
   };
-  std::unordered_map<std::pair<const Node*, const std::vector<Value>*>, Bits, PairHash> masks;
+  FlatTable<std::uint32_t> mask_head;  // the atom's first entry + 1
+  std::deque<Mask> masks;
+  // The distinct atoms of a cached expansion, in the order a walk meets
+  // them: every search over a pair of operators indexes the atoms of
+  // both operators' expansions, and reading a list is cheaper than
+  // walking the tree again.
+  FlatTable<std::uint32_t> atom_list;  // by the expansion's address: its list + 1
+  std::vector<std::vector<const Node*>> atom_lists;
 };
 
 SolveCache::SolveCache() : memo(std::make_unique<Memo>()) {}
@@ -257,6 +269,7 @@ class Ground {
     need = e.need;
     alternation = alternation || e.alternation;
     for (const auto& [t, k] : e.inner) inner_existentials[t] += k;
+    if (fresh) list_atoms(e.ground.get());
     return e.ground;
   }
 
@@ -264,7 +277,10 @@ class Ground {
   NodeP uniqueness() {
     if (!memo_) return uniqueness_here();
     auto it = memo_->uniqueness.find(obj_type_);
-    if (it == memo_->uniqueness.end()) it = memo_->uniqueness.emplace(obj_type_, uniqueness_here()).first;
+    if (it == memo_->uniqueness.end()) {
+      it = memo_->uniqueness.emplace(obj_type_, uniqueness_here()).first;
+      list_atoms(it->second.get());
+    }
     return it->second;
   }
 
@@ -403,17 +419,43 @@ class Ground {
     return *id;
   }
 
+  // Numbers the terms and atoms of a formula in the order a walk meets
+  // them (the search's order follows it), reading a cached expansion's
+  // list of atoms instead of its tree.
   void index_atoms(const NodeP& n) {
-    if (n->kind == Node::Kind::Atom) {
-      if (atoms_.find(key_of(n.get()))) return;
-      std::size_t a = term_id(n->atom.a);
-      std::size_t b = n->atom.kind == Atom::Kind::CmpTerm ? term_id(n->atom.b) : a;
-      compared_.resize(terms_.size(), false);
-      if (n->atom.kind == Atom::Kind::CmpTerm) compared_[a] = compared_[b] = true;
-      atoms_.try_emplace(key_of(n.get()), AtomInfo{a, b, nullptr});
-      return;
-    }
+    if (n->kind == Node::Kind::Atom) return index_atom(n.get());
+    if (memo_)
+      if (const std::uint32_t* list = memo_->atom_list.find(key_of(n.get()))) {
+        for (const Node* a : memo_->atom_lists[*list - 1]) index_atom(a);
+        return;
+      }
     for (const NodeP& k : n->kids) index_atoms(k);
+  }
+
+  void index_atom(const Node* n) {
+    if (atoms_.find(key_of(n))) return;
+    std::size_t a = term_id(n->atom.a);
+    std::size_t b = n->atom.kind == Atom::Kind::CmpTerm ? term_id(n->atom.b) : a;
+    compared_.resize(terms_.size(), false);
+    if (n->atom.kind == Atom::Kind::CmpTerm) compared_[a] = compared_[b] = true;
+    atoms_.try_emplace(key_of(n), AtomInfo{a, b, nullptr});
+  }
+
+  // Records the distinct atoms under a cached expansion, in walk order.
+  void list_atoms(const Node* root) {
+    if (root->kind == Node::Kind::Atom || memo_->atom_list.find(key_of(root))) return;
+    std::vector<const Node*> list;
+    FlatTable<bool> seen;
+    auto walk = [&](auto& self, const Node* n) -> void {
+      if (n->kind != Node::Kind::Atom) {
+        for (const NodeP& k : n->kids) self(self, k.get());
+      } else if (seen.try_emplace(key_of(n), true).second) {
+        list.push_back(n);
+      }
+    };
+    walk(walk, root);
+    memo_->atom_lists.push_back(std::move(list));
+    memo_->atom_list.try_emplace(key_of(root), static_cast<std::uint32_t>(memo_->atom_lists.size()));
   }
 
   // Value position -> the value index (-1: absent).
@@ -427,10 +469,12 @@ class Ground {
     if (info.mask) return *info.mask;
     std::size_t t = info.first;
     if (memo_) {
-      auto key = std::make_pair(n, vals_[t]);
-      auto it = memo_->masks.find(key);
-      if (it == memo_->masks.end()) it = memo_->masks.emplace(key, mask_here(n, t)).first;
-      return *(info.mask = &it->second);
+      std::uint32_t* head = memo_->mask_head.try_emplace(key_of(n), 0).first;
+      for (std::uint32_t e = *head; e != 0; e = memo_->masks[e - 1].next)
+        if (memo_->masks[e - 1].domain == vals_[t]) return *(info.mask = &memo_->masks[e - 1].bits);
+      memo_->masks.push_back({vals_[t], *head, mask_here(n, t)});
+      *head = static_cast<std::uint32_t>(memo_->masks.size());
+      return *(info.mask = &memo_->masks.back().bits);
     }
     auto it = masks_.find(n);
     if (it == masks_.end()) it = masks_.emplace(n, mask_here(n, t)).first;
@@ -1159,9 +1203,13 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
   if (memo && !memo->program) memo->program = &p, memo->constants = &d;
   if (memo && (memo->program != &p || memo->constants != &d)) memo = nullptr;  // another's cache
   if (memo) {
-    for (const NodeP& f : formulas) memo->formulas.try_emplace(f.get(), SolveCache::Memo::Formula{f, {}});
-    if (d.previous_axiom)
-      memo->formulas.try_emplace(d.previous_axiom.get(), SolveCache::Memo::Formula{d.previous_axiom, {}});
+    // Made only when absent: a Formula holds a deque, which allocates even empty.
+    auto keep = [&](const NodeP& f) {
+      auto [it, fresh] = memo->formulas.try_emplace(f.get());
+      if (fresh) it->second.keep = f;
+    };
+    for (const NodeP& f : formulas) keep(f);
+    if (d.previous_axiom) keep(d.previous_axiom);
   }
   Ground g(p, d, memo);
   std::vector<Index> multi = g.multiple_types();
