@@ -94,7 +94,8 @@ class Parser {
   }
 
   // ---- values ----
-  bool unit(ast::Quantity& q) {
+  // The unit after a number (the caller saw its name): `m`, `m/s`, `m/s^2`.
+  void unit(ast::Quantity& q) {
     std::size_t first = p_;
     ++p_;  // a name
     if (at(Tok::Slash) && type(1) == Tok::Name) {
@@ -103,7 +104,6 @@ class Parser {
     }
     q.unit = joined(first);
     q.unit_loc = span(first);
-    return true;
   }
 
   // `in_braces`: the quantity ends an offset inside `{ }`, where a name
@@ -532,13 +532,13 @@ class Parser {
   }
 
   bool preference(ast::Preference& p) {
-    const Token& t = take();
-    switch (t.type) {
+    switch (type()) {
       case Tok::Gt:
       case Tok::Lt:
-        p.kind = t.type == Tok::Gt ? ast::Preference::Kind::Better : ast::Preference::Kind::Worse;
+        p.kind = take().type == Tok::Gt ? ast::Preference::Kind::Better : ast::Preference::Kind::Worse;
         return name(p.right);
       case Tok::Eq:
+        ++p_;
         if (at(Tok::Name)) {
           p.kind = ast::Preference::Kind::Indifferent;
           return name(p.right);
@@ -546,14 +546,15 @@ class Parser {
         p.kind = ast::Preference::Kind::NumericIndifferent;
         return quantity(p.weight);
       case Tok::Name:
-        --p_;
         p.kind = ast::Preference::Kind::Unary;
         return name(p.unary);
       case Tok::Bang:
-      case Tok::Tilde:
+      case Tok::Tilde: {
+        const Token& t = take();
         p.kind = ast::Preference::Kind::Unary;
         p.unary = {t.type == Tok::Bang ? "require" : "prohibit", loc(t)};
         return true;
+      }
       default: return false;
     }
   }
