@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <map>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,8 +22,19 @@ class RatioReporter : public benchmark::ConsoleReporter {
   RatioReporter(std::string title, std::vector<Ratio> ratios, std::string footer = {})
       : title_(std::move(title)), ratios_(std::move(ratios)), footer_(std::move(footer)) {}
 
+  // With --benchmark_repetitions, a benchmark's median stands for it (and
+  // --benchmark_enable_random_interleaving spreads the repetitions of all
+  // benchmarks over the run, so a machine whose speed drifts meets every
+  // size alike).
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) times_[r.benchmark_name()] = r.GetAdjustedRealTime();
+    for (const Run& r : runs) {
+      if (r.run_type != Run::RT_Aggregate) {
+        if (!medians_.count(r.run_name.str())) times_[r.benchmark_name()] = r.GetAdjustedRealTime();
+      } else if (r.aggregate_name == "median") {
+        medians_.insert(r.run_name.str());
+        times_[r.run_name.str()] = r.GetAdjustedRealTime();
+      }
+    }
     ConsoleReporter::ReportRuns(runs);
   }
   void Finalize() override {
@@ -40,6 +52,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
   std::vector<Ratio> ratios_;
   std::string footer_;
   std::map<std::string, double> times_;
+  std::set<std::string> medians_;
 };
 
 // Runs the registered benchmarks with a RatioReporter.

@@ -4,6 +4,7 @@
 // (compiler/sema) turns a set of these into a checked Program.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -48,6 +49,33 @@ struct Var {
 enum class Relation { Eq, Ne, Lt, Le, Gt, Ge, SameType };
 const char* relation_text(Relation r);
 
+// An optional part kept out of line, so that the many nodes without it stay
+// small (a simple test with its offset in place was 448 bytes, and a large
+// base has hundreds of thousands). Copies are deep; == compares contents.
+template <class T>
+class Box {
+ public:
+  Box() = default;
+  Box(const Box& o) : p_(o.p_ ? std::make_unique<T>(*o.p_) : nullptr) {}
+  Box(Box&&) noexcept = default;
+  Box& operator=(const Box& o) {
+    p_ = o.p_ ? std::make_unique<T>(*o.p_) : nullptr;
+    return *this;
+  }
+  Box& operator=(Box&&) noexcept = default;
+  Box& operator=(T v) {
+    p_ = std::make_unique<T>(std::move(v));
+    return *this;
+  }
+  explicit operator bool() const { return p_ != nullptr; }
+  const T& operator*() const { return *p_; }
+  const T* operator->() const { return p_.get(); }
+  friend bool operator==(const Box& a, const Box& b) { return a.p_ ? b.p_ && *a.p_ == *b.p_ : !b.p_; }
+
+ private:
+  std::unique_ptr<T> p_;
+};
+
 // `operand + number` or `operand - number` on a comparison's right side.
 struct Offset {
   bool minus = false;
@@ -62,7 +90,7 @@ struct SimpleTest {
   Relation rel = Relation::Eq;
   bool has_relation = false;  // written explicitly
   std::variant<Var, Value> operand;
-  std::optional<Offset> offset;  // `<t> + 2 s`; `2 s + <t>` is stored the same way
+  Box<Offset> offset;  // `<t> + 2 s`; `2 s + <t>` is stored the same way
   std::vector<Value> disjuncts;
   Loc loc;
   friend bool operator==(const SimpleTest&, const SimpleTest&) = default;
