@@ -185,14 +185,29 @@ struct SolveCache::Memo {
     std::uint32_t next;  // the atom's next entry + 1, or 0
     Bits bits;
   };
-  FlatTable<std::uint32_t> mask_head;  // the atom's first entry + 1
   std::deque<Mask> masks;
+  // Atoms met by the cache are numbered; mask_first[number] is the atom's
+  // first entry + 1, or 0.
+  FlatTable<std::uint32_t> atom_number;
+  std::vector<std::uint32_t> mask_first;
+  std::uint32_t number_of(const Node* atom) {
+    auto [no, fresh] = atom_number.try_emplace(key_of(atom), static_cast<std::uint32_t>(mask_first.size()));
+    if (fresh) mask_first.push_back(0);
+    return *no;
+  }
   // The distinct atoms of a cached expansion, in the order a walk meets
-  // them: every search over a pair of operators indexes the atoms of
-  // both operators' expansions, and reading a list is cheaper than
-  // walking the tree again.
+  // them, with what numbering them reads: every search over a pair of
+  // operators indexes the atoms of both operators' expansions, and reading
+  // these lists, contiguous, costs less than walking the trees (and their
+  // nodes, spread over the heap) again.
+  struct Listed {
+    const Node* node;
+    Term a, b;  // b == a unless the atom compares two terms
+    bool compares;
+    std::uint32_t number;
+  };
   FlatTable<std::uint32_t> atom_list;  // by the expansion's address: its list + 1
-  std::vector<std::vector<const Node*>> atom_lists;
+  std::vector<std::vector<Listed>> atom_lists;
 };
 
 SolveCache::SolveCache() : memo(std::make_unique<Memo>()) {}
@@ -426,31 +441,38 @@ class Ground {
     if (n->kind == Node::Kind::Atom) return index_atom(n.get());
     if (memo_)
       if (const std::uint32_t* list = memo_->atom_list.find(key_of(n.get()))) {
-        for (const Node* a : memo_->atom_lists[*list - 1]) index_atom(a);
+        for (const SolveCache::Memo::Listed& x : memo_->atom_lists[*list - 1])
+          index_atom(x.node, x.a, x.b, x.compares, x.number);
         return;
       }
     for (const NodeP& k : n->kids) index_atoms(k);
   }
 
   void index_atom(const Node* n) {
+    bool cmp = n->atom.kind == Atom::Kind::CmpTerm;
+    index_atom(n, n->atom.a, cmp ? n->atom.b : n->atom.a, cmp, kNoNumber);
+  }
+
+  void index_atom(const Node* n, const Term& ta, const Term& tb, bool compares, std::uint32_t number) {
     if (atoms_.find(key_of(n))) return;
-    std::size_t a = term_id(n->atom.a);
-    std::size_t b = n->atom.kind == Atom::Kind::CmpTerm ? term_id(n->atom.b) : a;
+    std::size_t a = term_id(ta);
+    std::size_t b = compares ? term_id(tb) : a;
     compared_.resize(terms_.size(), false);
-    if (n->atom.kind == Atom::Kind::CmpTerm) compared_[a] = compared_[b] = true;
-    atoms_.try_emplace(key_of(n), AtomInfo{a, b, nullptr});
+    if (compares) compared_[a] = compared_[b] = true;
+    atoms_.try_emplace(key_of(n), AtomInfo{a, b, nullptr, number});
   }
 
   // Records the distinct atoms under a cached expansion, in walk order.
   void list_atoms(const Node* root) {
     if (root->kind == Node::Kind::Atom || memo_->atom_list.find(key_of(root))) return;
-    std::vector<const Node*> list;
+    std::vector<SolveCache::Memo::Listed> list;
     FlatTable<bool> seen;
     auto walk = [&](auto& self, const Node* n) -> void {
       if (n->kind != Node::Kind::Atom) {
         for (const NodeP& k : n->kids) self(self, k.get());
       } else if (seen.try_emplace(key_of(n), true).second) {
-        list.push_back(n);
+        bool cmp = n->atom.kind == Atom::Kind::CmpTerm;
+        list.push_back({n, n->atom.a, cmp ? n->atom.b : n->atom.a, cmp, memo_->number_of(n)});
       }
     };
     walk(walk, root);
@@ -469,11 +491,12 @@ class Ground {
     if (info.mask) return *info.mask;
     std::size_t t = info.first;
     if (memo_) {
-      std::uint32_t* head = memo_->mask_head.try_emplace(key_of(n), 0).first;
-      for (std::uint32_t e = *head; e != 0; e = memo_->masks[e - 1].next)
+      if (info.number == kNoNumber) info.number = memo_->number_of(n);
+      std::uint32_t& head = memo_->mask_first[info.number];
+      for (std::uint32_t e = head; e != 0; e = memo_->masks[e - 1].next)
         if (memo_->masks[e - 1].domain == vals_[t]) return *(info.mask = &memo_->masks[e - 1].bits);
-      memo_->masks.push_back({vals_[t], *head, mask_here(n, t)});
-      *head = static_cast<std::uint32_t>(memo_->masks.size());
+      memo_->masks.push_back({vals_[t], head, mask_here(n, t)});
+      head = static_cast<std::uint32_t>(memo_->masks.size());
       return *(info.mask = &memo_->masks.back().bits);
     }
     auto it = masks_.find(n);
@@ -1066,9 +1089,11 @@ class Ground {
   std::vector<Term> terms_;
   // An atom's terms (the second is the first's but for two-term
   // comparisons) and its mask, once asked for (from masks_ or the memo).
+  static constexpr std::uint32_t kNoNumber = 0xffffffffu;
   struct AtomInfo {
     std::size_t first = 0, second = 0;
     const Bits* mask = nullptr;
+    std::uint32_t number = kNoNumber;  // in the cache's numbering, once known
   };
   FlatTable<AtomInfo> atoms_;                // by the atom's address
   FlatTable<std::size_t> term_ids_;          // (object, attribute) -> its term
