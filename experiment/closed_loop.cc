@@ -184,7 +184,10 @@ RunResult run_closed_loop(const RunSpec& spec) {
       double s = sim::length(person.body.vel);
       // The way they walk; a person standing still (nudged by the crowd or
       // the robot) keeps the heading they had, so the waypoint stays put.
-      if (s > cfg.walking_speed) pose.heading = person.body.vel * (1 / s);
+      // Once arrived they walk no more: the robot coming round to their
+      // front pushes them aside, and a heading taken from that push would
+      // put their front on the far side, for the robot to circle to.
+      if (s > cfg.walking_speed && !person.arrived) pose.heading = person.body.vel * (1 / s);
       goal = nav::waypoint(planner, pose, use.waypoint, use.follow_distance);
     }
     near.clear();

@@ -40,9 +40,15 @@ Percept Perception::perceive(const World& world, const Body& robot, const Crowd&
         a.distance = last_target_distance_;
       } else {
         last_target_distance_ = a.distance;
+        // Arrived: at the destination and standing. A person who has come
+        // to rest there stays arrived while nudged (below 0.3 m/s): the
+        // robot taking its place beside them moves them a little, and
+        // that is not walking on.
+        const double speed = length(p.body.vel);
+        target_at_rest_ = p.arrived && (speed < 0.1 || (target_at_rest_ && speed < 0.3));
         a.interaction = crowd.in_queue(i) ? Interaction::InQueue
-                        : p.arrived && length(p.body.vel) < 0.1 ? Interaction::Arrived
-                                                                 : Interaction::Following;
+                        : target_at_rest_ ? Interaction::Arrived
+                                          : Interaction::Following;
       }
     } else {
       // Other people: queueing, standing (arrived where they are), or on the move.

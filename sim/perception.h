@@ -59,6 +59,7 @@ class Perception {
   PerceptionConfig cfg_;
   Random rng_;
   double last_target_distance_ = 0;
+  bool target_at_rest_ = false;  // the followed person arrived and stood still (held while nudged)
 };
 
 }  // namespace norm::sim
