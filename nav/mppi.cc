@@ -282,7 +282,7 @@ struct Mppi::Impl {
 
   // 3. Sample noisy controls around it, within the limits: here the
   // places in the noise table and the bounds; the kernel draws.
-  void sample(KernelArgs& a) {
+  void sample(KernelArgs& a, double gentle) {
     int K = cfg.samples, T = cfg.steps;
     const std::uint64_t span = noise.size() - static_cast<std::size_t>(K) + 1;
     // Each time step reads K consecutive draws of the table from a random
@@ -303,14 +303,15 @@ struct Mppi::Impl {
     // sits below the sampled one and jitters each cycle.
     a.rho = static_cast<float>(std::clamp(cfg.noise_correlation, 0.0, 0.999));
     a.fresh = std::sqrt(1 - a.rho * a.rho);
-    a.sv = static_cast<float>(cfg.v_std);
+    const double v_std = cfg.v_std * gentle;
+    a.sv = static_cast<float>(v_std);
     a.sw = static_cast<float>(cfg.w_std);
     // Samples may pass the admissible speed by half a sigma (never the
     // base's top speed): the speed-limit critic makes them pay for it, so
     // the weighted mean can sit at the limit instead of below it, where
     // clipping at the limit puts it. The command itself never passes it.
     // A limit of 0 means stop: no reversing either.
-    a.vmax = static_cast<float>(admissible > 0 ? std::min(cfg.robot.max_speed, admissible + 0.5 * cfg.v_std) : 0.0);
+    a.vmax = static_cast<float>(admissible > 0 ? std::min(cfg.robot.max_speed, admissible + 0.5 * v_std) : 0.0);
     a.vmin = limit > 0 ? static_cast<float>(std::min(v_min(), 0.0)) : 0.0f;
     a.wmax = static_cast<float>(w_max());
     a.u_v = u_v.data();
@@ -482,9 +483,15 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
     m.admissible = std::max(m.limit, s.v), m.admissible_rate = 0;
   m.update_admissible();
   m.shift();
+  // Below cfg.gentle_below, the noise on v and the acceleration critic
+  // scale with the limit (mppi.h).
+  const double gentle = m.cfg.gentle_below > 0 && m.limit > 0 && m.limit < m.cfg.gentle_below
+                            ? m.limit / m.cfg.gentle_below
+                            : 1.0;
   KernelArgs sa;
-  m.sample(sa);
-  const CriticParams& p = m.cfg.critics;
+  m.sample(sa, gentle);
+  CriticParams p = m.cfg.critics;
+  p.accel /= gentle;
   Vec2 target = carrot(path, s.pos, goal, std::max(1.0, m.cfg.steps * m.cfg.dt * p.lookahead_speed));
   m.prepare(path, people, s.pos);
   sa.s = s;
@@ -510,7 +517,7 @@ Command Mppi::compute(const sim::RobotState& s, const std::vector<Vec2>& path, V
                   std::acos(std::clamp((std::cos(s.heading) * d.x + std::sin(s.heading) * d.y) / l, -1.0, 1.0)) >
                       p.path_angle_from;
   sa.goal_heading = sa.goal_angle ? goal_heading : 0;
-  sa.iv = static_cast<float>(1 / (m.cfg.v_std * m.cfg.v_std));
+  sa.iv = static_cast<float>(1 / (m.cfg.v_std * gentle * m.cfg.v_std * gentle));  // the noise sampled
   sa.iw = static_cast<float>(1 / (m.cfg.w_std * m.cfg.w_std));
   sa.gamma = static_cast<float>(m.cfg.gamma);
   sa.inv_temperature = static_cast<float>(1 / m.cfg.temperature);

@@ -39,6 +39,15 @@ struct MppiConfig {
   double v_std = 0.15;       // m/s, noise on v (Nav2 vx_std: 0.2; see docs/navigation.md)
   double w_std = 0.4;        // rad/s, noise on omega (Nav2 wz_std)
   double noise_correlation = 0.99;  // of each sample's noise from one step to the next (Nav2: 0, white)
+  // m/s (norm's own; 0 = off, as Nav2): below this speed limit the
+  // controller is as gentle as the limit is low. At a limit L below it,
+  // with g = L / gentle_below, the noise on v is v_std g and the
+  // acceleration critic's weight accel / g, so a start to a low limit takes
+  // about as long as a start to the top speed (docs/navigation.md: 4.9-5.1 s
+  // to 90 % of 0.4 m/s, 5.2-6.3 s to 90 % of 0.8). At or above it (the
+  // walking pace of the followed person, and every rise to it) nothing
+  // changes: a raised limit is tracked as briskly as before.
+  double gentle_below = 0.7;
   sim::RobotLimits robot;    // the base's radius, speeds and accelerations, for the rollouts and collisions
   std::uint64_t seed = 1;
   int threads = 1;           // rollouts and critics split over this many threads (same result)

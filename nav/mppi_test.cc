@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "nav/planner.h"
@@ -21,9 +22,9 @@ struct Run {
 
 // Drives from `start` to `goal` for `seconds`; `limits` (time, limit) change the speed limit.
 Run drive(const sim::World& w, sim::RobotState start, Vec2 goal, double seconds, std::vector<sim::Body> people = {},
-          LimitMode mode = LimitMode::Smooth, std::vector<std::pair<double, double>> limits = {}, double jerk_from = 0) {
+          LimitMode mode = LimitMode::Smooth, std::vector<std::pair<double, double>> limits = {}, double jerk_from = 0,
+          MppiConfig cfg = {}) {
   GlobalPlanner planner(w);
-  MppiConfig cfg;
   cfg.samples = 400;  // enough for the tests, quick
   SpeedLimitConfig lc;
   lc.mode = mode;
@@ -96,6 +97,36 @@ TEST_CASE("a lower speed limit is met within the documented time; a higher one i
   std::size_t tracked = rise + 30;
   MESSAGE("1.5 s after the rise: " << r.speeds[tracked] << " m/s");
   for (std::size_t i = tracked; i < r.speeds.size(); ++i) CHECK(r.speeds[i] >= 0.65);
+}
+
+// The acceleration energy of a start from rest, (m/s^2)^2 s.
+double start_energy(const Run& r) {
+  double e = 0;
+  for (std::size_t i = 1; i < r.speeds.size(); ++i) e += std::pow((r.speeds[i] - r.speeds[i - 1]) / 0.05, 2) * 0.05;
+  return e;
+}
+
+TEST_CASE("below gentle_below a start is as gentle as the limit is low; at or above it nothing changes") {
+  sim::World open;
+  MppiConfig gentle, plain;
+  plain.gentle_below = 0;
+  REQUIRE(gentle.gentle_below == doctest::Approx(0.7));
+  auto start = [&](double limit, const MppiConfig& cfg) {
+    return drive(open, {{0, 0}, 0, 0, 0}, {60, 0}, 10, {}, LimitMode::Smooth, {{0.0, limit}}, 0, cfg);
+  };
+  Run fast = start(1.0, gentle), slow = start(0.4, gentle), slow_plain = start(0.4, plain);
+  // At the top speed the two configurations command the same, bit for bit.
+  CHECK(fast.speeds == start(1.0, plain).speeds);
+  double ef = start_energy(fast), es = start_energy(slow), ep = start_energy(slow_plain);
+  MESSAGE("start energy: 1.0 m/s " << ef << ", 0.4 m/s " << es << " (without gentle_below " << ep << ")");
+  // Both reach their limit; the slow start spends what (0.4 / 1.0)^2 of
+  // the fast one would, give or take, where without the scaling it
+  // spends about 0.4 of it (the same acceleration, for less time).
+  CHECK(slow.speeds.back() > 0.38);
+  CHECK(slow_plain.speeds.back() > 0.38);
+  CHECK(es < 0.3 * ef);
+  CHECK(ep > 0.3 * ef);
+  for (double v : slow.speeds) CHECK(v <= 0.4 + 0.02);
 }
 
 TEST_CASE("the smooth reconfiguration removes the jerk spike of the immediate one") {

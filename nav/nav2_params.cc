@@ -259,6 +259,8 @@ class Reader {
         {"wz_std", [&](const YamlNode& v) { number(v, name + ".wz_std", 0, 10, m.w_std); }},
         {"temperature", [&](const YamlNode& v) { number(v, name + ".temperature", 1e-6, 1e6, m.temperature); }},
         {"gamma", [&](const YamlNode& v) { number(v, name + ".gamma", 0, 1e6, m.gamma); }},
+        {"gentle_below",  // norm's own: m/s, 0 = off
+         [&](const YamlNode& v) { number(v, name + ".gentle_below", 0, 10, m.gentle_below); }},
         {"noise_correlation",  // norm's own: Nav2's noise is white (0)
          [&](const YamlNode& v) { number(v, name + ".noise_correlation", 0, 0.999, m.noise_correlation); }},
         {"iteration_count", [&](const YamlNode& v) {

@@ -32,7 +32,7 @@ const char* const kHead =
 TEST_CASE("the shipped nav2_params.yaml holds this navigator's defaults, key for key") {
   NavParams p;
   p.mppi.samples = 7, p.mppi.critics.goal = -1, p.smoother.jerk = -1, p.control_rate = 3;  // all overwritten
-  p.mppi.critics.accel = -1, p.mppi.critics.accel_stride = 1, p.mppi.v_std = -1;
+  p.mppi.critics.accel = -1, p.mppi.critics.accel_stride = 1, p.mppi.v_std = -1, p.mppi.gentle_below = -1;
   std::vector<std::string> errors, warnings;
   REQUIRE(load_nav2_params(NORM_SOURCE_DIR "/examples/office/nav2_params.yaml", p, errors, warnings));
   CHECK(errors.empty());
@@ -46,6 +46,7 @@ TEST_CASE("the shipped nav2_params.yaml holds this navigator's defaults, key for
   CHECK(p.mppi.v_std == d.mppi.v_std);
   CHECK(p.mppi.w_std == d.mppi.w_std);
   CHECK(p.mppi.noise_correlation == d.mppi.noise_correlation);
+  CHECK(p.mppi.gentle_below == d.mppi.gentle_below);
   const CriticParams &c = p.mppi.critics, &e = d.mppi.critics;
   CHECK(c.goal == e.goal);
   CHECK(c.lookahead_speed == e.lookahead_speed);

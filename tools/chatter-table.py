@@ -103,6 +103,11 @@ point, duration within +5 %, in every scenario.
 """
 
 PAGE_TAIL = """
+"settled" counts the runs of each side that ended with the person arrived
+and the robot at rest at its waypoint (success 1); a run that does not
+settle goes on to the scenario's time limit, and its switches and its
+duration count up to it.
+
 Where the cut is under 3x, the switches that remain are the norms' own
 decisions, which a band on the distance does not touch: slowing for an
 intersection or a crowd and speeding up after it (office-2's corridor
@@ -131,11 +136,11 @@ def main():
     # the pace switches of each side, from the traces (None without them), read once
     pace = {k: (mean_pace(sys.argv[1], a[k]), mean_pace(sys.argv[2], b[k])) for k in keys if k not in missing}
     with_pace = all(pa is not None and pb is not None for pa, pb in pace.values())
-    print("| scenario | system | runs | switches/min corrected | stable | cut |"
+    print("| scenario | system | runs | settled | switches/min corrected | stable | cut |"
           + (" of them pace/min corrected | stable |" if with_pace else "")
           + " violation share corrected (%) | stable (%) | change (points) | duration corrected (s) | stable (s) |"
           " change | targets met |")
-    print("|---|---|---:|---:|---:|---:|" + ("---:|---:|" if with_pace else "") + "---:|---:|---:|---:|---:|---:|---|")
+    print("|---|---|---:|---:|---:|---:|---:|" + ("---:|---:|" if with_pace else "") + "---:|---:|---:|---:|---:|---:|---|")
     met_all = True
     for k in keys:
         if k in missing:
@@ -150,7 +155,8 @@ def main():
         met_all = met_all and met
         cut_text = "all" if sb == 0 else f"{cut:.1f}x"
         pace_text = f" {pace[k][0]:.1f} | {pace[k][1]:.1f} |" if with_pace else ""
-        print(f"| {k[0]} | {k[1]} | {len(ra)}/{len(rb)} | {sa:.1f} | {sb:.1f} | {cut_text} |{pace_text} {va:.1f} | {vb:.1f} | "
+        settled = f"{sum(1 for r in ra if r['metrics']['success'] > 0)}/{sum(1 for r in rb if r['metrics']['success'] > 0)}"
+        print(f"| {k[0]} | {k[1]} | {len(ra)}/{len(rb)} | {settled} | {sa:.1f} | {sb:.1f} | {cut_text} |{pace_text} {va:.1f} | {vb:.1f} | "
               f"{dv:+.1f} | {da:.1f} | {db:.1f} | {dd:+.1f} % | {'yes' if met else 'no'} |")
     print()
     met = sum(1 for k in keys if k not in missing and targets_met(a[k], b[k]))

@@ -57,13 +57,15 @@ def main():
         mean = lambda k: sum(m[k] for m in ms) / len(ms)
         print(f"| {sc} | {sy} | {len(ms)} | " + " | ".join(f"{mean(k):.{d}f}" for k, _, d in cols) + " |")
     print()
-    print("| scenario | baseline-slow / baseline-fast acceleration energy |")
-    print("|---|---:|")
+    # Two ratios: of the thesis's energy (the sum over the run: baseline-slow's
+    # runs are longer) and of the mean square (per second of run).
+    print("| scenario | baseline-slow / baseline-fast acceleration energy (sum) | the same, mean square |")
+    print("|---|---:|---:|")
     for sc in sorted({k[0] for k in rows}):
         f = rows.get((sc, "baseline-fast")); s = rows.get((sc, "baseline-slow"))
         if f and s:
-            ratio = (sum(m["accel_mean_square"] for m in s) / len(s)) / (sum(m["accel_mean_square"] for m in f) / len(f))
-            print(f"| {sc} | {ratio:.2f} |")
+            ratio = lambda key: (sum(m[key] for m in s) / len(s)) / (sum(m[key] for m in f) / len(f))
+            print(f"| {sc} | {ratio('accel_energy'):.2f} | {ratio('accel_mean_square'):.2f} |")
 
 
 if __name__ == "__main__":

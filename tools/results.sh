@@ -29,14 +29,25 @@ sweeps=(
   "brisk-shared|--calibration brisk --nav-perception shared"
   "brisk-noisy|--calibration brisk --noise 0.2 --miss 0.1"
   "brisk-noisy-shared|--calibration brisk --noise 0.2 --miss 0.1 --nav-perception shared"
+  "brisk-nav2-plain|--calibration brisk --nav-params NAV2_PLAIN"
+  "thesis-nav2-plain|--calibration thesis --nav-params NAV2_PLAIN"
 )
+# The controller as Nav2's: the office parameters with gentle_below 0 (norm's
+# own scaling of the controller below 0.7 m/s switched off), written for the
+# sweeps that name NAV2_PLAIN.
+nav2_plain() {  # out-file
+  sed 's/^\( *gentle_below:\) [0-9.]*/\1 0/' examples/office/nav2_params.yaml > "$1"
+  grep -q '^ *gentle_below: 0 ' "$1" || { echo "results: no gentle_below in examples/office/nav2_params.yaml" >&2; exit 1; }
+}
 
 run_sweeps() {
   mkdir -p "$runs"
   local tmp
   tmp=$(mktemp -d)
+  nav2_plain "$tmp/nav2-plain.yaml"
   for s in "${sweeps[@]}"; do
     local name=${s%%|*} opts=${s#*|}
+    opts=${opts//NAV2_PLAIN/$tmp/nav2-plain.yaml}
     echo "results: sweep $name: norm experiment $opts" >&2
     # shellcheck disable=SC2086
     "$norm" experiment -q --no-report $opts -o "$tmp/$name" > /dev/null
@@ -82,7 +93,11 @@ thesis's norms are \`norms/social-speed.norm\` ("literal"); the base the
 analysis corrected (\`$corrected\`: no ties, every situation decided) is
 reported as well. The thesis's energies and ours differ by orders of
 magnitude: its units are not stated beyond "squared sum", so compare the
-orderings, not the values.
+orderings, not the values. The thesis's controller is Nav2's MPPI, whose
+behaviour does not depend on the speed limit; ours is as gentle as the limit
+is low below 0.7 m/s (\`gentle_below\`, docs/navigation.md), so that
+baseline-slow moves as a slow robot, not as a fast one held back. Section 5
+reports both calibrations with that switched off, as Nav2 has it.
 
 ## 1. The thesis's calibration (person at 0.3 m/s), the literal norms
 
@@ -146,6 +161,32 @@ EOF
 
 EOF
   tables brisk-noisy-shared
+  cat <<EOF
+
+## 5. The controller as Nav2's (\`gentle_below\` 0)
+
+The default sweeps of sections 1 and 2 with one thing changed: the
+navigator's parameters with \`gentle_below: 0\`, so the noise on v and
+the acceleration critic stay the same at every speed limit, as in Nav2's
+MPPI (the thesis's controller). Only the systems and cycles whose limit is
+below 0.7 m/s can differ: baseline-fast's runs are the same, bit for bit.
+
+### 5a. Brisk calibration: Nav2's controller -> norm's (gentle_below 0 -> 0.7)
+
+EOF
+  compare brisk-nav2-plain brisk "gentle_below 0 -> 0.7"
+  cat <<EOF
+
+### 5b. Thesis calibration: Nav2's controller -> norm's (gentle_below 0 -> 0.7)
+
+EOF
+  compare thesis-nav2-plain thesis "gentle_below 0 -> 0.7"
+  cat <<EOF
+
+### 5c. The thesis calibration with Nav2's controller, beside the thesis
+
+EOF
+  tables thesis-nav2-plain --thesis "$thesis"
 }
 
 case ${1:-} in

@@ -19,6 +19,7 @@ controller_server:
       temperature: 0.8          # Nav2: 0.3, with its own critic weights (docs/navigation.md)
       gamma: 0.003              # Nav2: 0.015
       noise_correlation: 0.99   # norm's own: each sample's noise from one step to the next (Nav2: white, 0)
+      gentle_below: 0.7         # norm's own: m/s; below this limit, vx_std and the acceleration weight scale with it (Nav2: 0, off)
       critics: ["ConstraintCritic", "ObstaclesCritic", "SocialCritic", "PathFollowCritic", "PathAlignCritic",
                 "PathAngleCritic", "GoalAngleCritic", "PreferForwardCritic", "AccelerationCritic"]
       ConstraintCritic:         # the admissible speed (the norms' limit): per (m/s)^2 above it, per second
