@@ -7,6 +7,7 @@ namespace norm::rt {
 
 Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(listener) {
   node_state_.resize(net.nodes.size());
+  partner_buffer_.resize(net.nodes.size());
   amem_state_.resize(net.alpha.size());
   slot_amems_.resize(net.slots.size());
   amem_nodes_.resize(net.alpha.size());
@@ -39,14 +40,14 @@ Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(l
     if (net.nodes[n].kind == NodeKind::Negative) dependents_[n].push_back(n);
   }
   amem_indexed_.resize(net.alpha.size());
-  obj_live_at_.resize(net.alpha.size());
   for (std::size_t a = 0; a < net.alpha.size(); ++a)
     for (std::uint32_t n : amem_nodes_[a])
       if (id_test_[n] != kNil) amem_indexed_[a].push_back(n);  // amem_nodes_'s order: deepest first
-  indexed_pos_.assign(net.nodes.size(), kNil);
-  for (std::size_t a = 0; a < net.alpha.size(); ++a)
-    for (std::size_t i = 0; i < amem_indexed_[a].size(); ++i) indexed_pos_[amem_indexed_[a][i]] = static_cast<std::uint32_t>(i);
   build_beta_classes();
+  amem_indexed_cls_.resize(net.alpha.size());
+  for (std::size_t a = 0; a < net.alpha.size(); ++a)
+    for (std::uint32_t n : amem_indexed_[a]) amem_indexed_cls_[a].push_back(class_of_[n]);
+  build_dirty_amems();
   for (const auto& v : amem_nodes_) widest = std::max(widest, v.size());
   snapshot_.reserve(widest);
   mine_.reserve(widest);
@@ -148,7 +149,23 @@ void Rete::start() { activate_children(0, root_token_); }
 // the alpha memories of its nodes, and the next element for one of them
 // rebuilds its list (in the static deepest-first order).
 void Rete::mark_dirty(std::uint32_t memory) {
-  for (std::uint32_t n : dependents_[memory]) live_dirty_[net_.nodes[n].amem] = 1;
+  for (std::uint32_t a : dirty_amems_[memory]) live_dirty_[a] = 1;
+}
+
+// By token node: the alpha memories whose plain live lists hold one of the
+// nodes whose memory it is (each once). With the beta index the indexed
+// nodes are not in those lists (the objects' lists of classes stand for
+// them), so a memory whose dependents are all indexed marks nothing.
+void Rete::build_dirty_amems() {
+  dirty_amems_.assign(net_.nodes.size(), {});
+  for (std::uint32_t m = 0; m < net_.nodes.size(); ++m) {
+    std::vector<std::uint32_t>& v = dirty_amems_[m];
+    for (std::uint32_t n : dependents_[m])
+      if (!(beta_index_ && id_test_[n] != kNil)) v.push_back(net_.nodes[n].amem);
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    node_state_[m].marks = v.empty() ? 0 : 1;
+  }
 }
 
 // ---- pools ----
@@ -183,7 +200,7 @@ TokenId Rete::new_token(std::uint32_t node, TokenId parent, WmeId w) {
   if (ns.head != kNil) tokens_[ns.head].prev = t;
   else ns.tail = t;
   ns.head = t;
-  if (ns.count++ == 0 && !dependents_[node].empty()) mark_dirty(node);
+  if (ns.count++ == 0 && ns.marks) mark_dirty(node);
   if (parent != kNil) {
     Token& p = tokens_[parent];
     tk.next_sib = p.first_child;
@@ -197,7 +214,7 @@ TokenId Rete::new_token(std::uint32_t node, TokenId parent, WmeId w) {
     wm.tokens = t;
   }
   if (beta_index_)
-    for (std::uint32_t c : mem_classes_[node]) beta_insert(c, t);
+    for (std::uint32_t k = ns.classes; k < ns.classes + ns.n_classes; ++k) beta_insert(class_ids_[k], t);
   ++live_tokens_;
   ++token_activity_;
   return t;
@@ -205,34 +222,8 @@ TokenId Rete::new_token(std::uint32_t node, TokenId parent, WmeId w) {
 
 void Rete::set_beta_index(bool on) {
   beta_index_ = on;
+  build_dirty_amems();
   std::fill(live_dirty_.begin(), live_dirty_.end(), 1);  // the plain lists take in or leave out the indexed nodes
-}
-
-// Class c's list for `object` filled (or emptied): its nodes join (or
-// leave) the object's live sets that exist.
-void Rete::obj_live_update(const BetaClass& c, std::uint32_t object, bool filled) {
-  for (std::uint32_t n : c.nodes) {
-    const std::vector<std::uint32_t>& at = obj_live_at_[net_.nodes[n].amem];
-    if (object >= at.size() || at[object] == kNil) continue;
-    std::uint64_t& word = obj_live_[at[object]][indexed_pos_[n] / 64];
-    std::uint64_t bit = std::uint64_t{1} << (indexed_pos_[n] % 64);
-    word = filled ? word | bit : word & ~bit;
-  }
-}
-
-// The live set of (memory a, object), made when first asked for.
-const std::vector<std::uint64_t>& Rete::obj_live(std::uint32_t a, std::uint32_t object) {
-  std::vector<std::uint32_t>& at = obj_live_at_[a];
-  if (object >= at.size()) at.resize(object + 1, kNil);  // grows to the largest object id once
-  if (at[object] == kNil) {
-    at[object] = static_cast<std::uint32_t>(obj_live_.size());
-    obj_live_.emplace_back();
-    std::vector<std::uint64_t>& bits = obj_live_.back();
-    bits.assign((amem_indexed_[a].size() + 63) / 64, 0);
-    for (std::size_t i = 0; i < amem_indexed_[a].size(); ++i)
-      if (beta_first(amem_indexed_[a][i], object) != kNil) bits[i / 64] |= std::uint64_t{1} << (i % 64);
-  }
-  return obj_live_[at[object]];
 }
 
 // The classes: one per (memory, where the binding is), in node order.
@@ -260,6 +251,14 @@ void Rete::build_beta_classes() {
     }
     class_of_[n] = c;
     classes_[c].nodes.push_back(n);
+    classes_[c].by_amem.push_back({nd.amem, n});
+  }
+  for (BetaClass& b : classes_) std::sort(b.by_amem.begin(), b.by_amem.end());
+  class_ids_.clear();
+  for (std::uint32_t m = 0; m < net_.nodes.size(); ++m) {
+    node_state_[m].classes = static_cast<std::uint32_t>(class_ids_.size());
+    node_state_[m].n_classes = static_cast<std::uint32_t>(mem_classes_[m].size()) & 0x7FFFFFFFu;  // fewer than the nodes
+    class_ids_.insert(class_ids_.end(), mem_classes_[m].begin(), mem_classes_[m].end());
   }
 }
 
@@ -283,7 +282,12 @@ void Rete::beta_insert(std::uint32_t c, TokenId t) {
   cls.heads[key] = b;
   bi.tok_next = tokens_[t].beta;
   tokens_[t].beta = b;
-  if (filled) obj_live_update(cls, key, true);
+  if (filled) {
+    if (key >= obj_classes_.size()) obj_classes_.resize(key + 1);  // grows to the largest object id once
+    if (key >= cls.place.size()) cls.place.resize(key + 1, kNil);
+    cls.place[key] = static_cast<std::uint32_t>(obj_classes_[key].size());
+    obj_classes_[key].push_back(c);
+  }
 }
 
 void Rete::beta_unlink_all(TokenId t) {
@@ -293,7 +297,13 @@ void Rete::beta_unlink_all(TokenId t) {
     std::uint32_t next = bi.tok_next;
     (bi.prev != kNil ? beta_items_[bi.prev].next : cls.heads[bi.key]) = bi.next;
     if (bi.next != kNil) beta_items_[bi.next].prev = bi.prev;
-    if (cls.heads[bi.key] == kNil) obj_live_update(cls, bi.key, false);
+    if (cls.heads[bi.key] == kNil) {  // out of the object's classes: the last one takes its place
+      std::vector<std::uint32_t>& oc = obj_classes_[bi.key];
+      const std::uint32_t at = cls.place[bi.key], last = oc.back();
+      oc[at] = last;
+      classes_[last].place[bi.key] = at;
+      oc.pop_back();
+    }
     bi.next = free_beta_;
     free_beta_ = b;
     b = next;
@@ -314,7 +324,7 @@ void Rete::free_token(TokenId t) {
   NodeState& ns = node_state_[tk.node];
   (tk.prev != kNil ? tokens_[tk.prev].next : ns.head) = tk.next;
   (tk.next != kNil ? tokens_[tk.next].prev : ns.tail) = tk.prev;
-  if (--ns.count == 0 && !dependents_[tk.node].empty()) mark_dirty(tk.node);
+  if (--ns.count == 0 && ns.marks) mark_dirty(tk.node);
   if (tk.parent != kNil) {
     Token& p = tokens_[tk.parent];
     (tk.prev_sib != kNil ? tokens_[tk.prev_sib].next_sib : p.first_child) = tk.next_sib;
@@ -382,7 +392,7 @@ void Rete::delete_token(TokenId t) {
         r.owner = kNil;
         if (--o.n_results == 0) activate_children(o.node, owner);
       } else {
-        auto& buf = node_state_[r.node].buffer;
+        auto& buf = partner_buffer_[r.node];
         buf.erase(std::remove(buf.begin(), buf.end(), t), buf.end());
       }
       break;
@@ -498,7 +508,7 @@ void Rete::left_activate(std::uint32_t node, TokenId parent, WmeId w) {
     case NodeKind::Ncc: {
       TokenId t = new_token(node, parent, kNil);
       // The subnetwork ran first: collect its results for this token.
-      auto& buf = node_state_[nd.partner].buffer;
+      auto& buf = partner_buffer_[nd.partner];
       for (std::size_t i = 0; i < buf.size();) {
         TokenId r = buf[i];
         std::uint32_t conj = net_.nodes[nd.partner].conjuncts;
@@ -525,39 +535,56 @@ void Rete::left_activate(std::uint32_t node, TokenId parent, WmeId w) {
 
 void Rete::activate_children(std::uint32_t node, TokenId tok) {
   const Node& nd = net_.nodes[node];
+  Bound bound;  // the children read the same token: each binding is found once
   for (std::uint32_t c = nd.first_child; c < nd.first_child + nd.n_children; ++c)
-    child_activate(net_.children[c], tok);
+    child_activate(net_.children[c], tok, bound);
 }
 
-// A token node's child gets a new token.
-void Rete::child_activate(std::uint32_t child, TokenId tok) {
+// A token node's child gets a new token. A join whose alpha memory is
+// empty can make nothing, and is passed over at the cost of its count
+// (what left unlinking buys, without the lists).
+void Rete::child_activate(std::uint32_t child, TokenId tok, Bound& bound) {
   const Node& nd = net_.nodes[child];
   if (nd.kind != NodeKind::Join) {
     left_activate(child, tok, kNil);
     return;
   }
-  for_each_match(child, tok, [&](WmeId w) {
-    for (std::uint32_t c = nd.first_child; c < nd.first_child + nd.n_children; ++c)
-      left_activate(net_.children[c], tok, w);
-  });
+  if (amem_state_[nd.amem].count == 0) return;
+  for_each_match(
+      child, tok,
+      [&](WmeId w) {
+        for (std::uint32_t c = nd.first_child; c < nd.first_child + nd.n_children; ++c)
+          left_activate(net_.children[c], tok, w);
+      },
+      &bound);
+}
+
+// The object an id test of a child of token `parent` names: the last one
+// looked up again when the (levels, field) is the same. -1: none.
+std::int64_t Rete::bound_object(TokenId parent, std::uint32_t node, Bound* cache) const {
+  const JoinTest& jt = net_.join_tests[id_test_[node]];
+  const std::uint32_t key = (std::uint32_t{jt.levels_up} << 1) | (jt.other == Field::Value ? 1u : 0u);
+  if (cache && cache->key == key) return cache->object;
+  Val scratch;
+  const Val* v = field(parent, jt.levels_up, jt.other, scratch);
+  const std::int64_t object = v && v->kind == VKind::Object ? v->integer : -1;
+  if (cache) cache->key = key, cache->object = object;
+  return object;
 }
 
 // Calls f for every element of the node's alpha memory that joins with the
 // parent token: through the by-object list when the node tests the
 // element's id against a bound object, else over the whole memory.
 template <class F>
-void Rete::for_each_match(std::uint32_t node, TokenId parent, F&& f) {
+void Rete::for_each_match(std::uint32_t node, TokenId parent, F&& f, Bound* cache) {
   const Node& nd = net_.nodes[node];
   std::uint32_t first;
   bool by_object = false;
   if (id_test_[node] != kNil) {
-    const JoinTest& jt = net_.join_tests[id_test_[node]];
-    Val scratch;
-    const Val* bound = field(parent, jt.levels_up, jt.other, scratch);
-    if (!bound || bound->kind != VKind::Object) return;  // nothing can join
+    const std::int64_t obj = bound_object(parent, node, cache);
+    if (obj < 0) return;  // nothing can join
     const std::vector<std::uint32_t>& heads = by_id_[nd.amem];
-    std::uint64_t obj = static_cast<std::uint64_t>(bound->integer);
-    first = obj < heads.size() ? heads[static_cast<std::size_t>(obj)] : kNil;
+    first = static_cast<std::uint64_t>(obj) < heads.size() ? heads[static_cast<std::size_t>(obj)] : kNil;
     by_object = true;
   } else {
     first = amem_state_[nd.amem].head;
@@ -631,7 +658,7 @@ void Rete::partner_result(std::uint32_t partner, TokenId r) {
         break;
       }
   if (owner == kNil) {
-    node_state_[partner].buffer.push_back(r);
+    partner_buffer_[partner].push_back(r);
     return;
   }
   Token& rt = tokens_[r];
@@ -683,11 +710,23 @@ void Rete::alpha_insert(std::uint32_t a, WmeId w) {
   }
   const std::vector<std::uint32_t>& plain = amem_live_[a];
   if (beta_index_ && !amem_indexed_[a].empty()) {
-    const std::vector<std::uint64_t>& bits = obj_live(a, wmes_[w].id);
+    const std::uint32_t obj = wmes_[w].id;
     mine_.clear();
-    for (std::size_t k = 0; k < bits.size(); ++k)
-      for (std::uint64_t b = bits[k]; b != 0; b &= b - 1)
-        mine_.push_back(amem_indexed_[a][k * 64 + static_cast<std::size_t>(__builtin_ctzll(b))]);
+    const std::vector<std::uint32_t>& nodes = amem_indexed_[a];
+    if (obj < obj_classes_.size() && obj_classes_[obj].size() < nodes.size()) {
+      for (std::uint32_t c : obj_classes_[obj]) {
+        const auto& by = classes_[c].by_amem;
+        auto at = std::lower_bound(by.begin(), by.end(), std::make_pair(a, std::uint32_t{0}));
+        for (; at != by.end() && at->first == a; ++at) mine_.push_back(at->second);
+      }
+      std::sort(mine_.begin(), mine_.end(), std::greater<>());  // deepest first, as the memory's list
+    } else if (obj < obj_classes_.size()) {
+      const std::vector<std::uint32_t>& cls = amem_indexed_cls_[a];
+      for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const std::vector<std::uint32_t>& heads = classes_[cls[i]].heads;
+        if (obj < heads.size() && heads[obj] != kNil) mine_.push_back(nodes[i]);
+      }
+    }
     snapshot_.resize(plain.size() + mine_.size());
     std::merge(plain.begin(), plain.end(), mine_.begin(), mine_.end(), snapshot_.begin(), std::greater<>());
   } else {
@@ -747,19 +786,23 @@ bool Rete::alpha_drop(std::uint32_t a, WmeId w) {
   (ai.wme_prev != kNil ? items_[ai.wme_prev].wme_next : wmes_[w].items) = ai.wme_next;
   if (ai.wme_next != kNil) items_[ai.wme_next].wme_prev = ai.wme_prev;
   alpha_unlink(it);
-  // Tokens made by a join on this memory (searched afresh after each
-  // deletion: deleting one may delete or create others).
-  for (bool again = true; again;) {
-    again = false;
-    for (TokenId t = wmes_[w].tokens; t != kNil; t = tokens_[t].wme_next) {
-      std::uint32_t par = net_.nodes[tokens_[t].node].parent;
-      if (par != kNil && net_.nodes[par].kind == NodeKind::Join && net_.nodes[par].amem == a) {
-        delete_token(t);
-        again = true;
-        break;
-      }
-    }
-  }
+  // Tokens made by a join on this memory: listed first, then deleted in
+  // list order, each if it is still one (deleting one deletes its
+  // descendants; the tokens it lets through at negative nodes cannot be
+  // made by a join on this memory, which no longer holds w, so a record
+  // reused for one fails the test). The same deletions, in the same order,
+  // as searching the list afresh after each, without the quadratic walk.
+  auto made_here = [&](TokenId t) {
+    const Token& tk = tokens_[t];
+    if (!tk.live || tk.wme != w) return false;
+    std::uint32_t par = net_.nodes[tk.node].parent;
+    return par != kNil && net_.nodes[par].kind == NodeKind::Join && net_.nodes[par].amem == a;
+  };
+  drop_.clear();
+  for (TokenId t = wmes_[w].tokens; t != kNil; t = tokens_[t].wme_next)
+    if (made_here(t)) drop_.push_back(t);
+  for (TokenId t : drop_)
+    if (made_here(t)) delete_token(t);
   for (bool again = true; again;) {
     again = false;
     for (std::uint32_t r = wmes_[w].negs; r != kNil; r = negs_[r].w_next) {

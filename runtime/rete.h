@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "runtime/network.h"
@@ -107,10 +108,16 @@ class Rete {
   void set_beta_index(bool on);
 
  private:
+  // Kept small (20 bytes, no vector): a token's creation and deletion
+  // read and write its node's state, and at 10,000 operators the states do
+  // not fit in the caches.
   struct NodeState {
     std::uint32_t head = kNil, tail = kNil, count = 0;
-    std::vector<std::uint32_t> buffer;  // NccPartner: results whose owner is not there yet
+    std::uint32_t classes = 0;       // its first class in class_ids_ (mem_classes_ flattened)
+    std::uint32_t n_classes : 31 = 0;
+    std::uint32_t marks : 1 = 0;     // dirty_amems_ of it is not empty
   };
+  std::vector<std::vector<std::uint32_t>> partner_buffer_;  // by NccPartner node: results whose owner is not there yet
   struct AmemState {
     std::uint32_t head = kNil, count = 0;
   };
@@ -133,7 +140,12 @@ class Rete {
   void delete_children(TokenId t);
   void left_activate(std::uint32_t node, TokenId parent, WmeId w);
   void activate_children(std::uint32_t node, TokenId tok);
-  void child_activate(std::uint32_t child, TokenId tok);
+  struct Bound {  // the last object an id test of a token's children named
+    std::uint32_t key = kNil;
+    std::int64_t object = -1;
+  };
+  void child_activate(std::uint32_t child, TokenId tok, Bound& bound);
+  std::int64_t bound_object(TokenId parent, std::uint32_t node, Bound* cache) const;
   void right_activate(std::uint32_t node, WmeId w);
   void add_neg_result(TokenId t, WmeId w);
   void partner_result(std::uint32_t partner, TokenId r);
@@ -167,6 +179,8 @@ class Rete {
   // tokens, deepest first. Capacity reserved: no allocation.
   std::vector<std::vector<std::uint32_t>> amem_live_;
   std::vector<std::vector<std::uint32_t>> dependents_;  // by token node: the nodes whose memory it is
+  std::vector<std::vector<std::uint32_t>> dirty_amems_;  // by token node: what mark_dirty marks
+  void build_dirty_amems();
   std::vector<std::uint32_t> snapshot_;
   std::vector<std::uint8_t> live_dirty_;
   // Hashed joins, alpha side: per alpha memory of an object attribute, its
@@ -187,6 +201,8 @@ class Rete {
     bool from_parent = false;      // negative nodes: from the token's parent
     std::vector<std::uint32_t> heads;  // by object: the newest token's entry
     std::vector<std::uint32_t> nodes;  // the nodes it files for
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> by_amem;  // (alpha memory, node) of those, sorted
+    std::vector<std::uint32_t> place;  // by object: its place in obj_classes_[object] while its list is not empty
   };
   struct BetaItem {
     TokenId token = kNil;
@@ -197,28 +213,30 @@ class Rete {
   std::vector<BetaClass> classes_;
   std::vector<std::uint32_t> class_of_;                 // by node: its class, or kNil
   std::vector<std::vector<std::uint32_t>> mem_classes_;  // by token node: the classes that file its tokens
+  std::vector<std::uint32_t> class_ids_;                 // the same, flattened (NodeState::classes)
   std::vector<BetaItem> beta_items_;
   std::uint32_t free_beta_ = kNil;
   void build_beta_classes();
   bool beta_index_ = true;
-  // Right unlinking by object: per alpha memory and object, its indexed
-  // nodes that hold tokens filed under that object (deepest first), so an
-  // element of an object no token waits for right-activates none of them.
-  // Made when first asked for, then kept: a class's list for the object
-  // filling or emptying adds or drops the class's nodes (obj_live_update).
-  std::vector<std::uint32_t> indexed_pos_;  // by node: its position in amem_indexed_[its memory]
-  std::vector<std::uint32_t> mine_;         // alpha_insert's scratch: the object's live nodes
-  std::vector<std::vector<std::uint32_t>> obj_live_at_;  // by alpha memory, by object: index in obj_live_, or kNil
-  std::vector<std::vector<std::uint64_t>> obj_live_;  // bits by position in amem_indexed_: the node holds tokens for the object
-  std::vector<std::vector<std::uint32_t>> amem_indexed_;  // by alpha memory: its indexed nodes, deepest first
-  void obj_live_update(const BetaClass& c, std::uint32_t object, bool filled);
-  const std::vector<std::uint64_t>& obj_live(std::uint32_t amem, std::uint32_t object);
+  // Right unlinking by object: an element right-activates only the indexed
+  // nodes of its memory whose class holds tokens for its object (deepest
+  // first). They are found from whichever side is shorter: the classes
+  // that hold tokens for the object (a person few partial matches wait
+  // for: none, or one or two), each looked up for the memory's nodes, or
+  // the memory's indexed nodes, each asked whether its class holds any.
+  // The object's list of classes changes only when a class's list for it
+  // fills or empties (O(1)), so a token's cost does not grow with the
+  // joins below its memory.
+  std::vector<std::vector<std::uint32_t>> obj_classes_;  // by object: the classes whose list for it holds tokens
+  std::vector<std::uint32_t> mine_;       // alpha_insert's scratch: the object's live indexed nodes
+  std::vector<std::vector<std::uint32_t>> amem_indexed_;      // by alpha memory: its indexed nodes, deepest first
+  std::vector<std::vector<std::uint32_t>> amem_indexed_cls_;  // and their classes
   void beta_insert(std::uint32_t cls, TokenId t);
   void beta_unlink_all(TokenId t);
   std::uint32_t beta_first(std::uint32_t node, std::uint32_t object) const;  // a BetaItem, or kNil
   void alpha_unlink(std::uint32_t item);
   template <class F>
-  void for_each_match(std::uint32_t node, TokenId parent, F&& f);
+  void for_each_match(std::uint32_t node, TokenId parent, F&& f, Bound* cache = nullptr);
   void mark_dirty(std::uint32_t memory);  // it emptied or filled: its nodes' lists need a rebuild
   std::vector<std::uint8_t> slot_value_read_;  // by slot: some node or binding reads element values
   // modify()'s index of the constant tests (by slot): a memory's verdict
@@ -244,6 +262,7 @@ class Rete {
   std::uint32_t find_item(std::uint32_t amem, WmeId w) const;  // w's entry in the memory, or kNil
   void alpha_insert(std::uint32_t amem, WmeId w);
   bool alpha_drop(std::uint32_t amem, WmeId w);  // false when w is not in it
+  std::vector<TokenId> drop_;                     // alpha_drop's scratch: the tokens to delete
   std::uint64_t timetag_ = 0;
   std::uint32_t live_wmes_ = 0, live_tokens_ = 0;
   std::uint64_t token_activity_ = 0;
