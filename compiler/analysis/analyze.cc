@@ -430,7 +430,7 @@ class PairwiseSearch : Search {
       return false;
     }
     Region reg;
-    reg.witness = r.model->wm;
+    reg.witness = std::move(r.model->wm);  // a copy cost an allocation per object and attribute
     reg.candidates = screen_.proposed(reg.witness);
     reg.active = screen_.active_preferences(reg.witness);
     // (Unconditional preferences are active in every region: the key

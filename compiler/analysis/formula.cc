@@ -44,30 +44,34 @@ NodeP mk_atom(Atom a) {
   n->atom = std::move(a);
   return n;
 }
+// The kids are filtered where they are (the vector is this call's own):
+// an And or Or takes them without a second vector.
 NodeP mk_and(std::vector<NodeP> kids) {
-  std::vector<NodeP> keep;
+  std::size_t keep = 0;
   for (NodeP& k : kids) {
     if (k->kind == Node::Kind::False) return mk_false();
     if (k->kind == Node::Kind::True) continue;
-    keep.push_back(std::move(k));
+    kids[keep++] = std::move(k);
   }
-  if (keep.empty()) return mk_true();
-  if (keep.size() == 1) return keep[0];
+  kids.resize(keep);
+  if (kids.empty()) return mk_true();
+  if (kids.size() == 1) return kids[0];
   auto n = make(Node::Kind::And);
-  n->kids = std::move(keep);
+  n->kids = std::move(kids);
   return n;
 }
 NodeP mk_or(std::vector<NodeP> kids) {
-  std::vector<NodeP> keep;
+  std::size_t keep = 0;
   for (NodeP& k : kids) {
     if (k->kind == Node::Kind::True) return mk_true();
     if (k->kind == Node::Kind::False) continue;
-    keep.push_back(std::move(k));
+    kids[keep++] = std::move(k);
   }
-  if (keep.empty()) return mk_false();
-  if (keep.size() == 1) return keep[0];
+  kids.resize(keep);
+  if (kids.empty()) return mk_false();
+  if (kids.size() == 1) return kids[0];
   auto n = make(Node::Kind::Or);
-  n->kids = std::move(keep);
+  n->kids = std::move(kids);
   return n;
 }
 NodeP mk_exists(Index type, std::function<NodeP(ObjId)> body) {

@@ -156,7 +156,24 @@ std::uint64_t key_of(const void* p) { return reinterpret_cast<std::uintptr_t>(p)
 // A formula's expansion over one list of object types, with what the
 // expansion did besides (the budget it took, the objects it may need, the
 // alternations it found), which a hit replays.
+// An atom's terms in one search (the second is the first's but for
+// two-term comparisons) and its mask, once asked for (from the search's
+// masks or the memo).
+constexpr std::uint32_t kNoNumber = 0xffffffffu;
+struct AtomInfo {
+  std::size_t first = 0, second = 0;
+  const Bits* mask = nullptr;
+  std::uint32_t number = kNoNumber;  // in the cache's numbering, once known
+};
+
 struct SolveCache::Memo {
+  // A search's tables, kept between the searches of one cache: made anew
+  // for each, they were allocated and grown every time, and at 800
+  // operators (tables of thousands of entries, beyond malloc's mmap
+  // threshold) the page faults of that were a fifth of the analysis.
+  FlatTable<AtomInfo> spare_atoms;
+  FlatTable<std::size_t> spare_term_ids;
+
   // What it holds is of one program and one Domains: the first search's.
   const Program* program = nullptr;
   const Domains* constants = nullptr;
@@ -222,7 +239,13 @@ class Ground {
   Ground(const Program& p, const Domains& d, SolveCache::Memo* memo) : p_(p), d_(d), memo_(memo) {
     for (const Attribute& a : p.types[kStateType].attrs)
       if (a.type.kind == TypeKind::Object) multiple_[a.type.id] = a.multiple;
+    if (memo_) std::swap(atoms_, memo_->spare_atoms), std::swap(term_ids_, memo_->spare_term_ids);
   }
+  ~Ground() {
+    if (memo_) std::swap(atoms_, memo_->spare_atoms), std::swap(term_ids_, memo_->spare_term_ids);
+  }
+  Ground(const Ground&) = delete;
+  Ground& operator=(const Ground&) = delete;
 
   std::vector<Index> multiple_types() const {
     std::vector<Index> out;
@@ -1087,14 +1110,6 @@ class Ground {
   std::map<Index, bool> multiple_;
   std::vector<Index> obj_type_;
   std::vector<Term> terms_;
-  // An atom's terms (the second is the first's but for two-term
-  // comparisons) and its mask, once asked for (from masks_ or the memo).
-  static constexpr std::uint32_t kNoNumber = 0xffffffffu;
-  struct AtomInfo {
-    std::size_t first = 0, second = 0;
-    const Bits* mask = nullptr;
-    std::uint32_t number = kNoNumber;  // in the cache's numbering, once known
-  };
   FlatTable<AtomInfo> atoms_;                // by the atom's address
   FlatTable<std::size_t> term_ids_;          // (object, attribute) -> its term
   std::vector<const std::vector<Value>*> vals_;
