@@ -229,7 +229,7 @@ void Rete::set_beta_index(bool on) {
 // The classes: one per (memory, where the binding is), in node order.
 void Rete::build_beta_classes() {
   class_of_.assign(net_.nodes.size(), kNil);
-  mem_classes_.resize(net_.nodes.size());
+  std::vector<std::vector<std::uint32_t>> mem_classes(net_.nodes.size());  // by token node
   for (std::uint32_t n = 0; n < net_.nodes.size(); ++n) {
     if (id_test_[n] == kNil) continue;
     const Node& nd = net_.nodes[n];
@@ -240,25 +240,24 @@ void Rete::build_beta_classes() {
     want.levels_up = jt.levels_up;
     want.other = jt.other;
     std::uint32_t c = kNil;
-    for (std::uint32_t k : mem_classes_[memory]) {
+    for (std::uint32_t k : mem_classes[memory]) {
       const BetaClass& b = classes_[k];
       if (b.levels_up == want.levels_up && b.other == want.other && b.from_parent == want.from_parent) c = k;
     }
     if (c == kNil) {
       c = static_cast<std::uint32_t>(classes_.size());
       classes_.push_back(want);
-      mem_classes_[memory].push_back(c);
+      mem_classes[memory].push_back(c);
     }
     class_of_[n] = c;
-    classes_[c].nodes.push_back(n);
     classes_[c].by_amem.push_back({nd.amem, n});
   }
   for (BetaClass& b : classes_) std::sort(b.by_amem.begin(), b.by_amem.end());
   class_ids_.clear();
   for (std::uint32_t m = 0; m < net_.nodes.size(); ++m) {
     node_state_[m].classes = static_cast<std::uint32_t>(class_ids_.size());
-    node_state_[m].n_classes = static_cast<std::uint32_t>(mem_classes_[m].size()) & 0x7FFFFFFFu;  // fewer than the nodes
-    class_ids_.insert(class_ids_.end(), mem_classes_[m].begin(), mem_classes_[m].end());
+    node_state_[m].n_classes = static_cast<std::uint32_t>(mem_classes[m].size()) & 0x7FFFFFFFu;  // fewer than the nodes
+    class_ids_.insert(class_ids_.end(), mem_classes[m].begin(), mem_classes[m].end());
   }
 }
 

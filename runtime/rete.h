@@ -113,7 +113,7 @@ class Rete {
   // not fit in the caches.
   struct NodeState {
     std::uint32_t head = kNil, tail = kNil, count = 0;
-    std::uint32_t classes = 0;       // its first class in class_ids_ (mem_classes_ flattened)
+    std::uint32_t classes = 0;       // its first class in class_ids_
     std::uint32_t n_classes : 31 = 0;
     std::uint32_t marks : 1 = 0;     // dirty_amems_ of it is not empty
   };
@@ -200,8 +200,7 @@ class Rete {
     Field other = Field::Value;
     bool from_parent = false;      // negative nodes: from the token's parent
     std::vector<std::uint32_t> heads;  // by object: the newest token's entry
-    std::vector<std::uint32_t> nodes;  // the nodes it files for
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> by_amem;  // (alpha memory, node) of those, sorted
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> by_amem;  // (alpha memory, node) of the nodes it files for, sorted
     std::vector<std::uint32_t> place;  // by object: its place in obj_classes_[object] while its list is not empty
   };
   struct BetaItem {
@@ -212,8 +211,7 @@ class Rete {
   };
   std::vector<BetaClass> classes_;
   std::vector<std::uint32_t> class_of_;                 // by node: its class, or kNil
-  std::vector<std::vector<std::uint32_t>> mem_classes_;  // by token node: the classes that file its tokens
-  std::vector<std::uint32_t> class_ids_;                 // the same, flattened (NodeState::classes)
+  std::vector<std::uint32_t> class_ids_;  // by token node, from NodeState::classes: the classes that file its tokens
   std::vector<BetaItem> beta_items_;
   std::uint32_t free_beta_ = kNil;
   void build_beta_classes();
