@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "runtime/agent_impl.h"
+#include "runtime/small_sort.h"
 
 namespace norm::rt {
 
@@ -140,8 +141,11 @@ std::uint64_t Agent::Impl::random() {
 
 void Agent::Impl::put(std::uint32_t obj, std::uint32_t slot, const Val& v) {
   Obj& o = objects[obj];
-  std::uint32_t local = slot - net->types[o.type].first_slot;
-  WmeId& w = o.attrs[local];
+  put_at(o.attrs[slot - net->types[o.type].first_slot], obj, slot, v);
+}
+
+// `w`: the object's entry for the slot.
+void Agent::Impl::put_at(WmeId& w, std::uint32_t obj, std::uint32_t slot, const Val& v) {
   if (w == kNil) {
     w = rete.add(obj, slot, v);
   } else if (!rete.wme(w).value.same(v)) {
@@ -256,6 +260,15 @@ void Agent::Impl::apply(std::uint32_t op, TokenId instance) {
   const Network& nw = *net;
   const Production& p = nw.productions[nw.operators[op]];
   for (std::size_t i = 0; i < outputs.size(); ++i) outputs[i] = nw.outputs[i].value;
+  const Action* acts = nw.actions.data() + p.first_action;
+  bool writes_memory = false;
+  for (std::uint32_t i = 0; i < p.n_actions; ++i) writes_memory |= acts[i].kind == ActionKind::WriteMemory;
+  if (!writes_memory) {  // outputs only: nothing propagates, the instance stays as it is
+    for (std::uint32_t i = 0; i < p.n_actions; ++i)
+      if (acts[i].kind == ActionKind::SetOutput)
+        outputs[acts[i].target] = acts[i].is_var ? rete.binding(instance, nw.vars[p.first_var + acts[i].var]) : acts[i].value;
+    return;
+  }
   // Every value is read from the instance before anything is written: a
   // memory write propagates at once and may retract this very instance
   // (`(state ^last m1) --> (state ^last m2) (^gap <dd>)`), after which its
@@ -389,24 +402,61 @@ Status Agent::Impl::check_target(ObjectId id, AttrRef a) const {
   return {};
 }
 
+// The common update, decided in one pass: a live object's own attribute,
+// given a valid value of its kind (no int to number conversion), not
+// unique (no scan of the other objects). It passes exactly what the
+// checks of `set` pass for such updates (anything else takes those checks,
+// which word the errors) and gives the object's entry for the slot.
+WmeId* Agent::Impl::plain_update(ObjectId id, AttrRef a, const Val& v) {
+  if (id == 0 || id >= objects.size()) return nullptr;
+  Obj& o = objects[id];
+  if (!o.live) return nullptr;
+  const Network& nw = *net;
+  const ObjType& t = nw.types[o.type];
+  std::uint32_t local = a.slot - t.first_slot;
+  if (local >= t.n_slots) return nullptr;  // unsigned: below first_slot (and kNoId) too
+  const Slot& s = nw.slots[a.slot];
+  if (v.kind != s.kind || s.unique) return nullptr;
+  bool ok = false;
+  switch (v.kind) {
+    case VKind::Real: ok = std::isfinite(v.real); break;
+    case VKind::Enum:
+      ok = v.aux == s.ref && v.integer >= 0 && static_cast<std::uint64_t>(v.integer) < nw.enums[s.ref].n_values;
+      break;
+    case VKind::Bool: ok = v.integer == 0 || v.integer == 1; break;
+    case VKind::Int: ok = true; break;
+    default: break;
+  }
+  return ok ? &o.attrs[local] : nullptr;
+}
+
 Status Agent::set(ObjectId id, AttrRef a, const Val& value) {
   Impl& m = *impl_;
-  const Network& nw = *m.net;
-  if (Status s = m.check_target(id, a); !s.ok()) return s;
-  const ObjType& t = nw.types[m.objects[id].type];
+  if (WmeId* w = m.plain_update(id, a, value)) {
+    m.put_at(*w, id, a.slot, value);
+    return {};
+  }
+  return m.checked_set(id, a, value);
+}
+
+// Every other update: the checks, in order, each with its error.
+Status Agent::Impl::checked_set(ObjectId id, AttrRef a, const Val& value) {
+  const Network& nw = *net;
+  if (Status s = check_target(id, a); !s.ok()) return s;
+  const ObjType& t = nw.types[objects[id].type];
   Val v = value;
-  Status s = m.check_value(a.slot, v);
+  Status s = check_value(a.slot, v);
   if (!s.ok()) return s;
   const Slot& sl = nw.slots[a.slot];
   if (sl.unique && !(v.kind == VKind::Bool && v.integer == 0)) {
-    for (std::uint32_t other : m.by_type[m.objects[id].type]) {
+    for (std::uint32_t other : by_type[objects[id].type]) {
       if (other == id) continue;
-      WmeId w = m.objects[other].attrs[a.slot - t.first_slot];
-      if (w != kNil && m.rete.wme(w).value.same(v))
+      WmeId w = objects[other].attrs[a.slot - t.first_slot];
+      if (w != kNil && rete.wme(w).value.same(v))
         return Status::fail("^" + nw.sym(sl.name) + " is unique: another " + nw.sym(t.name) + " has it");
     }
   }
-  m.put(id, a.slot, v);
+  put(id, a.slot, v);
   return {};
 }
 
@@ -447,7 +497,7 @@ const Decision& Agent::step() {
     return d;
   }
   d.candidates.assign(m.proposed.begin(), m.proposed.end());
-  std::sort(d.candidates.begin(), d.candidates.end());
+  sort_small(d.candidates);
   d.outcome = m.decider.decide(
       d.candidates, [&](std::uint32_t prod) { return m.rete.token_count(nw.productions[prod].node) > 0; },
       d.involved, m.weights);

@@ -472,3 +472,78 @@ operator p (state ^agent <a> ^last m2) (<a> ^d <e>) --> (^gap <e>)
     CHECK(ag.format_output(ag.output("gap")) == "2.5 m");
   }
 }
+
+TEST_CASE("a memory that bounds a number decides at its bounds as its tests say") {
+  // modify() and the alpha memories decide such memories by two comparisons
+  // (Rete's RealBounds) instead of test by test: at the bounds, a hair
+  // either side of them, at -0 and 0, and from every value to every other,
+  // the operators proposed must be those the conditions name, worked out
+  // here in plain C++.
+  test::Result r = test::compile(R"(
+input agent { ^d length }
+output { ^gap length = 1 m }
+operator gt2 (state ^agent.d > 2 m) --> (^gap 1 m)
+operator ge2 (state ^agent.d >= 2 m) --> (^gap 1 m)
+operator lt3 (state ^agent.d < 3 m) --> (^gap 1 m)
+operator le3 (state ^agent.d <= 3 m) --> (^gap 1 m)
+operator eq25 (state ^agent.d = 2.5 m) --> (^gap 1 m)
+operator ne25 (state ^agent.d <> 2.5 m) --> (^gap 1 m)
+operator band (state ^agent.d { > 2 m <= 3 m }) --> (^gap 1 m)
+operator shut (state ^agent.d { >= 2 m < 2 m }) --> (^gap 1 m)
+operator twice (state ^agent.d { >= 1 m > 1 m < 3 m <= 3 m }) --> (^gap 1 m)
+operator twice2 (state ^agent.d { > 1 m >= 1 m <= 3 m < 3 m }) --> (^gap 1 m)
+operator nonneg (state ^agent.d >= 0 m) --> (^gap 1 m)
+operator neg (state ^agent.d < 0 m) --> (^gap 1 m)
+)");
+  REQUIRE_MESSAGE(r.program.has_value(), r.text);
+  auto expect = [](double d) {
+    std::vector<std::string> out;
+    auto add = [&](bool c, const char* name) {
+      if (c) out.emplace_back(name);
+    };
+    add(d > 2, "gt2");
+    add(d >= 2, "ge2");
+    add(d < 3, "lt3");
+    add(d <= 3, "le3");
+    add(d == 2.5, "eq25");
+    add(d != 2.5, "ne25");
+    add(d > 2 && d <= 3, "band");
+    add(d > 1 && d < 3, "twice");
+    add(d > 1 && d < 3, "twice2");
+    add(d >= 0, "nonneg");
+    add(d < 0, "neg");
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> values;
+  for (double b : {0.0, 1.0, 2.0, 2.5, 3.0}) {
+    values.push_back(b);
+    values.push_back(std::nextafter(b, -inf));
+    values.push_back(std::nextafter(b, inf));
+  }
+  values.push_back(-0.0);
+  values.push_back(10.0);
+  values.push_back(-10.0);
+  for (bool plain : {true, false}) {
+    LowerOptions lo;
+    lo.reorder = lo.share = !plain;
+    rt::Agent ag(std::make_shared<const rt::Network>(lower(*r.program, nullptr, lo)));
+    rt::ObjectId a = 0;
+    REQUIRE(ag.add_object("agent", &a).ok());
+    rt::AttrRef d = ag.attr("agent", "d");
+    std::size_t checked = 0;
+    for (double from : values)
+      for (double to : values) {
+        CAPTURE(plain);
+        CAPTURE(from);
+        CAPTURE(to);
+        REQUIRE(ag.set(a, d, rt::Val::real_(from)).ok());
+        CHECK(names(ag, ag.step().candidates) == expect(from));
+        REQUIRE(ag.set(a, d, rt::Val::real_(to)).ok());
+        CHECK(names(ag, ag.step().candidates) == expect(to));
+        ++checked;
+      }
+    CHECK(checked == values.size() * values.size());
+  }
+}

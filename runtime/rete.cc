@@ -2,6 +2,9 @@
 #include "runtime/rete.h"
 
 #include <algorithm>
+#include <limits>
+
+#include "runtime/small_sort.h"
 
 namespace norm::rt {
 
@@ -54,6 +57,40 @@ Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(l
   root_token_ = new_token(0, kNil, kNil);
   find_value_reads();
   build_slot_index();
+  build_real_bounds();
+}
+
+void Rete::build_real_bounds() {
+  real_bounds_.assign(net_.alpha.size(), {});
+  for (std::uint32_t a = 0; a < net_.alpha.size(); ++a) {
+    const AlphaMem& am = net_.alpha[a];
+    RealBounds b;
+    b.lo = -std::numeric_limits<double>::infinity();
+    b.hi = std::numeric_limits<double>::infinity();
+    b.valid = am.n_tests > 0;
+    for (std::uint32_t i = am.first_test; i < am.first_test + am.n_tests && b.valid; ++i) {
+      const ConstTest& ct = net_.const_tests[i];
+      const Val& c = net_.values[ct.first];
+      if (ct.count != 1 || c.kind != VKind::Real || c.aux != 0 || ct.rel == Rel::Ne) {
+        b.valid = false;
+        break;
+      }
+      if (ct.rel == Rel::SameType) continue;
+      bool lower = ct.rel == Rel::Eq || ct.rel == Rel::Gt || ct.rel == Rel::Ge;
+      bool upper = ct.rel == Rel::Eq || ct.rel == Rel::Lt || ct.rel == Rel::Le;
+      if (lower) {
+        bool open = ct.rel == Rel::Gt;
+        if (c.real > b.lo) b.lo = c.real, b.lo_open = open;
+        else if (c.real == b.lo) b.lo_open = b.lo_open || open;
+      }
+      if (upper) {
+        bool open = ct.rel == Rel::Lt;
+        if (c.real < b.hi) b.hi = c.real, b.hi_open = open;
+        else if (c.real == b.hi) b.hi_open = b.hi_open || open;
+      }
+    }
+    real_bounds_[a] = b;
+  }
 }
 
 void Rete::build_slot_index() {
@@ -99,15 +136,16 @@ void Rete::each_flip_candidate(std::uint32_t slot, const Val& from, const Val& t
   const SlotIndex& ix = slot_index_[slot];
   if (to.kind == VKind::Real) {
     double lo = std::min(from.real, to.real), hi = std::max(from.real, to.real);
-    auto it = std::lower_bound(ix.reals.begin(), ix.reals.end(), std::make_pair(lo, std::uint32_t{0}));
+    auto it = std::lower_bound(ix.reals.begin(), ix.reals.end(), lo, [](const auto& e, double x) { return e.first < x; });
     for (; it != ix.reals.end() && it->first <= hi; ++it) take(it->second);
   } else {
     std::int64_t lo = std::min(from.integer, to.integer), hi = std::max(from.integer, to.integer);
-    auto it = std::lower_bound(ix.ints.begin(), ix.ints.end(), std::make_pair(lo, std::uint32_t{0}));
+    auto it =
+        std::lower_bound(ix.ints.begin(), ix.ints.end(), lo, [](const auto& e, std::int64_t x) { return e.first < x; });
     for (; it != ix.ints.end() && it->first <= hi; ++it) take(it->second);
   }
   for (std::uint32_t a : ix.always) take(a);
-  std::sort(cands_.begin(), cands_.end());  // the order of the full scan: the same tokens, in the same order
+  sort_small(cands_);  // the order of the full scan: the same tokens, in the same order
   for (std::uint32_t a : cands_) f(a);
 }
 
@@ -451,8 +489,17 @@ bool Rete::alpha_passes(std::uint32_t amem, const Val& v) const {
   return verdict(amem, v);
 }
 
-bool Rete::verdict(std::uint32_t amem, const Val& v) const {
+inline bool Rete::verdict(std::uint32_t amem, const Val& v) const {
   if (alpha_code_ && alpha_code_[amem]) return alpha_code_[amem](&v);
+  if (v.kind == VKind::Real && v.aux == 0) {
+    const RealBounds& b = real_bounds_[amem];
+    if (b.valid)
+      return (b.lo_open ? v.real > b.lo : v.real >= b.lo) && (b.hi_open ? v.real < b.hi : v.real <= b.hi);
+  }
+  return verdict_tests(amem, v);
+}
+
+bool Rete::verdict_tests(std::uint32_t amem, const Val& v) const {
   const AlphaMem& am = net_.alpha[amem];
   for (std::uint32_t i = am.first_test; i < am.first_test + am.n_tests; ++i) {
     const ConstTest& ct = net_.const_tests[i];
@@ -825,6 +872,10 @@ bool Rete::alpha_drop(std::uint32_t a, WmeId w) {
 
 WmeId Rete::modify(WmeId w, const Val& v) {
   std::uint32_t slot = wmes_[w].slot;
+  if (slot_amems_[slot].empty()) {  // no memory tests the attribute (^cycle, often): no token holds w
+    wmes_[w].value = v;
+    return w;
+  }
   if (slot_value_read_[slot]) {
     std::uint32_t id = wmes_[w].id;
     remove(w);

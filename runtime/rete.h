@@ -250,6 +250,16 @@ class Rete {
     std::vector<std::uint32_t> always;
   };
   std::vector<SlotIndex> slot_index_;
+  // A memory whose tests all bound a number (=, <, <=, >, >= against
+  // numbers, and the kind test): its verdict on a number is two
+  // comparisons, not the general compare per test (`valid` false: other
+  // memories, which take the general path).
+  struct RealBounds {
+    double lo = 0, hi = 0;
+    bool lo_open = false, hi_open = false, valid = false;
+  };
+  std::vector<RealBounds> real_bounds_;
+  void build_real_bounds();
   std::vector<std::uint32_t> cand_mark_, cands_;  // modify(): the candidates, deduplicated
   std::uint32_t cand_stamp_ = 0;
   void build_slot_index();
@@ -257,6 +267,7 @@ class Rete {
   void each_flip_candidate(std::uint32_t slot, const Val& from, const Val& to, F&& f);
   void find_value_reads();
   bool verdict(std::uint32_t amem, const Val& v) const;  // alpha_passes, uncounted
+  bool verdict_tests(std::uint32_t amem, const Val& v) const;  // the general path: test by test
   std::uint32_t find_item(std::uint32_t amem, WmeId w) const;  // w's entry in the memory, or kNil
   void alpha_insert(std::uint32_t amem, WmeId w);
   bool alpha_drop(std::uint32_t amem, WmeId w);  // false when w is not in it
