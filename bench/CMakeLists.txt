@@ -22,6 +22,11 @@ target_link_libraries(norm_runtime_bench PRIVATE norm_analysis norm_rete norm_be
 target_compile_definitions(norm_runtime_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 norm_warnings(norm_runtime_bench)
 
+add_executable(norm_thesis_cycles thesis_cycles_main.cc)
+target_link_libraries(norm_thesis_cycles PRIVATE norm_rete)
+target_compile_definitions(norm_thesis_cycles PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+norm_warnings(norm_thesis_cycles)
+
 add_executable(norm_crowd_bench crowd_bench.cc)
 target_link_libraries(norm_crowd_bench PRIVATE norm_sim norm_bench_gen benchmark::benchmark)
 target_compile_definitions(norm_crowd_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -36,3 +41,18 @@ add_executable(norm_experiment_bench experiment_bench.cc)
 target_link_libraries(norm_experiment_bench PRIVATE norm_experiment norm_rete benchmark::benchmark)
 target_compile_definitions(norm_experiment_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 norm_warnings(norm_experiment_bench)
+
+# norm against Soar 9.6 in the same run (bench/soar_bench.cc): only when
+# given a Soar build (`-DNORM_SOAR_HOME=<Soar>/out`, the folder with
+# include/ and libSoar.so; docs/runtime.md section 7). Nothing else needs it.
+set(NORM_SOAR_HOME "" CACHE PATH "a Soar 9.6 build's out/ folder, for norm_soar_bench")
+if(NORM_SOAR_HOME)
+  find_library(NORM_SOAR_LIB Soar PATHS ${NORM_SOAR_HOME} NO_DEFAULT_PATH REQUIRED)
+  find_package(Threads REQUIRED)
+  add_executable(norm_soar_bench soar_bench.cc)
+  target_include_directories(norm_soar_bench SYSTEM PRIVATE ${NORM_SOAR_HOME}/include)
+  target_link_libraries(norm_soar_bench PRIVATE norm_soar norm_rete ${NORM_SOAR_LIB} Threads::Threads ${CMAKE_DL_LIBS})
+  set_target_properties(norm_soar_bench PROPERTIES BUILD_RPATH ${NORM_SOAR_HOME})
+  target_compile_definitions(norm_soar_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  norm_warnings(norm_soar_bench)
+endif()

@@ -1,18 +1,20 @@
 // The decision cycle's speed (issue: RETE compiler and runtime).
 //
-// cycle/thesis/rete       one cycle on norms/social-speed.norm: five input
-//                         values updated (the followed person's distance and
-//                         interaction, two other people's distances, the
-//                         environment), then step(); per-cycle median and
-//                         p99.9 as counters, and heap allocations per cycle.
+// cycle/thesis/rete       one cycle on norms/social-speed.norm: six input
+//                         values set (the environment's topology and
+//                         density, the followed person's distance and
+//                         interaction, two other people's distances), then
+//                         step(); per-cycle median and p99.9 as counters
+//                         (timer_ns: what the clock reads add to each), and
+//                         heap allocations per cycle.
 // cycle/thesis/reference  the same cycles with the from-scratch reference
 //                         matcher and decision procedure (the baseline).
 // compile/N, cycle/N      generated bases of N operators: compile + lower
 //                         time and .normc size; per-cycle time when 1% (or
 //                         10%) of the input values change.
 //
-// Reference figure (from the issue): Soar 9.6.3 runs the thesis's nine
-// operators at 3-10 us kernel time and 25-35 us per decision with its I/O.
+// Soar is not run here: bench/soar_bench.cc runs these cycles against Soar
+// 9.6 embedded, in one process, when the build is given a Soar build.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -25,6 +27,7 @@
 
 #include "bench/generate.h"
 #include "bench/ratio_reporter.h"
+#include "bench/thesis_cycle.h"
 #include "compiler/analysis/decision.h"
 #include "compiler/analysis/match.h"
 #include "compiler/rete/lower.h"
@@ -83,31 +86,19 @@ const Compiled& thesis() {
   return c;
 }
 
-// A perception sequence: the person walks away and back, others move, the
-// environment changes now and then.
-struct Frame {
-  double target_distance, d2, d3;
-  int interaction, topology, density;
-};
-std::vector<Frame> frames(std::size_t n) {
-  std::vector<Frame> out;
-  std::uint64_t s = 12345;
-  auto rnd = [&] {
-    s ^= s << 13;
-    s ^= s >> 7;
-    s ^= s << 17;
-    return static_cast<double>(s % 10000) / 10000.0;
-  };
-  double d = 2;
-  int topo = 0, dens = 0, inter = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    d = std::clamp(d + (rnd() - 0.5) * 0.6, 0.3, 8.0);
-    if (i % 40 == 0) topo = static_cast<int>(rnd() * 4) % 4;
-    if (i % 25 == 0) dens = rnd() < 0.3;
-    if (i % 60 == 0) inter = rnd() < 0.8 ? 0 : rnd() < 0.5 ? 1 : 3;  // following / arrived / in-queue
-    out.push_back({d, 1 + 5 * rnd(), 1 + 5 * rnd(), inter, topo, dens});
+using Frame = bench::ThesisFrame;
+
+// What the per-cycle figures include besides the cycle: an empty timed
+// interval (two clock reads), its median over 100,000 in the same run.
+double timer_ns() {
+  std::vector<double> ns(100000);
+  for (double& x : ns) {
+    auto t0 = std::chrono::steady_clock::now();
+    auto t1 = std::chrono::steady_clock::now();
+    x = std::chrono::duration<double, std::nano>(t1 - t0).count();
   }
-  return out;
+  std::sort(ns.begin(), ns.end());
+  return ns[ns.size() / 2];
 }
 
 void report_percentiles(benchmark::State& st, std::vector<double>& ns) {
@@ -126,32 +117,12 @@ void thesis_cycles(benchmark::State& st, bool beta_index) {
   ao.jit = st.range(1) != 0;
   ao.beta_index = beta_index;
   rt::Agent agent(c.net, ao);
-  rt::AttrRef topo = agent.attr("environment", "topology"), dens = agent.attr("environment", "density");
-  rt::AttrRef dist = agent.attr("agent", "distance"), target = agent.attr("agent", "target"),
-              inter = agent.attr("agent", "interaction"), id = agent.attr("agent", "id");
-  static const char* topologies[] = {"open", "corridor", "nearing-intersection", "on-intersection"};
-  static const char* interactions[] = {"following", "arrived", "crossing", "in-queue"};
-  rt::Val topo_v[4], inter_v[4], dens_v[2] = {agent.enum_value(dens, "sparse"), agent.enum_value(dens, "crowded")};
-  for (int i = 0; i < 4; ++i) topo_v[i] = agent.enum_value(topo, topologies[i]), inter_v[i] = agent.enum_value(inter, interactions[i]);
-  rt::ObjectId env;
-  agent.add_object("environment", &env);
-  std::vector<rt::ObjectId> people(static_cast<std::size_t>(st.range(0)));
-  for (std::size_t k = 0; k < people.size(); ++k) {
-    agent.add_object("agent", &people[k]);
-    agent.set(people[k], id, rt::Val::int_(static_cast<std::int64_t>(k + 1)));
-    agent.set(people[k], target, rt::Val::boolean(k == 0));
-    agent.set(people[k], inter, inter_v[k == 0 ? 0 : 2]);
-    agent.set(people[k], dist, rt::Val::real_(1.0 + static_cast<double>(k % 7)));
-  }
-  rt::ObjectId a1 = people[0], a2 = people[1 % people.size()], a3 = people[2 % people.size()];
-  std::vector<Frame> fs = frames(4096);
+  std::string error;
+  bench::ThesisInputs inputs(agent, static_cast<std::size_t>(st.range(0)), error);
+  if (!error.empty()) st.SkipWithError(error.c_str());
+  std::vector<Frame> fs = bench::thesis_frames(4096);
   auto cycle = [&](const Frame& f) {
-    agent.set(env, topo, topo_v[f.topology]);
-    agent.set(env, dens, dens_v[f.density]);
-    agent.set(a1, dist, rt::Val::real_(f.target_distance));
-    agent.set(a1, inter, inter_v[f.interaction]);
-    agent.set(a2, dist, rt::Val::real_(f.d2));
-    agent.set(a3, dist, rt::Val::real_(f.d3));
+    inputs.set(f);
     return agent.step().selected;
   };
   for (const Frame& f : fs) cycle(f);  // warm the pools
@@ -170,6 +141,7 @@ void thesis_cycles(benchmark::State& st, bool beta_index) {
   }
   st.counters["allocs/cycle"] = static_cast<double>(g_allocs.load() - a0) / static_cast<double>(cycles);
   report_percentiles(st, ns);
+  st.counters["timer_ns"] = timer_ns();
 }
 void BM_ThesisRete(benchmark::State& st) { thesis_cycles(st, true); }
 BENCHMARK(BM_ThesisRete)
@@ -217,7 +189,7 @@ void BM_ThesisReference(benchmark::State& st) {
     wm.objects.back().attrs[at.find("id")] = idv;
     wm.objects.back().attrs[at.find("interaction")] = ev(at, "interaction", 2);
   }
-  std::vector<Frame> fs = frames(4096);
+  std::vector<Frame> fs = bench::thesis_frames(4096);
   std::size_t i = 0;
   static const int inter_index[] = {0, 1, 2, 3};
   for (auto _ : st) {
@@ -420,5 +392,5 @@ int main(int argc, char** argv) {
            R{"cycle/ops:10000/changes:17/others:0/jit:0",
              "cycle/ops:10000/changes:17/others:0/jit:1",
              "the JIT's speed-up, 10,000 operators, 10% change"}},
-          "Soar 9.6 is not run by this benchmark: no figure of it is quoted"));
+          "Soar 9.6 is not run by this benchmark (norm_soar_bench runs it beside norm): no figure of it is quoted"));
 }
