@@ -612,7 +612,9 @@ std::string Writer::readme(const std::string& name, const std::string& source) c
        "  operator is applied.\n"
        "- An offset (`^time >= <t> + 2 s`) reads a value an elaboration shifts (`^ATTR*plus*2`).\n"
        "- Impasses apply nothing, in both. When an operator stays selected, Soar reports an operator\n"
-       "  no-change impasse beneath it; the operator stays selected and its outputs stay, as in norm.\n";
+       "  no-change impasse beneath it; the operator stays selected and its outputs stay, as in norm.\n"
+       "  The productions' file sets `soar wait-snc on`: the impasse's substate then waits, where it would\n"
+       "  stack a state no-change every decision until Soar halts at `max-goal-depth`.\n";
   if (p_.policies.none_behavior != kNone)
     s += fmt::format("- `on none {}` is the operator `{}`, proposed always and worse than every other.\n",
                      p_.behaviors[p_.policies.none_behavior].name, kFallback);
@@ -630,7 +632,11 @@ bool Writer::run(const std::string& name, const std::string& source, Export& out
   text_ = fmt::format(
       "# {}: written by `norm export soar` from {}.\n"
       "# Soar 9.6 productions; README.md beside this file gives the input-link and output-link layout.\n"
-      "# Regenerate it rather than edit it: `norm check` checks the source, not this file.\n\n",
+      "# Regenerate it rather than edit it: `norm check` checks the source, not this file.\n\n"
+      "# An operator that stays selected (norm keeps it, and its outputs) opens an operator\n"
+      "# no-change impasse; without this setting every further decision stacks a state no-change\n"
+      "# beneath it, and Soar halts when the stack passes max-goal-depth (100 by default).\n"
+      "soar wait-snc on\n\n",
       name, source);
   for (const Production& pr : p_.productions)
     if (pr.kind == Production::Kind::Operator) operator_rules(pr);

@@ -230,21 +230,33 @@ class Parser {
     return take();
   }
 
-  // Skips a command that is not `sp` (its line, and a braced body).
+  // Skips a command that is not `sp` (its line, and a braced body). The
+  // export's own `soar wait-snc on` (how Soar keeps an operator selected
+  // without stacking substates) is skipped without a word: it changes no
+  // decision.
   void skip_command() {
     const Tok cmd = take();
     int depth = cmd.kind == K::LBrace ? 1 : 0;
-    if (cmd.kind == K::Symbol && cmd.text != "gp")
+    if (at_wait_snc(cmd)) {
+      // the export's own setting: nothing to say
+    } else if (cmd.kind == K::Symbol && cmd.text != "gp") {
       diags_.warning("soar-skipped", cmd.loc, fmt::format("`{}` is not a production: skipped", cmd.text));
-    else if (cmd.kind == K::Symbol)
+    } else if (cmd.kind == K::Symbol) {
       diags_.warning("soar-skipped", cmd.loc, "`gp` (a production template) is not read: write it as `sp` productions");
-    else
+    } else {
       diags_.error("soar-syntax", cmd.loc, fmt::format("expected a command such as `sp`, found `{}`", cmd.text));
+    }
     while (!at(K::End) && (depth > 0 || cur().loc.line == cmd.loc.line)) {
       if (at(K::LBrace)) ++depth;
       if (at(K::RBrace)) --depth;
       take();
     }
+  }
+  // After `cmd`: `wait-snc on`, alone on cmd's line.
+  bool at_wait_snc(const Tok& cmd) const {
+    auto on_line = [&](std::size_t k) { return next(k).kind != K::End && next(k).loc.line == cmd.loc.line; };
+    return cmd.kind == K::Symbol && cmd.text == "soar" && on_line(0) && cur().text == "wait-snc" && on_line(1) &&
+           next().text == "on" && !on_line(2);
   }
   // After a syntax error: on to the `}` that closes the production.
   void recover(std::size_t start) {
