@@ -10,7 +10,9 @@
 // decision and reads the three outputs; the two runtimes' outputs are
 // compared cycle by cycle. They run in alternate blocks of the sequence, so
 // each runs with its own data in cache and drift of the machine falls on
-// both.
+// both. `--base FILE.norm` runs another base of the same perception (the
+// corrected and the chatter-free ones); when its productions read ^time,
+// each cycle is 0.1 s after the last, on both sides.
 //
 // By default Soar is given its fastest settings: trace off, its timers off,
 // the six updates sent in one commit, and updates to an unchanged value
@@ -73,7 +75,9 @@ struct Stats {
 // The norm side: the thesis base, its agent and the six inputs.
 class NormSide {
  public:
-  NormSide(const rt::NetworkPtr& net, bool jit) : agent_(net, options(jit)), inputs_(agent_, 3, error_) {
+  // `timed`: the base reads ^time; each cycle is then 0.1 s after the last.
+  NormSide(const rt::NetworkPtr& net, bool jit, bool timed)
+      : agent_(net, options(jit)), inputs_(agent_, 3, error_), timed_(timed) {
     if (!error_.empty()) die("norm: " + error_);
     max_speed_ = agent_.output("max-speed");
     follow_ = agent_.output("follow-distance");
@@ -82,6 +86,7 @@ class NormSide {
   }
   // The cycle the benchmark times: six updates and a decision.
   void cycle(const bench::ThesisFrame& f) {
+    if (timed_) agent_.set_time(0.1 * static_cast<double>(++cycles_));
     inputs_.set(f);
     after_impasse_ = impasse_;
     impasse_ = agent_.step().impasse();
@@ -104,6 +109,8 @@ class NormSide {
   bench::ThesisInputs inputs_;
   std::uint32_t max_speed_ = 0, follow_ = 0, waypoint_ = 0;
   bool impasse_ = false, after_impasse_ = false;
+  bool timed_;
+  std::int64_t cycles_ = 0;
 };
 
 // The Soar side: the exported productions in an embedded agent, the
@@ -112,7 +119,8 @@ class SoarSide {
  public:
   // `tuned`: trace and timers off, one commit a cycle, unchanged values not
   // re-sent; else Soar as it comes (trace off only).
-  SoarSide(const std::string& productions_file, const Outputs& defaults, bool tuned)
+  // `timed`: ^time and ^cycle on the input-link, as norm's cycle counts them.
+  SoarSide(const std::string& productions_file, const Outputs& defaults, bool tuned, bool timed)
       : defaults_(defaults), tuned_(tuned) {
     kernel_ = sml::Kernel::CreateKernelInCurrentThread(true, sml::Kernel::kSuppressListener);
     if (kernel_->HadError()) die(std::string("Soar: ") + kernel_->GetLastErrorDescription());
@@ -129,6 +137,10 @@ class SoarSide {
       die("Soar does not load the exported productions: " + std::string(agent_->GetLastErrorDescription()));
     agent_->SetBlinkIfNoChange(!tuned);
     sml::Identifier* in = agent_->GetInputLink();
+    if (timed) {
+      time_ = agent_->CreateFloatWME(in, "time", 0.0);
+      cycle_ = agent_->CreateIntWME(in, "cycle", 0);
+    }
     sml::Identifier* env = agent_->CreateIdWME(in, "environment");
     topo_ = agent_->CreateStringWME(env, "topology", ThesisInputs::kTopologies[0]);
     dens_ = agent_->CreateStringWME(env, "density", ThesisInputs::kDensities[0]);
@@ -151,6 +163,11 @@ class SoarSide {
   SoarSide& operator=(const SoarSide&) = delete;
 
   void cycle(const bench::ThesisFrame& f) {
+    if (time_) {
+      ++cycles_;
+      agent_->Update(time_, 0.1 * static_cast<double>(cycles_));
+      agent_->Update(cycle_, cycles_);
+    }
     agent_->Update(topo_, ThesisInputs::kTopologies[f.topology]);
     agent_->Update(dens_, ThesisInputs::kDensities[f.density]);
     agent_->Update(dist_[0], f.target_distance);
@@ -188,6 +205,9 @@ class SoarSide {
   sml::Agent* agent_ = nullptr;
   sml::StringElement *topo_ = nullptr, *dens_ = nullptr, *inter_ = nullptr;
   sml::FloatElement* dist_[3] = {nullptr, nullptr, nullptr};
+  sml::FloatElement* time_ = nullptr;
+  sml::IntElement* cycle_ = nullptr;
+  std::int64_t cycles_ = 0;
   Outputs defaults_;
   bool tuned_;
 };
@@ -224,6 +244,7 @@ struct Args {
   std::size_t cycles = 200000, block = 4096;
   bool jit = false;
   bool soar_defaults = false;
+  std::string base = std::string(NORM_SOURCE_DIR) + "/norms/social-speed.norm";
 };
 
 Args parse(int argc, char** argv) {
@@ -241,15 +262,20 @@ Args parse(int argc, char** argv) {
     else if (s == "--block") number(a.block);
     else if (s == "--jit") a.jit = true;
     else if (s == "--soar-defaults") a.soar_defaults = true;
-    else die("unknown argument `" + s + "` (--cycles N, --block N, --jit, --soar-defaults)");
+    else if (s == "--base" && i + 1 < argc) a.base = argv[++i];
+    else die("unknown argument `" + s + "` (--cycles N, --block N, --jit, --soar-defaults, --base FILE.norm)");
   }
   return a;
 }
 
-std::string write_productions(const Program& p, const std::string& source) {
+// The export of `p` in a temporary file; `timed`: its productions read ^time.
+std::string write_productions(const Program& p, const std::string& source, bool& timed) {
   soar::Export ex;
   DiagnosticBag diags;
-  if (!soar::export_soar(p, "social-speed", source, ex, diags)) die("norm export soar refuses the thesis base");
+  std::string stem = source.substr(source.find_last_of('/') + 1);
+  stem = stem.substr(0, stem.rfind(".norm"));
+  if (!soar::export_soar(p, stem, source, ex, diags)) die("norm export soar refuses " + source);
+  timed = ex.productions.find("^time") != std::string::npos;
   char path[] = "/tmp/norm-soar-bench-XXXXXX";
   int fd = mkstemp(path);
   if (fd < 0) die("no temporary file");
@@ -267,16 +293,17 @@ void report(const char* name, Stats& s) {
 
 int main(int argc, char** argv) {
   Args args = parse(argc, argv);
-  std::string source = std::string(NORM_SOURCE_DIR) + "/norms/social-speed.norm";
+  const std::string& source = args.base;
   SourceManager sm;
   DiagnosticBag diags;
   std::optional<Program> program = compile_file(source, sm, diags);
   if (!program || diags.has_errors()) die(source + " does not compile");
   auto net = std::make_shared<const rt::Network>(lower(*program, &sm));
-  std::string file = write_productions(*program, source);
+  bool timed = false;
+  std::string file = write_productions(*program, source, timed);
 
-  NormSide norm_side(net, args.jit);
-  SoarSide soar_side(file, norm_side.outputs(), !args.soar_defaults);
+  NormSide norm_side(net, args.jit, timed);
+  SoarSide soar_side(file, norm_side.outputs(), !args.soar_defaults, timed);
   std::remove(file.c_str());
   std::vector<bench::ThesisFrame> fs = bench::thesis_frames(args.cycles);
   std::vector<bench::ThesisFrame> warm = bench::thesis_frames(4096);
@@ -300,8 +327,9 @@ int main(int argc, char** argv) {
     }
   }
   double timer = timer_median();
-  std::printf("thesis cycle, %zu cycles (six input values set, one decision, three outputs read), blocks of %zu\n",
-              fs.size(), args.block);
+  std::printf("%s: %zu cycles (six input values set%s, one decision, three outputs read), blocks of %zu\n",
+              source.substr(source.find_last_of('/') + 1).c_str(), fs.size(), timed ? " and ^time, ^cycle" : "",
+              args.block);
   std::printf("norm (%s) against Soar %s embedded (SML, kernel in this thread; %s)\n", args.jit ? "JIT" : "interpreter",
               soar_side.version().c_str(),
               args.soar_defaults ? "Soar's defaults: timers on, each update sent, unchanged values re-sent"

@@ -491,6 +491,7 @@ const Decision& Agent::step() {
   if (!m.elaborate()) {
     d.error = m.elaboration_error;
     d.outcome = OutcomeKind::None;
+    m.holding = kNoId;
     d.outputs = m.outputs;
     d.nanos = static_cast<std::uint64_t>(
         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
@@ -506,6 +507,15 @@ const Decision& Agent::step() {
   switch (d.outcome) {
     case OutcomeKind::Selected: chosen = d.involved[0]; break;
     case OutcomeKind::Indifferent: {
+      // The operator already selected stays while it is one of the
+      // indifferent winners: Soar removes it from the slot only when the
+      // preferences no longer name it among them
+      // (decision_consistent_with_current_preferences), so it draws anew
+      // only then.
+      if (std::find(d.involved.begin(), d.involved.end(), m.holding) != d.involved.end()) {
+        chosen = m.holding;
+        break;
+      }
       // Soar's softmax over the numeric indifferences (0 where there is
       // none); uniform when there are none.
       double mx = *std::max_element(m.weights.begin(), m.weights.end());
@@ -544,7 +554,10 @@ const Decision& Agent::step() {
       break;
     case OutcomeKind::ConstraintFailure: break;
   }
-  if (d.outcome == OutcomeKind::Selected || d.outcome == OutcomeKind::Indifferent) d.involved.clear();
+  // An impasse empties Soar's slot: after it, the next winner is drawn anew.
+  bool in_slot = d.outcome == OutcomeKind::Selected || d.outcome == OutcomeKind::Indifferent;
+  m.holding = in_slot ? chosen : kNoId;
+  if (in_slot) d.involved.clear();
   if (chosen != kNoId) {
     const Production& p = nw.productions[nw.operators[chosen]];
     TokenId inst = m.rete.oldest_token(p.node);

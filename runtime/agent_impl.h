@@ -70,6 +70,11 @@ struct Agent::Impl final : MatchListener {
   std::vector<Val> action_values;  // apply(): scratch, by action of the applied operator
   Decision d;
   std::vector<double> weights;
+  // The operator in Soar's operator slot: the one selected last cycle, while
+  // no impasse came between (kNoId: none). It stays selected while it is
+  // among the winners (no new draw among indifferent ones), as Soar's
+  // consistency check keeps it.
+  std::uint32_t holding = kNoId;
   std::uint32_t time_slot = kNil, cycle_slot = kNil;
   // ^previous and ^previous-since (kNil: the program has no operators);
   // previous_value[op]: the operator's value in ^previous's enum.

@@ -180,13 +180,20 @@ TEST_CASE("numeric indifference selects by the seed, the same way every run") {
                      "operator b (state ^agent <x>) (<x> ^target true) --> (^max-speed 0.6 m/s)\n"
                      "prefer a = 0.2\nprefer b = 0.9\n";
   rt::NetworkPtr n = net_of(text);
+  // Each draw follows a cycle with nothing proposed (a none impasse empties
+  // the slot), so every one of the 200 is a new draw.
   auto picks = [&](std::uint64_t seed) {
     rt::Agent ag(n, rt::AgentOptions{seed, 100, true});
     rt::ObjectId o;
     ag.add_object("agent", &o);
-    ag.set(o, ag.attr("agent", "target"), rt::Val::boolean(true));
+    rt::AttrRef target = ag.attr("agent", "target");
     std::string s;
-    for (int i = 0; i < 200; ++i) s += ag.operator_name(ag.step().selected);
+    for (int i = 0; i < 200; ++i) {
+      ag.set(o, target, rt::Val::boolean(true));
+      s += ag.operator_name(ag.step().selected);
+      ag.set(o, target, rt::Val::boolean(false));
+      REQUIRE(ag.step().outcome == rt::OutcomeKind::None);
+    }
     return s;
   };
   CHECK(picks(7) == picks(7));
@@ -195,6 +202,52 @@ TEST_CASE("numeric indifference selects by the seed, the same way every run") {
   std::size_t bs = static_cast<std::size_t>(std::count(p.begin(), p.end(), 'b'));
   CHECK(bs > 100);  // b has the larger weight: exp(0.9) vs exp(0.2), about 2 to 1
   CHECK(bs < 185);
+}
+
+TEST_CASE("an indifferent operator stays selected while it is among the winners, as Soar keeps it") {
+  // Soar removes the operator from its slot only when the preferences no
+  // longer name it among the winners (consistency.cpp): no new draw while
+  // it is one of them, a new one when it drops out or an impasse comes
+  // between.
+  std::string text = std::string(test::kSchema) +
+                     "operator a (state ^agent <x>) (<x> ^target true) --> (^max-speed 0.5 m/s)\n"
+                     "operator b (state ^agent <x>) (<x> ^target true) --> (^max-speed 0.6 m/s)\n"
+                     "operator c (state ^agent <x>) (<x> ^target true ^distance < 2 m) --> (^max-speed 0.7 m/s)\n"
+                     "prefer a = b\nprefer a = c\nprefer b = c\n"
+                     "prefer c > a\n";
+  rt::NetworkPtr n = net_of(text);
+  std::size_t redraws = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    CAPTURE(seed);
+    rt::Agent ag(n, rt::AgentOptions{seed, 100, true});
+    rt::ObjectId o;
+    ag.add_object("agent", &o);
+    rt::AttrRef target = ag.attr("agent", "target"), dist = ag.attr("agent", "distance");
+    ag.set(o, dist, rt::Val::real_(3.0));
+    ag.set(o, target, rt::Val::boolean(true));
+    const rt::Decision& first = ag.step();
+    REQUIRE(first.outcome == rt::OutcomeKind::Indifferent);
+    std::string held(ag.operator_name(first.selected));
+    // The same winners for 50 cycles (the distance moves, the match stays):
+    // the same operator every time.
+    for (int i = 0; i < 50; ++i) {
+      ag.set(o, dist, rt::Val::real_(3.0 + 0.01 * i));
+      CHECK(ag.operator_name(ag.step().selected) == held);
+    }
+    // c comes in and beats a: if a was held it must go (to b or c); b stays.
+    ag.set(o, dist, rt::Val::real_(1.0));
+    std::string now(ag.operator_name(ag.step().selected));
+    if (held == "a") CHECK(now != "a");
+    else CHECK(now == held);
+    // An impasse between (nothing proposed) empties the slot: over the
+    // seeds, the draw after it differs from the held one at times.
+    ag.set(o, target, rt::Val::boolean(false));
+    REQUIRE(ag.step().outcome == rt::OutcomeKind::None);
+    ag.set(o, target, rt::Val::boolean(true));
+    redraws += ag.operator_name(ag.step().selected) != now;
+  }
+  CHECK(redraws > 5);
+  CHECK(redraws < 35);
 }
 
 TEST_CASE("memory persists across cycles and rules retract") {
