@@ -145,7 +145,7 @@ void Agent::Impl::put(std::uint32_t obj, std::uint32_t slot, const Val& v) {
 }
 
 // `w`: the object's entry for the slot.
-void Agent::Impl::put_at(WmeId& w, std::uint32_t obj, std::uint32_t slot, const Val& v) {
+inline void Agent::Impl::put_at(WmeId& w, std::uint32_t obj, std::uint32_t slot, const Val& v) {
   if (w == kNil) {
     w = rete.add(obj, slot, v);
   } else if (!rete.wme(w).value.same(v)) {
@@ -407,7 +407,7 @@ Status Agent::Impl::check_target(ObjectId id, AttrRef a) const {
 // unique (no scan of the other objects). It passes exactly what the
 // checks of `set` pass for such updates (anything else takes those checks,
 // which word the errors) and gives the object's entry for the slot.
-WmeId* Agent::Impl::plain_update(ObjectId id, AttrRef a, const Val& v) {
+inline WmeId* Agent::Impl::plain_update(ObjectId id, AttrRef a, const Val& v) {
   if (id == 0 || id >= objects.size()) return nullptr;
   Obj& o = objects[id];
   if (!o.live) return nullptr;

@@ -39,8 +39,8 @@ struct Agent::Impl final : MatchListener {
 
   Status check_value(std::uint32_t slot, Val& v) const;
   Status check_target(ObjectId id, AttrRef a) const;
-  WmeId* plain_update(ObjectId id, AttrRef a, const Val& v);
-  void put_at(WmeId& w, std::uint32_t obj, std::uint32_t slot, const Val& v);
+  [[gnu::always_inline]] inline WmeId* plain_update(ObjectId id, AttrRef a, const Val& v);
+  [[gnu::always_inline]] inline void put_at(WmeId& w, std::uint32_t obj, std::uint32_t slot, const Val& v);
   [[gnu::noinline]] Status checked_set(ObjectId id, AttrRef a, const Val& value);
   void put(std::uint32_t obj, std::uint32_t slot, const Val& v);  // no checks
   void take(std::uint32_t obj, std::uint32_t slot);
