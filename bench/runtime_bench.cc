@@ -88,19 +88,6 @@ const Compiled& thesis() {
 
 using Frame = bench::ThesisFrame;
 
-// What the per-cycle figures include besides the cycle: an empty timed
-// interval (two clock reads), its median over 100,000 in the same run.
-double timer_ns() {
-  std::vector<double> ns(100000);
-  for (double& x : ns) {
-    auto t0 = std::chrono::steady_clock::now();
-    auto t1 = std::chrono::steady_clock::now();
-    x = std::chrono::duration<double, std::nano>(t1 - t0).count();
-  }
-  std::sort(ns.begin(), ns.end());
-  return ns[ns.size() / 2];
-}
-
 void report_percentiles(benchmark::State& st, std::vector<double>& ns) {
   if (ns.empty()) return;
   std::sort(ns.begin(), ns.end());
@@ -141,7 +128,7 @@ void thesis_cycles(benchmark::State& st, bool beta_index) {
   }
   st.counters["allocs/cycle"] = static_cast<double>(g_allocs.load() - a0) / static_cast<double>(cycles);
   report_percentiles(st, ns);
-  st.counters["timer_ns"] = timer_ns();
+  st.counters["timer_ns"] = bench::timer_median_ns();
 }
 void BM_ThesisRete(benchmark::State& st) { thesis_cycles(st, true); }
 BENCHMARK(BM_ThesisRete)

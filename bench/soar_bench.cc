@@ -49,7 +49,6 @@ using bench::ThesisInputs;
 // One cycle's outputs, as text: numbers as Soar writes floats.
 struct Outputs {
   std::string max_speed, follow_distance, waypoint;
-  bool after_impasse = false;  // norm's previous cycle was an impasse (not compared)
   bool operator==(const Outputs& o) const {
     return max_speed == o.max_speed && follow_distance == o.follow_distance && waypoint == o.waypoint;
   }
@@ -88,13 +87,11 @@ class NormSide {
   void cycle(const bench::ThesisFrame& f) {
     if (timed_) agent_.set_time(0.1 * static_cast<double>(++cycles_));
     inputs_.set(f);
-    after_impasse_ = impasse_;
-    impasse_ = agent_.step().impasse();
+    agent_.step();
   }
   Outputs outputs() const {
     const std::vector<rt::Val>& o = agent_.outputs();
-    return {soar::soar_float(o[max_speed_].real), soar::soar_float(o[follow_].real), agent_.symbol_text(o[waypoint_]),
-            after_impasse_};
+    return {soar::soar_float(o[max_speed_].real), soar::soar_float(o[follow_].real), agent_.symbol_text(o[waypoint_])};
   }
 
  private:
@@ -108,7 +105,6 @@ class NormSide {
   rt::Agent agent_;
   bench::ThesisInputs inputs_;
   std::uint32_t max_speed_ = 0, follow_ = 0, waypoint_ = 0;
-  bool impasse_ = false, after_impasse_ = false;
   bool timed_;
   std::int64_t cycles_ = 0;
 };
@@ -133,6 +129,7 @@ class SoarSide {
     // output: the outputs read after it answer this cycle's input, as
     // norm's step() does (Soar's default stops before apply, a cycle behind).
     command("soar stop-phase input");
+    command("srand 1");  // Soar's draws among indifferent operators, the same every run
     if (!agent_->LoadProductions(productions_file.c_str(), false))
       die("Soar does not load the exported productions: " + std::string(agent_->GetLastErrorDescription()));
     agent_->SetBlinkIfNoChange(!tuned);
@@ -227,19 +224,6 @@ void run_block(Side& side, const std::vector<bench::ThesisFrame>& fs, std::size_
   }
 }
 
-// What an empty timed interval measures here (two clock reads): included
-// in both runtimes' figures alike.
-double timer_median() {
-  std::vector<double> ns(100000);
-  for (double& x : ns) {
-    auto t0 = Clock::now();
-    auto t1 = Clock::now();
-    x = std::chrono::duration<double, std::nano>(t1 - t0).count();
-  }
-  std::sort(ns.begin(), ns.end());
-  return ns[ns.size() / 2];
-}
-
 struct Args {
   std::size_t cycles = 200000, block = 4096;
   bool jit = false;
@@ -313,20 +297,17 @@ int main(int argc, char** argv) {
   ns.ns.reserve(args.cycles);
   ss.ns.reserve(args.cycles);
   std::vector<Outputs> no, so;
-  std::size_t agree = 0, first_diff = args.cycles, after_impasse = 0;
+  std::size_t agree = 0, first_diff = args.cycles;
   for (std::size_t from = 0; from < fs.size(); from += args.block) {
     std::size_t to = std::min(fs.size(), from + args.block);
     run_block(norm_side, fs, from, to, ns, no);
     run_block(soar_side, fs, from, to, ss, so);
     for (std::size_t k = 0; k < no.size(); ++k) {
       if (no[k] == so[k]) ++agree;
-      else {
-        if (first_diff == args.cycles) first_diff = from + k;
-        after_impasse += no[k].after_impasse;
-      }
+      else if (first_diff == args.cycles) first_diff = from + k;
     }
   }
-  double timer = timer_median();
+  double timer = bench::timer_median_ns();
   std::printf("%s: %zu cycles (six input values set%s, one decision, three outputs read), blocks of %zu\n",
               source.substr(source.find_last_of('/') + 1).c_str(), fs.size(), timed ? " and ^time, ^cycle" : "",
               args.block);
@@ -341,9 +322,7 @@ int main(int argc, char** argv) {
               ss.pct(0.99) / ns.pct(0.99), ss.pct(0.999) / ns.pct(0.999), ss.mean() / ns.mean());
   std::printf("the timer (two clock reads, in both figures): %.0f ns median\n", timer);
   std::printf("outputs agree in %zu of %zu cycles", agree, fs.size());
-  if (first_diff < fs.size())
-    std::printf(" (first difference: cycle %zu; %zu of the %zu differences in the cycle after an impasse)", first_diff,
-                after_impasse, fs.size() - agree);
+  if (first_diff < fs.size()) std::printf(" (first difference: cycle %zu)", first_diff);
   std::printf("\n");
   return 0;
 }

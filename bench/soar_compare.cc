@@ -63,11 +63,10 @@ class Mirror {
       std::size_t i = count[o.input]++;
       if (i == objs.size()) objs.push_back({agent_->CreateIdWME(agent_->GetInputLink(), o.input.c_str()), {}});
       Obj& obj = objs[i];
-      std::map<std::string, std::string> want;
-      for (const auto& [name, v] : o.attrs) want[name] = v.kind == rt::VKind::Real ? soar::soar_float(v.real)
-                                                         : v.kind == rt::VKind::Int ? std::to_string(v.integer)
-                                                         : v.integer ? "true" : "false";
-      for (const auto& [name, text] : o.symbols) want[name] = text;
+      // What the object holds: a number or bool as a value, a symbol as text.
+      std::map<std::string, std::pair<const rt::Val*, std::string>> want;
+      for (const auto& [name, v] : o.attrs) want[name] = {&v, ""};
+      for (const auto& [name, text] : o.symbols) want[name] = {nullptr, text};
       for (auto it = obj.attrs.begin(); it != obj.attrs.end();) {
         if (want.count(it->first)) {
           ++it;
@@ -76,7 +75,7 @@ class Mirror {
         agent_->DestroyWME(it->second);
         it = obj.attrs.erase(it);
       }
-      for (const auto& [name, text] : want) set(obj, name, text, o);
+      for (const auto& [name, w] : want) set(obj, name, w.first, w.second);
     }
     for (auto& [input, objs] : inputs_) {
       std::size_t keep = count[input];
@@ -92,23 +91,21 @@ class Mirror {
     sml::Identifier* id;
     std::map<std::string, sml::WMElement*> attrs;
   };
-  // Numbers as floats and integers, everything else as symbols.
-  void set(Obj& obj, const std::string& name, const std::string& text, const rt::Frame::Object& o) {
-    const rt::Val* v = nullptr;
-    for (const auto& [n, val] : o.attrs)
-      if (n == name) v = &val;
+  // Numbers as floats and integers, everything else as symbols (a bool as
+  // `true` or `false`, as the export tests it).
+  void set(Obj& obj, const std::string& name, const rt::Val* v, std::string text) {
+    bool real = v && v->kind == rt::VKind::Real, integer = v && v->kind == rt::VKind::Int;
+    if (v && !real && !integer) text = v->integer ? "true" : "false";
     auto it = obj.attrs.find(name);
     if (it != obj.attrs.end()) {
-      if (v && v->kind == rt::VKind::Real) agent_->Update(it->second->ConvertToFloatElement(), v->real);
-      else if (v && v->kind == rt::VKind::Int) agent_->Update(it->second->ConvertToIntElement(), v->integer);
+      if (real) agent_->Update(it->second->ConvertToFloatElement(), v->real);
+      else if (integer) agent_->Update(it->second->ConvertToIntElement(), v->integer);
       else agent_->Update(it->second->ConvertToStringElement(), text.c_str());
       return;
     }
-    sml::WMElement* w = nullptr;
-    if (v && v->kind == rt::VKind::Real) w = agent_->CreateFloatWME(obj.id, name.c_str(), v->real);
-    else if (v && v->kind == rt::VKind::Int) w = agent_->CreateIntWME(obj.id, name.c_str(), v->integer);
-    else w = agent_->CreateStringWME(obj.id, name.c_str(), text.c_str());
-    obj.attrs[name] = w;
+    obj.attrs[name] = real      ? static_cast<sml::WMElement*>(agent_->CreateFloatWME(obj.id, name.c_str(), v->real))
+                      : integer ? static_cast<sml::WMElement*>(agent_->CreateIntWME(obj.id, name.c_str(), v->integer))
+                                : static_cast<sml::WMElement*>(agent_->CreateStringWME(obj.id, name.c_str(), text.c_str()));
   }
   sml::Agent* agent_;
   sml::FloatElement* time_;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -40,6 +41,19 @@ inline std::vector<ThesisFrame> thesis_frames(std::size_t n) {
     out.push_back({d, 1 + 5 * rnd(), 1 + 5 * rnd(), inter, topo, dens});
   }
   return out;
+}
+
+// What a per-cycle figure includes besides the cycle: an empty timed
+// interval (two clock reads), its median over 100,000 in the same run.
+inline double timer_median_ns() {
+  std::vector<double> ns(100000);
+  for (double& x : ns) {
+    auto t0 = std::chrono::steady_clock::now();
+    auto t1 = std::chrono::steady_clock::now();
+    x = std::chrono::duration<double, std::nano>(t1 - t0).count();
+  }
+  std::sort(ns.begin(), ns.end());
+  return ns[ns.size() / 2];
 }
 
 // The thesis base's inputs in an agent: the environment and `people`
