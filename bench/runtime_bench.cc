@@ -97,12 +97,13 @@ void report_percentiles(benchmark::State& st, std::vector<double>& ns) {
 
 // range(0): people perceived (the followed one and others); 3 by default,
 // 50 for a crowd (the joins look up a person's elements by object id).
-void thesis_cycles(benchmark::State& st, bool beta_index) {
+void thesis_cycles(benchmark::State& st, bool beta_index, bool flip_tables = true) {
   const Compiled& c = thesis();
   rt::AgentOptions ao;
   ao.timing = false;  // the benchmark times the whole cycle itself
   ao.jit = st.range(1) != 0;
   ao.beta_index = beta_index;
+  ao.flip_tables = flip_tables;
   rt::Agent agent(c.net, ao);
   std::string error;
   bench::ThesisInputs inputs(agent, static_cast<std::size_t>(st.range(0)), error);
@@ -129,6 +130,8 @@ void thesis_cycles(benchmark::State& st, bool beta_index) {
   st.counters["allocs/cycle"] = static_cast<double>(g_allocs.load() - a0) / static_cast<double>(cycles);
   report_percentiles(st, ns);
   st.counters["timer_ns"] = bench::timer_median_ns();
+  st.counters["flip_tables"] = flip_tables;
+  st.counters["proposed"] = static_cast<double>(agent.last().candidates.size());  // operators proposed, last cycle
 }
 void BM_ThesisRete(benchmark::State& st) { thesis_cycles(st, true); }
 BENCHMARK(BM_ThesisRete)
@@ -138,6 +141,10 @@ BENCHMARK(BM_ThesisRete)
 // The baseline of the beta index, in the same run: right activations scan
 // whole memories (AgentOptions::beta_index off).
 void BM_ThesisScan(benchmark::State& st) { thesis_cycles(st, false); }
+// The flip tables' baseline, in the same run: a change tests the memories
+// whose constants lie between its old and new value (AgentOptions::flip_tables off).
+void BM_ThesisTests(benchmark::State& st) { thesis_cycles(st, true, false); }
+BENCHMARK(BM_ThesisTests)->Name("cycle/thesis/rete-tests")->ArgNames({"people", "jit"})->Args({3, 0});
 BENCHMARK(BM_ThesisScan)->Name("cycle/thesis/rete-scan")->ArgNames({"people", "jit"})->Args({50, 0});
 
 void BM_ThesisReference(benchmark::State& st) {
@@ -223,12 +230,13 @@ BENCHMARK(BM_Compile)->Name("compile")->Arg(100)->Arg(1000)->Arg(10000)->Unit(be
 // 20 people with 6 numeric attributes and an environment with 8 enums: 168
 // input values. range(1) = how many change per cycle (2 = 1%, 17 = 10%):
 // a numeric value drifts by 0.1 m, an enum takes a random value.
-void scale_cycles(benchmark::State& st, bool beta_index) {
+void scale_cycles(benchmark::State& st, bool beta_index, bool flip_tables = true) {
   const Compiled& c = base(static_cast<int>(st.range(0)));
   rt::AgentOptions ao;
   ao.timing = false;
   ao.jit = st.range(3) != 0;
   ao.beta_index = beta_index;
+  ao.flip_tables = flip_tables;
   rt::Agent agent(c.net, ao);
   rt::ObjectId env;
   agent.add_object("env", &env);
@@ -288,12 +296,21 @@ void scale_cycles(benchmark::State& st, bool beta_index) {
   double activity = static_cast<double>(agent.token_activity() - activity0) / static_cast<double>(cycles);
   st.counters["tok_changes/cycle"] = activity;
   // The alpha memories an element change is tested against: with the index
-  // of constants, only those whose verdict the change can flip.
+  // of constants, only those whose verdict the change can flip; with the
+  // flip tables, none (the table gives the flips of a change of class).
+  st.counters["flip_tables"] = flip_tables;
+  st.counters["proposed"] = static_cast<double>(agent.last().candidates.size());  // operators proposed, last cycle
   st.counters["alpha_tests/cycle"] =
       static_cast<double>(agent.alpha_tests() - tests0) / static_cast<double>(cycles);
 }
 void BM_ScaleCycle(benchmark::State& st) { scale_cycles(st, true); }
 void BM_ScaleScan(benchmark::State& st) { scale_cycles(st, false); }
+void BM_ScaleTests(benchmark::State& st) { scale_cycles(st, true, false); }
+// The flip tables' baseline (changes tested memory by memory), in the same run.
+BENCHMARK(BM_ScaleTests)
+    ->Name("cycle-tests")
+    ->ArgNames({"ops", "changes", "others", "jit"})
+    ->ArgsProduct({{100, 10000}, {2, 17}, {0, 1}, {0}});
 // The beta index's baseline (whole-memory scans), in the same run.
 BENCHMARK(BM_ScaleScan)
     ->Name("cycle-scan")
@@ -368,6 +385,22 @@ int main(int argc, char** argv) {
              "the beta index's speed-up, 10,000 operators, 1% change"},
            R{"cycle/thesis/rete-scan/people:50/jit:0", "cycle/thesis/rete/people:50/jit:0",
              "the beta index's speed-up, thesis norms, 50 people"},
+           R{"cycle/thesis/rete-tests/people:3/jit:0", "cycle/thesis/rete/people:3/jit:0",
+             "the flip tables' speed-up, thesis norms"},
+           R{"cycle-tests/ops:100/changes:2/others:0/jit:0", "cycle/ops:100/changes:2/others:0/jit:0",
+             "the flip tables' speed-up, 100 operators, 1% change"},
+           R{"cycle-tests/ops:100/changes:17/others:0/jit:0", "cycle/ops:100/changes:17/others:0/jit:0",
+             "the flip tables' speed-up, 100 operators, 10% change"},
+           R{"cycle-tests/ops:100/changes:2/others:1/jit:0", "cycle/ops:100/changes:2/others:1/jit:0",
+             "the flip tables' speed-up, 100 operators, changes no match depends on"},
+           R{"cycle-tests/ops:10000/changes:2/others:0/jit:0", "cycle/ops:10000/changes:2/others:0/jit:0",
+             "the flip tables' speed-up, 10,000 operators, 1% change"},
+           R{"cycle-tests/ops:10000/changes:17/others:0/jit:0", "cycle/ops:10000/changes:17/others:0/jit:0",
+             "the flip tables' speed-up, 10,000 operators, 10% change"},
+           R{"cycle-tests/ops:10000/changes:2/others:1/jit:0", "cycle/ops:10000/changes:2/others:1/jit:0",
+             "the flip tables' speed-up, 10,000 operators, changes no match depends on"},
+           R{"cycle-tests/ops:10000/changes:2/others:1/jit:0", "cycle-tests/ops:100/changes:2/others:1/jit:0",
+             "10,000 vs 100 operators, changes no match depends on, without the flip tables"},
            R{"cycle/ops:1000/changes:17/others:0/jit:0", "cycle/ops:1000/changes:2/others:0/jit:0",
              "1,000 operators: 10% vs 1% of inputs change"},
            R{"cycle/ops:1000/changes:2/others:0/jit:0", "cycle/ops:1000/changes:2/others:0/jit:1",

@@ -43,6 +43,7 @@ Agent::Impl::Impl(NetworkPtr n, AgentOptions o)
     : net(std::move(n)), opts(o), rete(*net, this), decider(*net), rng(o.seed) {
   rete.set_string_order(string_order, this);
   rete.set_beta_index(o.beta_index);
+  if (!o.flip_tables) rete.set_flip_tables(false);
   if (o.jit) {
     jit = Jit::compile(*net, jit_error);
     if (jit) rete.set_alpha_code(jit->alpha().data()), rete.set_join_code(jit->joins().data());
@@ -55,6 +56,7 @@ Agent::Impl::Impl(NetworkPtr n, AgentOptions o)
   op_count.assign(nw.operators.size(), 0);
   proposed_pos.assign(nw.operators.size(), kNil);
   proposed.reserve(nw.operators.size());
+  sorted_proposed.reserve(nw.operators.size());
   for (const Output& out : nw.outputs) outputs.push_back(out.value);
   time_slot = nw.find_slot(0, "time");
   cycle_slot = nw.find_slot(0, "cycle");
@@ -111,6 +113,7 @@ void Agent::Impl::on_match(std::uint32_t production, TokenId token, bool added) 
       if (op_count[num]++ == 0) {
         proposed_pos[num] = static_cast<std::uint32_t>(proposed.size());
         proposed.push_back(num);
+        proposed_dirty = true;
       }
     } else if (--op_count[num] == 0) {
       std::uint32_t at = proposed_pos[num], last = proposed.back();
@@ -118,6 +121,7 @@ void Agent::Impl::on_match(std::uint32_t production, TokenId token, bool added) 
       proposed_pos[last] = at;
       proposed.pop_back();
       proposed_pos[num] = kNil;
+      proposed_dirty = true;
     }
     return;
   }
@@ -142,6 +146,11 @@ std::uint64_t Agent::Impl::random() {
 void Agent::Impl::put(std::uint32_t obj, std::uint32_t slot, const Val& v) {
   Obj& o = objects[obj];
   put_at(o.attrs[slot - net->types[o.type].first_slot], obj, slot, v);
+}
+
+// The state's own slots (^cycle, ^time, each cycle): the state is object 0.
+inline void Agent::Impl::put_state(std::uint32_t slot, const Val& v) {
+  put_at(objects[0].attrs[slot - net->types[0].first_slot], 0, slot, v);
 }
 
 // `w`: the object's entry for the slot.
@@ -485,8 +494,8 @@ const Decision& Agent::step() {
   d.selected = kNoId;
   d.by_policy = false;
   d.cycle = ++m.cycle;
-  if (m.cycle_slot != kNil) m.put(0, m.cycle_slot, Val::int_(static_cast<std::int64_t>(m.cycle)));
-  if (m.time_slot != kNil) m.put(0, m.time_slot, Val::real_(m.time_set ? m.time : 0.0));
+  if (m.cycle_slot != kNil) m.put_state(m.cycle_slot, Val::int_(static_cast<std::int64_t>(m.cycle)));
+  if (m.time_slot != kNil) m.put_state(m.time_slot, Val::real_(m.time_set ? m.time : 0.0));
 
   if (!m.elaborate()) {
     d.error = m.elaboration_error;
@@ -497,11 +506,16 @@ const Decision& Agent::step() {
         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
     return d;
   }
-  d.candidates.assign(m.proposed.begin(), m.proposed.end());
-  sort_small(d.candidates);
+  if (m.proposed_dirty) {
+    assign_small(m.sorted_proposed, m.proposed);
+    sort_small(m.sorted_proposed);
+    m.proposed_dirty = false;
+    ++m.proposed_epoch;
+  }
+  assign_small(d.candidates, m.sorted_proposed);
   d.outcome = m.decider.decide(
-      d.candidates, [&](std::uint32_t prod) { return m.rete.token_count(nw.productions[prod].node) > 0; },
-      d.involved, m.weights);
+      d.candidates, m.proposed_epoch,
+      [&](std::uint32_t prod) { return m.rete.token_count(nw.productions[prod].node) > 0; }, d.involved, m.weights);
 
   std::uint32_t chosen = kNoId;
   switch (d.outcome) {
@@ -571,7 +585,7 @@ const Decision& Agent::step() {
     m.note_applied(chosen);
     if (!m.elaborate()) d.error = m.elaboration_error;
   }
-  d.outputs.assign(m.outputs.begin(), m.outputs.end());
+  assign_small(d.outputs, m.outputs);
   if (m.opts.timing)
     d.nanos = static_cast<std::uint64_t>(
         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());

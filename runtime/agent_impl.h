@@ -43,6 +43,7 @@ struct Agent::Impl final : MatchListener {
   [[gnu::always_inline]] inline void put_at(WmeId& w, std::uint32_t obj, std::uint32_t slot, const Val& v);
   [[gnu::noinline]] Status checked_set(ObjectId id, AttrRef a, const Val& value);
   void put(std::uint32_t obj, std::uint32_t slot, const Val& v);  // no checks
+  void put_state(std::uint32_t slot, const Val& v);               // put(0, ...), inline
   void take(std::uint32_t obj, std::uint32_t slot);
   std::uint32_t new_object(std::uint32_t type);
   void drop_object(std::uint32_t id);
@@ -64,6 +65,12 @@ struct Agent::Impl final : MatchListener {
   std::vector<std::uint32_t> op_count;     // by operator number: instances
   std::vector<std::uint32_t> proposed;     // operators with instances, unordered
   std::vector<std::uint32_t> proposed_pos; // by operator: position in `proposed`
+  // `proposed` sorted, made anew only when it changed: a cycle that
+  // proposes what the last one did neither sorts nor compares it (the
+  // epoch counts the lists made; the decision knows its list by it).
+  std::vector<std::uint32_t> sorted_proposed;
+  bool proposed_dirty = true;
+  std::uint64_t proposed_epoch = 0;
   std::vector<std::uint32_t> strings;      // runtime-interned string symbols beyond the network's
   std::vector<std::string> extra_symbols;
   std::vector<Val> outputs;

@@ -1,6 +1,7 @@
 // The runtime through its public API: the thesis's outcomes as Soar 9.6
 // gives them, impasse policies, memory, explanations, bad input.
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -526,9 +527,114 @@ operator p (state ^agent <a> ^last m2) (<a> ^d <e>) --> (^gap <e>)
   }
 }
 
+namespace {
+
+// The three agents the tests of value changes run: 0 the network as
+// compiled (reordered, shared) with the flip tables, 1 the plain network,
+// 2 the compiled network without the tables (the constants' index and the
+// memories' tests decide).
+std::unique_ptr<rt::Agent> variant_agent(const Program& p, int variant) {
+  LowerOptions lo;
+  lo.reorder = lo.share = variant != 1;
+  rt::AgentOptions ao;
+  ao.flip_tables = variant != 2;
+  return std::make_unique<rt::Agent>(std::make_shared<const rt::Network>(lower(p, nullptr, lo)), ao);
+}
+
+}  // namespace
+
+TEST_CASE("an attribute with more memories than a word flips exactly those its tests name") {
+  // modify() finds the memories a change flips in a table of classes (the
+  // values between, and on, the attribute's constants), a bit per memory:
+  // 70 memories of a number and 70 of an int take two words each, an enum
+  // with disjunctions and <> one. Along a walk over every constant, a hair
+  // either side of it and random jumps, the operators proposed must be
+  // those the conditions name, worked out here in plain C++.
+  const char* rels[] = {">", ">=", "<", "<=", "=", "<>"};
+  auto holds = [](int rel, double x, double c) {
+    switch (rel) {
+      case 0: return x > c;
+      case 1: return x >= c;
+      case 2: return x < c;
+      case 3: return x <= c;
+      case 4: return x == c;
+      default: return x != c;
+    }
+  };
+  std::string src =
+      "enum kind { a b c d e }\ninput agent { ^d length ^n int ^k kind }\noutput { ^gap length = 1 m }\n";
+  for (int i = 0; i < 70; ++i) {
+    src += fmt::format("operator r{} (state ^agent.d {} {} m) --> (^gap 1 m)\n", i, rels[i % 6], i * 0.125 - 2);
+    src += fmt::format("operator i{} (state ^agent.n {} {}) --> (^gap 1 m)\n", i, rels[i % 6], i - 30);
+  }
+  src += "operator ka (state ^agent.k a) --> (^gap 1 m)\n"
+         "operator knb (state ^agent.k <> b) --> (^gap 1 m)\n"
+         "operator kac (state ^agent.k << a c >>) --> (^gap 1 m)\n"
+         "operator kbde (state ^agent.k << b d e >>) --> (^gap 1 m)\n";
+  test::Result r = test::compile(src);
+  REQUIRE_MESSAGE(r.program.has_value(), r.text);
+  auto expect = [&](double d, std::int64_t n, int k) {
+    std::vector<std::string> out;
+    for (int i = 0; i < 70; ++i) {
+      if (holds(i % 6, d, i * 0.125 - 2)) out.push_back(fmt::format("r{}", i));
+      if (holds(i % 6, static_cast<double>(n), i - 30)) out.push_back(fmt::format("i{}", i));
+    }
+    if (k == 0) out.emplace_back("ka");
+    if (k != 1) out.emplace_back("knb");
+    if (k == 0 || k == 2) out.emplace_back("kac");
+    if (k == 1 || k == 3 || k == 4) out.emplace_back("kbde");
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> reals = {-0.0, -100, 100};
+  for (int i = 0; i < 70; ++i) {
+    double c = i * 0.125 - 2;
+    for (double x : {c, std::nextafter(c, -inf), std::nextafter(c, inf), c + 0.0625}) reals.push_back(x);
+  }
+  std::vector<std::int64_t> ints = {-1000, 1000};
+  for (std::int64_t i = -32; i <= 41; ++i) ints.push_back(i);
+  std::sort(reals.begin(), reals.end());
+  // Up the sorted values, down again, then random jumps.
+  std::vector<std::size_t> walk;
+  for (std::size_t i = 0; i < reals.size(); ++i) walk.push_back(i);
+  for (std::size_t i = reals.size(); i-- > 0;) walk.push_back(i);
+  std::uint64_t s = 7;
+  for (int i = 0; i < 1500; ++i) {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    walk.push_back(static_cast<std::size_t>(s >> 33) % reals.size());
+  }
+  for (int variant = 0; variant < 3; ++variant) {
+    std::unique_ptr<rt::Agent> made = variant_agent(*r.program, variant);
+    rt::Agent& ag = *made;
+    rt::ObjectId a = 0;
+    REQUIRE(ag.add_object("agent", &a).ok());
+    rt::AttrRef d = ag.attr("agent", "d"), n = ag.attr("agent", "n"), k = ag.attr("agent", "k");
+    std::size_t step = 0;
+    for (std::size_t i : walk) {
+      double dv = reals[i];
+      std::int64_t nv = ints[(i * 7 + step) % ints.size()];
+      int kv = static_cast<int>((i + step / 3) % 5);
+      CAPTURE(variant);
+      CAPTURE(step);
+      CAPTURE(dv);
+      CAPTURE(nv);
+      CAPTURE(kv);
+      REQUIRE(ag.set(a, d, rt::Val::real_(dv)).ok());
+      REQUIRE(ag.set(a, n, rt::Val::int_(nv)).ok());
+      REQUIRE(ag.set(a, k, ag.enum_value(k, std::string(1, static_cast<char>('a' + kv)))).ok());
+      CHECK(names(ag, ag.step().candidates) == expect(dv, nv, kv));
+      ++step;
+    }
+    CHECK(step == walk.size());
+  }
+}
+
 TEST_CASE("a memory that bounds a number decides at its bounds as its tests say") {
-  // modify() and the alpha memories decide such memories by two comparisons
-  // (Rete's RealBounds) instead of test by test: at the bounds, a hair
+  // The alpha memories decide such memories by two comparisons (Rete's
+  // RealBounds) instead of test by test, and modify() finds the memories a
+  // change flips in a table of classes (variant 2: without the tables, by
+  // those comparisons too): at the bounds, a hair
   // either side of them, at -0 and 0, and from every value to every other,
   // the operators proposed must be those the conditions name, worked out
   // here in plain C++.
@@ -578,17 +684,16 @@ operator neg (state ^agent.d < 0 m) --> (^gap 1 m)
   values.push_back(-0.0);
   values.push_back(10.0);
   values.push_back(-10.0);
-  for (bool plain : {true, false}) {
-    LowerOptions lo;
-    lo.reorder = lo.share = !plain;
-    rt::Agent ag(std::make_shared<const rt::Network>(lower(*r.program, nullptr, lo)));
+  for (int variant = 0; variant < 3; ++variant) {
+    std::unique_ptr<rt::Agent> made = variant_agent(*r.program, variant);
+    rt::Agent& ag = *made;
     rt::ObjectId a = 0;
     REQUIRE(ag.add_object("agent", &a).ok());
     rt::AttrRef d = ag.attr("agent", "d");
     std::size_t checked = 0;
     for (double from : values)
       for (double to : values) {
-        CAPTURE(plain);
+        CAPTURE(variant);
         CAPTURE(from);
         CAPTURE(to);
         REQUIRE(ag.set(a, d, rt::Val::real_(from)).ok());

@@ -31,10 +31,14 @@ class Decider {
   // last answer is given again (Soar runs it anew each decision; the
   // result is the same): a cycle that changes nothing the decision reads
   // costs a comparison, not a decision over every candidate.
+  // `epoch` names the candidate list: the caller gives the same epoch only
+  // for the same list, so a list unchanged since the last call is known
+  // the same without comparing it (another epoch: compared).
   template <class Active>
-  OutcomeKind decide(const std::vector<std::uint32_t>& cands, Active&& active, std::vector<std::uint32_t>& set,
-                     std::vector<double>& weights) {
-    bool same = have_last_ && cands == last_cands_;
+  OutcomeKind decide(const std::vector<std::uint32_t>& cands, std::uint64_t epoch, Active&& active,
+                     std::vector<std::uint32_t>& set, std::vector<double>& weights) {
+    bool same = have_last_ && (epoch == last_epoch_ || cands == last_cands_);
+    last_epoch_ = epoch;
     for (std::uint32_t i : conditional_) {
       std::uint8_t on = active(net_.preferences[i].when) ? 1 : 0;
       same = same && on == on_[i];
@@ -81,6 +85,7 @@ class Decider {
   std::vector<std::uint32_t> tiers_;
   // the last call's inputs and answer (decide)
   bool have_last_ = false;
+  std::uint64_t last_epoch_ = 0;
   OutcomeKind last_kind_ = OutcomeKind::None;
   std::vector<std::uint32_t> last_cands_, last_set_;
   std::vector<double> last_weights_;  // mark_tier_dominated's scratch: the remaining candidates' tiers, sorted

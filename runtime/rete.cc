@@ -2,6 +2,8 @@
 #include "runtime/rete.h"
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
 #include <limits>
 
 #include "runtime/small_sort.h"
@@ -58,6 +60,7 @@ Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(l
   find_value_reads();
   build_slot_index();
   build_real_bounds();
+  build_flip_tables();
 }
 
 void Rete::build_real_bounds() {
@@ -120,6 +123,121 @@ void Rete::build_slot_index() {
     widest = std::max(widest, slot_amems_[slot].size());
   }
   cands_.reserve(widest);
+}
+
+void Rete::build_flip_tables() {
+  flip_.assign(net_.slots.size(), {});
+  for (std::uint32_t slot = 0; slot < net_.slots.size(); ++slot)
+    if (!slot_amems_[slot].empty() && !build_flip_table(slot, flip_[slot])) flip_[slot] = {};
+}
+
+// The classes of a slot's kind and every memory's verdict on each, from one
+// value of the class (the constant itself, or one strictly between two):
+// verdict_tests, the interpreter's own tests, decides every bit.
+bool Rete::build_flip_table(std::uint32_t slot, FlipTable& t) const {
+  const Slot& s = net_.slots[slot];
+  t.kind = s.kind;
+  t.aux = s.kind == VKind::Enum ? s.ref : 0;
+  if (t.kind == VKind::None) return false;
+  const std::vector<std::uint32_t>& amems = slot_amems_[slot];
+  for (std::uint32_t a : amems) {
+    const AlphaMem& am = net_.alpha[a];
+    for (std::uint32_t i = am.first_test; i < am.first_test + am.n_tests; ++i) {
+      const ConstTest& ct = net_.const_tests[i];
+      if (ct.rel == Rel::SameType) continue;  // decided by the kind alone
+      bool ordered = ct.rel != Rel::Eq && ct.rel != Rel::Ne;
+      for (std::uint32_t k = ct.first; k < ct.first + ct.count; ++k) {
+        const Val& c = net_.values[k];
+        if (c.kind != t.kind || c.aux != t.aux) continue;  // another kind: the same verdict for all
+        if (ordered && (c.kind == VKind::String || c.kind == VKind::Object)) return false;
+        if (c.kind == VKind::Real) t.reals.push_back(c.real);
+        else t.ints.push_back(c.integer);
+      }
+    }
+  }
+  std::sort(t.reals.begin(), t.reals.end());
+  t.reals.erase(std::unique(t.reals.begin(), t.reals.end()), t.reals.end());  // -0 == 0: one constant
+  std::sort(t.ints.begin(), t.ints.end());
+  t.ints.erase(std::unique(t.ints.begin(), t.ints.end()), t.ints.end());
+  std::size_t n = t.kind == VKind::Real ? t.reals.size() : t.ints.size();
+  std::size_t classes = 2 * n + 1;
+  t.words = static_cast<std::uint32_t>((amems.size() + 63) / 64);
+  if (classes * t.words > kMaxFlipWords) return false;
+  t.bits.assign(classes * t.words, 0);
+  // A value of class c, or none when the class is empty (two adjacent
+  // constants: no value of the kind lies between them).
+  auto sample = [&](std::size_t c, Val& v) {
+    v.kind = t.kind;
+    v.aux = t.aux;
+    std::size_t p = c / 2;
+    if (t.kind == VKind::Real) {
+      const double inf = std::numeric_limits<double>::infinity();
+      if (c % 2) return v.real = t.reals[p], true;
+      if (n == 0) return v.real = 0, true;
+      if (p == 0) return v.real = std::nextafter(t.reals[0], -inf), std::isfinite(v.real);
+      if (p == n) return v.real = std::nextafter(t.reals[n - 1], inf), std::isfinite(v.real);
+      double lo = t.reals[p - 1], hi = t.reals[p], mid = lo / 2 + hi / 2;
+      v.real = mid > lo && mid < hi ? mid : std::nextafter(lo, hi);
+      return v.real < hi;
+    }
+    const std::int64_t top = std::numeric_limits<std::int64_t>::max();
+    if (c % 2) return v.integer = t.ints[p], true;
+    if (n == 0) return v.integer = 0, true;
+    if (p == 0) return t.ints[0] != -top - 1 && (v.integer = t.ints[0] - 1, true);
+    if (p == n) return t.ints[n - 1] != top && (v.integer = t.ints[n - 1] + 1, true);
+    return t.ints[p - 1] + 1 < t.ints[p] && (v.integer = t.ints[p - 1] + 1, true);  // (no overflow: [p-1] < [p])
+  };
+  for (std::size_t c = 0; c < classes; ++c) {
+    Val v;
+    if (!sample(c, v)) continue;  // never a value's class: its bits are never read
+    for (std::size_t i = 0; i < amems.size(); ++i)
+      if (verdict_tests(amems[i], v)) t.bits[c * t.words + i / 64] |= std::uint64_t{1} << (i % 64);
+  }
+  return true;
+}
+
+namespace {
+
+// Below the first constant: 0; on constant p: 2p + 1; just above it: 2p + 2.
+// Values arrive in no order a predictor could learn, so nothing branches on
+// the data: halving steps (a mask, not a jump) down to 16 constants, then a
+// count of those below x, whose compares do not wait on one another (each
+// halving step waits on the load before it).
+template <class T>
+std::uint32_t class_among(const std::vector<T>& cs, T x) {
+  const T* first = cs.data();
+  std::size_t len = cs.size();
+  while (len > 16) {
+    std::size_t half = len / 2;
+    first += half & (std::size_t{0} - (first[half - 1] < x));
+    len -= half;
+  }
+  std::size_t below = 0;
+  for (std::size_t i = 0; i < len; ++i) below += first[i] < x;
+  auto p = static_cast<std::uint32_t>(static_cast<std::size_t>(first - cs.data()) + below);  // the first not below x
+  return 2 * p + (p < cs.size() && cs[p] == x);
+}
+
+}  // namespace
+
+std::uint32_t Rete::flip_class(const FlipTable& t, const Val& v) {
+  return t.kind == VKind::Real ? class_among(t.reals, v.real) : class_among(t.ints, v.integer);
+}
+
+// The memories whose verdict differs between the two classes, in slot order.
+// (from kNil: w is new, in no memory yet.)
+void Rete::flip_by_table(const FlipTable& t, std::uint32_t slot, WmeId w, std::uint32_t from, std::uint32_t to) {
+  if (from == to) return;
+  const std::uint64_t* was = from == kNil ? nullptr : &t.bits[std::size_t{from} * t.words];
+  const std::uint64_t* now = &t.bits[std::size_t{to} * t.words];
+  const std::uint32_t* amems = slot_amems_[slot].data();
+  for (std::uint32_t i = 0; i < t.words; ++i)
+    for (std::uint64_t x = (was ? was[i] : 0) ^ now[i]; x != 0; x &= x - 1) {
+      int bit = std::countr_zero(x);
+      std::uint32_t amem = amems[i * 64 + static_cast<std::uint32_t>(bit)];
+      if (now[i] >> bit & 1) alpha_insert(amem, w);
+      else alpha_drop(amem, w);
+    }
 }
 
 // Calls f(memory) in memory order for every memory of `slot` whose verdict
@@ -262,6 +380,12 @@ void Rete::set_beta_index(bool on) {
   beta_index_ = on;
   build_dirty_amems();
   std::fill(live_dirty_.begin(), live_dirty_.end(), 1);  // the plain lists take in or leave out the indexed nodes
+}
+
+void Rete::set_flip_tables(bool on) {
+  if (on) build_flip_tables();
+  else flip_.assign(net_.slots.size(), {});
+  for (Wme& w : wmes_) w.cls = w.live ? class_in(w.slot, w.value) : kNil;
 }
 
 // The classes: one per (memory, where the binding is), in node order.
@@ -790,6 +914,11 @@ WmeId Rete::add(std::uint32_t id, std::uint32_t slot, const Val& v) {
   wm.timetag = ++timetag_;
   wm.live = true;
   ++live_wmes_;
+  wm.cls = class_in(slot, v);
+  if (wm.cls != kNil) {  // the memories its class passes, in slot order
+    flip_by_table(flip_[slot], slot, w, kNil, wm.cls);
+    return w;
+  }
   for (std::uint32_t a : slot_amems_[slot])
     if (alpha_passes(a, v)) alpha_insert(a, w);
   return w;
@@ -883,6 +1012,12 @@ WmeId Rete::modify(WmeId w, const Val& v) {
   }
   const Val old = wmes_[w].value;
   wmes_[w].value = v;
+  std::uint32_t from = wmes_[w].cls, to = class_in(slot, v);
+  wmes_[w].cls = to;
+  if (from != kNil && to != kNil) {
+    flip_by_table(flip_[slot], slot, w, from, to);
+    return w;
+  }
   // A memory holds exactly the elements its tests pass, so whether it
   // holds w is its verdict on the old value: no walk over all the
   // memories w is in (at 10,000 operators, hundreds), only the candidates.

@@ -26,6 +26,7 @@ struct Wme {
   std::uint32_t tokens = kNil;  // tokens that hold it
   std::uint32_t negs = kNil;    // negative-node results it causes
   std::uint32_t next_free = kNil;
+  std::uint32_t cls = kNil;  // its value's class in its slot's flip table (kNil: none)
   bool live = false;
 };
 
@@ -106,6 +107,7 @@ class Rete {
   // Off: right activations scan whole memories (the plain form, which the
   // tests compare with). Call before start().
   void set_beta_index(bool on);
+  void set_flip_tables(bool on);  // AgentOptions::flip_tables
 
  private:
   // Kept small (20 bytes, no vector): a token's creation and deletion
@@ -265,6 +267,36 @@ class Rete {
   void build_slot_index();
   template <class F>
   void each_flip_candidate(std::uint32_t slot, const Val& from, const Val& to, F&& f);
+  // modify()'s flip table (by slot), ahead of the index above: the
+  // attribute's constants cut the values of its kind into classes (below
+  // the first constant, the first, between it and the second, ...), and a
+  // memory's verdict is the same for every value of a class (compare() of a
+  // value with a constant is decided by which side of it, or on it, the
+  // value lies). Each class holds one bit per memory of the slot, in
+  // slot_amems_ order, so a change flips exactly the memories whose bits
+  // differ between the old value's class and the new one's: an XOR, in the
+  // order of a full scan, and no test run. `words` 0: no table (ordered
+  // string tests, which need the strings' text, or a table over
+  // kMaxFlipWords); values of another kind than the slot's take the index.
+  struct FlipTable {
+    VKind kind = VKind::None;
+    std::uint32_t aux = 0;
+    std::uint32_t words = 0;            // 64-bit words per class
+    std::vector<double> reals;          // Real: the distinct constants, sorted
+    std::vector<std::int64_t> ints;     // the other kinds
+    std::vector<std::uint64_t> bits;    // class c's word i at c * words + i
+  };
+  static constexpr std::size_t kMaxFlipWords = std::size_t{1} << 16;  // 512 KB a slot
+  std::vector<FlipTable> flip_;
+  void build_flip_tables();
+  bool build_flip_table(std::uint32_t slot, FlipTable& t) const;
+  static std::uint32_t flip_class(const FlipTable& t, const Val& v);
+  // The class of v in the slot's table; kNil when it has none or v is of another kind.
+  std::uint32_t class_in(std::uint32_t slot, const Val& v) const {
+    const FlipTable& t = flip_[slot];
+    return t.words != 0 && v.kind == t.kind && v.aux == t.aux ? flip_class(t, v) : kNil;
+  }
+  void flip_by_table(const FlipTable& t, std::uint32_t slot, WmeId w, std::uint32_t from, std::uint32_t to);
   void find_value_reads();
   bool verdict(std::uint32_t amem, const Val& v) const;  // alpha_passes, uncounted
   bool verdict_tests(std::uint32_t amem, const Val& v) const;  // the general path: test by test

@@ -1,6 +1,7 @@
-// Sorting the short lists of a cycle (the candidate memories of a change,
-// the operators proposed): usually one to three entries, where an insertion
-// sort costs a few instructions and std::sort's set-up more than the work.
+// Sorting and copying the short lists of a cycle (the candidate memories of
+// a change, the operators proposed, the outputs): usually one to three
+// entries, where an insertion sort or an element loop costs a few
+// instructions and std::sort's set-up or a call to memcpy more than the work.
 #pragma once
 
 #include <algorithm>
@@ -16,6 +17,14 @@ void sort_small(std::vector<T>& v) {
   }
   for (std::size_t i = 1; i < v.size(); ++i)
     for (std::size_t j = i; j > 0 && v[j - 1] > v[j]; --j) std::swap(v[j - 1], v[j]);
+}
+
+// dst = src, element by element; dst keeps its capacity (no allocation once
+// it has held as many).
+template <class T>
+void assign_small(std::vector<T>& dst, const std::vector<T>& src) {
+  dst.resize(src.size());
+  for (std::size_t i = 0; i < src.size(); ++i) dst[i] = src[i];
 }
 
 }  // namespace norm::rt

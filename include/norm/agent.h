@@ -59,6 +59,12 @@ struct AgentOptions {
   // object instead of scanning their memory (the same matches; off: the
   // plain scan, for comparison).
   bool beta_index = true;
+  // A change of value finds the alpha memories it flips in a table of the
+  // attribute's constants (a bit per memory) instead of testing the
+  // memories whose constants lie between the old and the new value (the
+  // same matches, in the same order; off: the tests, for comparison and so
+  // that the JIT's alpha code decides).
+  bool flip_tables = true;
 };
 
 using ObjectId = std::uint32_t;

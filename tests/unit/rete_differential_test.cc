@@ -262,9 +262,10 @@ rt::Val to_rt(const Value& v) {
 
 class Driver {
  public:
-  Driver(const Program& p, rt::NetworkPtr net, std::uint64_t seed, bool jit = false, bool beta_index = true)
+  Driver(const Program& p, rt::NetworkPtr net, std::uint64_t seed, bool jit = false, bool beta_index = true,
+         bool flip_tables = true)
       : p_(p),
-        agent_(net, rt::AgentOptions{seed, 100, true, jit, beta_index}),
+        agent_(net, rt::AgentOptions{seed, 100, true, jit, beta_index, flip_tables}),
         m_{p, WorkingMemory::empty(p), {}, {}},
         r_(seed) {
     for (const Output& o : p.outputs) m_.outputs.push_back(o.default_value);
@@ -544,17 +545,18 @@ void differential(std::size_t part) {
       if (refused <= 3) MESSAGE("refused program " << i << ":\n" << text << r.text);
       continue;
     }
-    // Variant 1: the plain network and matcher (no reordering, sharing or
-    // beta index). Variant 2: the first network again, its tests in native
-    // code (when the build has the JIT): each must agree with the same
-    // reference.
+    // Variant 1: the plain network and matcher (no reordering, sharing,
+    // beta index or flip tables: a change is tested memory by memory).
+    // Variant 2: the first network again, its tests in native code (when
+    // the build has the JIT; no flip tables, so the native alpha tests
+    // decide): each must agree with the same reference.
     for (int variant = 0; variant < (rt::jit_available() ? 3 : 2); ++variant) {
       LowerOptions lo;
       lo.reorder = lo.share = variant != 1;  // the plain network must agree too
       auto net = std::make_shared<const rt::Network>(lower(*r.program, nullptr, lo));
       REQUIRE(net->validate() == "");
       // (and the plain matcher: right activations scan whole memories)
-      Driver dr(*r.program, net, s, variant == 2, variant != 1);
+      Driver dr(*r.program, net, s, variant == 2, variant != 1, variant == 0);
       if (variant == 2) REQUIRE_MESSAGE(dr.jit_error().empty(), dr.jit_error());
       for (int step = 0; step < 16; ++step) {
         std::size_t changes = 1 + (s + static_cast<std::uint64_t>(step)) % 3;
