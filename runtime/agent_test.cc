@@ -630,6 +630,51 @@ TEST_CASE("an attribute with more memories than a word flips exactly those its t
   }
 }
 
+TEST_CASE("flip tables class ints between constants more than the int range apart") {
+  // The compiler refuses such literals, but a .normc written elsewhere may
+  // hold them: the gap between -5e18 and 5e18 is wider than INT64_MAX, and
+  // the table must still give its values the memories that pass them.
+  test::Result r = test::compile(R"(
+input agent { ^n int }
+output { ^gap length = 1 m }
+operator above (state ^agent.n > -5) --> (^gap 1 m)
+operator below (state ^agent.n < 5) --> (^gap 1 m)
+)");
+  REQUIRE_MESSAGE(r.program.has_value(), r.text);
+  rt::Network net = lower(*r.program, nullptr);
+  std::size_t patched = 0;
+  for (rt::Val& v : net.values)
+    if (v.kind == rt::VKind::Int && (v.integer == 5 || v.integer == -5)) {
+      v.integer = v.integer > 0 ? 5'000'000'000'000'000'000 : -5'000'000'000'000'000'000;
+      ++patched;
+    }
+  REQUIRE(patched == 2);
+  REQUIRE(net.validate() == "");
+  auto shared = std::make_shared<const rt::Network>(std::move(net));
+  for (bool tables : {true, false}) {
+    CAPTURE(tables);
+    rt::AgentOptions ao;
+    ao.flip_tables = tables;
+    rt::Agent ag(shared, ao);
+    rt::ObjectId a = 0;
+    REQUIRE(ag.add_object("agent", &a).ok());
+    rt::AttrRef n = ag.attr("agent", "n");
+    const std::int64_t big = 5'000'000'000'000'000'000;
+    auto expect = [&](std::int64_t x) {
+      std::vector<std::string> out;
+      if (x > -big) out.emplace_back("above");
+      if (x < big) out.emplace_back("below");
+      std::sort(out.begin(), out.end());
+      return out;
+    };
+    for (std::int64_t x : {std::int64_t{0}, -big, big, -big + 1, big - 1, std::int64_t{7}, -big - 1, big + 1}) {
+      CAPTURE(x);
+      REQUIRE(ag.set(a, n, rt::Val::int_(x)).ok());
+      CHECK(names(ag, ag.step().candidates) == expect(x));
+    }
+  }
+}
+
 TEST_CASE("a memory that bounds a number decides at its bounds as its tests say") {
   // The alpha memories decide such memories by two comparisons (Rete's
   // RealBounds) instead of test by test, and modify() finds the memories a
