@@ -125,16 +125,21 @@ void Rete::build_slot_index() {
   cands_.reserve(widest);
 }
 
+// Each table costs a test per class and memory when the agent is made: the
+// tests of all tables together are bounded (kMaxFlipTests, a fraction of a
+// second), so a network however large or hand-made cannot make that slow;
+// an attribute beyond the bound keeps the index.
 void Rete::build_flip_tables() {
   flip_.assign(net_.slots.size(), {});
+  std::size_t budget = kMaxFlipTests;
   for (std::uint32_t slot = 0; slot < net_.slots.size(); ++slot)
-    if (!slot_amems_[slot].empty() && !build_flip_table(slot, flip_[slot])) flip_[slot] = {};
+    if (!slot_amems_[slot].empty() && !build_flip_table(slot, flip_[slot], budget)) flip_[slot] = {};
 }
 
 // The classes of a slot's kind and every memory's verdict on each, from one
 // value of the class (the constant itself, or one strictly between two):
 // verdict_tests, the interpreter's own tests, decides every bit.
-bool Rete::build_flip_table(std::uint32_t slot, FlipTable& t) const {
+bool Rete::build_flip_table(std::uint32_t slot, FlipTable& t, std::size_t& budget) const {
   const Slot& s = net_.slots[slot];
   t.kind = s.kind;
   t.aux = s.kind == VKind::Enum ? s.ref : 0;
@@ -162,7 +167,8 @@ bool Rete::build_flip_table(std::uint32_t slot, FlipTable& t) const {
   std::size_t n = t.kind == VKind::Real ? t.reals.size() : t.ints.size();
   std::size_t classes = 2 * n + 1;
   t.words = static_cast<std::uint32_t>((amems.size() + 63) / 64);
-  if (classes * t.words > kMaxFlipWords) return false;
+  if (classes * t.words > kMaxFlipWords || classes * amems.size() > budget) return false;
+  budget -= classes * amems.size();
   t.bits.assign(classes * t.words, 0);
   // A value of class c, or none when the class is empty (two adjacent
   // constants: no value of the kind lies between them).

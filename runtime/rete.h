@@ -276,8 +276,9 @@ class Rete {
   // slot_amems_ order, so a change flips exactly the memories whose bits
   // differ between the old value's class and the new one's: an XOR, in the
   // order of a full scan, and no test run. `words` 0: no table (ordered
-  // string tests, which need the strings' text, or a table over
-  // kMaxFlipWords); values of another kind than the slot's take the index.
+  // string tests, which need the strings' text, a table over
+  // kMaxFlipWords, or past kMaxFlipTests); values of another kind than the
+  // slot's take the index.
   struct FlipTable {
     VKind kind = VKind::None;
     std::uint32_t aux = 0;
@@ -287,9 +288,10 @@ class Rete {
     std::vector<std::uint64_t> bits;    // class c's word i at c * words + i
   };
   static constexpr std::size_t kMaxFlipWords = std::size_t{1} << 16;  // 512 KB a slot
+  static constexpr std::size_t kMaxFlipTests = std::size_t{1} << 24;  // the tests of all tables, when made
   std::vector<FlipTable> flip_;
   void build_flip_tables();
-  bool build_flip_table(std::uint32_t slot, FlipTable& t) const;
+  bool build_flip_table(std::uint32_t slot, FlipTable& t, std::size_t& budget) const;
   static std::uint32_t flip_class(const FlipTable& t, const Val& v);
   // The class of v in the slot's table; kNil when it has none or v is of another kind.
   std::uint32_t class_in(std::uint32_t slot, const Val& v) const {
