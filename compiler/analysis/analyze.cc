@@ -10,7 +10,6 @@
 #include <map>
 #include <memory>
 #include <set>
-#include <unordered_set>
 
 #include "compiler/analysis/analysis.h"
 #include "compiler/analysis/formula.h"
@@ -433,11 +432,7 @@ class PairwiseSearch : Search {
     reg.witness = std::move(r.model->wm);  // a copy cost an allocation per object and attribute
     reg.candidates = screen_.proposed(reg.witness);
     reg.active = screen_.active_preferences(reg.witness);
-    // (Unconditional preferences are active in every region: the key
-    // holds only the conditional ones.)
-    std::vector<bool> when;
-    for (std::size_t i : screen_.conditional()) when.push_back(reg.active[i]);
-    if (!seen_.insert({reg.candidates, std::move(when)}).second) return true;
+    if (!first_with_key(reg)) return true;
     reg.outcome = decide(p_, table_, reg.candidates, reg.active);
     for (Index a : reg.candidates)
       for (Index b : reg.candidates) out_.co[index_[a]][index_[b]] = true;
@@ -455,16 +450,52 @@ class PairwiseSearch : Search {
   std::vector<std::vector<Index>> beaten_;
   std::vector<std::vector<bool>> related_, impasse_;
   std::vector<std::map<std::pair<Index, Index>, std::uint64_t>> allowed_;
-  // The regions found: candidates, and which conditional preferences are
-  // active. A hash set: a base of 800 operators finds 55,000.
-  struct RegionKeyHash {
-    std::size_t operator()(const std::pair<std::vector<Index>, std::vector<bool>>& k) const {
-      std::size_t h = std::hash<std::vector<bool>>{}(k.second);
-      for (Index i : k.first) h = (h ^ i) * 0x100000001b3ull;
-      return h;
+  // A region's key: its candidates, and which conditional preferences are
+  // active (unconditional ones are active in every region).
+  std::uint64_t key_hash(const Region& r) const {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (std::size_t i : screen_.conditional()) h = (h ^ (r.active[i] ? 1u : 2u)) * 0x100000001b3ull;
+    for (Index i : r.candidates) h = (h ^ i) * 0x100000001b3ull;
+    h ^= h >> 33;  // the low bits pick the slot: mix the high ones in
+    h *= 0xff51afd7ed558ccdull;
+    return h ^ (h >> 33);
+  }
+  bool same_key(const Region& a, const Region& b) const {
+    if (a.candidates != b.candidates) return false;
+    for (std::size_t i : screen_.conditional())
+      if (a.active[i] != b.active[i]) return false;
+    return true;
+  }
+  // Whether no region found so far has r's key; if none has, r's place
+  // (the next region) is kept under it. The regions found are the set: an
+  // open-addressing table of their numbers (a base of 800 operators finds
+  // 55,000; a node-based set of copied keys spent a tenth of the analysis
+  // there in allocation, division and cache misses).
+  bool first_with_key(const Region& r) {
+    if (2 * (seen_count_ + 1) > seen_.size()) grow_seen();
+    const std::size_t mask = seen_.size() - 1;
+    for (std::size_t at = key_hash(r) & mask;; at = (at + 1) & mask) {
+      if (seen_[at] == 0) {
+        seen_[at] = static_cast<std::uint32_t>(out_.regions.size() + 1);
+        ++seen_count_;
+        return true;
+      }
+      if (same_key(out_.regions[seen_[at] - 1], r)) return false;
     }
-  };
-  std::unordered_set<std::pair<std::vector<Index>, std::vector<bool>>, RegionKeyHash> seen_;
+  }
+  void grow_seen() {
+    std::vector<std::uint32_t> old = std::move(seen_);
+    seen_.assign(std::max<std::size_t>(1024, 2 * old.size()), 0);
+    const std::size_t mask = seen_.size() - 1;
+    for (std::uint32_t x : old) {
+      if (x == 0) continue;
+      std::size_t at = key_hash(out_.regions[x - 1]) & mask;
+      while (seen_[at] != 0) at = (at + 1) & mask;
+      seen_[at] = x;
+    }
+  }
+  std::vector<std::uint32_t> seen_;  // region number + 1, 0 empty; a power of two long
+  std::size_t seen_count_ = 0;
   bool cut_ = false;  // a query was cut short: the pairs are not all decided
 };
 
