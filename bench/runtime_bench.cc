@@ -97,7 +97,7 @@ void report_percentiles(benchmark::State& st, std::vector<double>& ns) {
 
 // range(0): people perceived (the followed one and others); 3 by default,
 // 50 for a crowd (the joins look up a person's elements by object id).
-void thesis_cycles(benchmark::State& st, bool beta_index, bool flip_tables = true) {
+void thesis_cycles(benchmark::State& st, bool beta_index, bool flip_tables = true, bool by_attr = false) {
   const Compiled& c = thesis();
   rt::AgentOptions ao;
   ao.timing = false;  // the benchmark times the whole cycle itself
@@ -106,7 +106,7 @@ void thesis_cycles(benchmark::State& st, bool beta_index, bool flip_tables = tru
   ao.flip_tables = flip_tables;
   rt::Agent agent(c.net, ao);
   std::string error;
-  bench::ThesisInputs inputs(agent, static_cast<std::size_t>(st.range(0)), error);
+  bench::ThesisInputs inputs(agent, static_cast<std::size_t>(st.range(0)), error, by_attr);
   if (!error.empty()) st.SkipWithError(error.c_str());
   std::vector<Frame> fs = bench::thesis_frames(4096);
   auto cycle = [&](const Frame& f) {
@@ -145,6 +145,10 @@ void BM_ThesisScan(benchmark::State& st) { thesis_cycles(st, false); }
 // whose constants lie between its old and new value (AgentOptions::flip_tables off).
 void BM_ThesisTests(benchmark::State& st) { thesis_cycles(st, true, false); }
 BENCHMARK(BM_ThesisTests)->Name("cycle/thesis/rete-tests")->ArgNames({"people", "jit"})->Args({3, 0});
+// The six updates by object id and AttrRef instead of InputRefs: each
+// checks the object and the schema again.
+void BM_ThesisByAttr(benchmark::State& st) { thesis_cycles(st, true, true, true); }
+BENCHMARK(BM_ThesisByAttr)->Name("cycle/thesis/rete-by-attr")->ArgNames({"people", "jit"})->Args({3, 0});
 BENCHMARK(BM_ThesisScan)->Name("cycle/thesis/rete-scan")->ArgNames({"people", "jit"})->Args({50, 0});
 
 void BM_ThesisReference(benchmark::State& st) {
@@ -387,6 +391,8 @@ int main(int argc, char** argv) {
              "the beta index's speed-up, thesis norms, 50 people"},
            R{"cycle/thesis/rete-tests/people:3/jit:0", "cycle/thesis/rete/people:3/jit:0",
              "the flip tables' speed-up, thesis norms"},
+           R{"cycle/thesis/rete-by-attr/people:3/jit:0", "cycle/thesis/rete/people:3/jit:0",
+             "InputRefs' speed-up over updates by id and AttrRef, thesis norms"},
            R{"cycle-tests/ops:100/changes:2/others:0/jit:0", "cycle/ops:100/changes:2/others:0/jit:0",
              "the flip tables' speed-up, 100 operators, 1% change"},
            R{"cycle-tests/ops:100/changes:17/others:0/jit:0", "cycle/ops:100/changes:17/others:0/jit:0",

@@ -57,7 +57,10 @@ inline double timer_median_ns() {
 }
 
 // The thesis base's inputs in an agent: the environment and `people`
-// people, the first one followed. set() is the cycle's six updates.
+// people, the first one followed. set() is the cycle's six updates, through
+// InputRefs made once (as Soar's side updates the WMEs it holds), or with
+// by_attr by object id and AttrRef (every update checks the object and the
+// schema).
 class ThesisInputs {
  public:
   static constexpr const char* kTopologies[] = {"open", "corridor", "nearing-intersection", "on-intersection"};
@@ -65,7 +68,8 @@ class ThesisInputs {
   static constexpr const char* kDensities[] = {"sparse", "crowded"};
 
   // An empty string when the agent took every object and value.
-  ThesisInputs(rt::Agent& agent, std::size_t people, std::string& error) : agent_(agent), people_(people) {
+  ThesisInputs(rt::Agent& agent, std::size_t people, std::string& error, bool by_attr = false)
+      : agent_(agent), people_(people), by_attr_(by_attr) {
     topo_ = agent.attr("environment", "topology");
     dens_ = agent.attr("environment", "density");
     dist_ = agent.attr("agent", "distance");
@@ -85,8 +89,24 @@ class ThesisInputs {
       check(agent.set(people_[k], inter_, inter_v_[k == 0 ? 0 : 2]));
       check(agent.set(people_[k], dist_, rt::Val::real_(1.0 + static_cast<double>(k % 7))));
     }
+    const std::size_t n = people_.size();
+    check(agent.input_ref(env_, topo_, &topo_r_));
+    check(agent.input_ref(env_, dens_, &dens_r_));
+    check(agent.input_ref(people_[0], inter_, &inter_r_));
+    for (std::size_t k = 0; k < 3; ++k) check(agent.input_ref(people_[k % n], dist_, &dist_r_[k]));
   }
   void set(const ThesisFrame& f) {
+    if (by_attr_) return set_by_attr(f);
+    agent_.set(topo_r_, topo_v_[f.topology]);
+    agent_.set(dens_r_, dens_v_[f.density]);
+    agent_.set(dist_r_[0], rt::Val::real_(f.target_distance));
+    agent_.set(inter_r_, inter_v_[f.interaction]);
+    agent_.set(dist_r_[1], rt::Val::real_(f.d2));
+    agent_.set(dist_r_[2], rt::Val::real_(f.d3));
+  }
+
+ private:
+  void set_by_attr(const ThesisFrame& f) {
     const std::size_t n = people_.size();
     agent_.set(env_, topo_, topo_v_[f.topology]);
     agent_.set(env_, dens_, dens_v_[f.density]);
@@ -96,12 +116,13 @@ class ThesisInputs {
     agent_.set(people_[2 % n], dist_, rt::Val::real_(f.d3));
   }
 
- private:
   rt::Agent& agent_;
   rt::AttrRef topo_, dens_, dist_, inter_;
   rt::Val topo_v_[4], inter_v_[4], dens_v_[2];
   rt::ObjectId env_ = 0;
   std::vector<rt::ObjectId> people_;
+  bool by_attr_;
+  rt::InputRef topo_r_, dens_r_, inter_r_, dist_r_[3];  // dist_r_: the followed person, two others
 };
 
 }  // namespace norm::bench

@@ -1,4 +1,4 @@
-// norm_thesis_cycles N [PEOPLE]: N thesis cycles (bench/thesis_cycle.h: six
+// norm_thesis_cycles N [PEOPLE [by-attr]]: N thesis cycles (bench/thesis_cycle.h: six
 // input updates and step(), the cycle cycle/thesis/rete times), with no
 // clock read in between, for instruction counts:
 //
@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bench/thesis_cycle.h"
@@ -23,8 +24,11 @@ int main(int argc, char** argv) {
   char* end = nullptr;
   long n = argc > 1 ? std::strtol(argv[1], &end, 10) : 0;
   long people = argc > 2 ? std::strtol(argv[2], nullptr, 10) : 3;
-  if (argc < 2 || argc > 3 || *end || n <= 0 || people < 1 || people > 1000) {
-    std::fprintf(stderr, "usage: norm_thesis_cycles CYCLES [PEOPLE]  (PEOPLE 1-1000, 3 by default)\n");
+  bool by_attr = argc > 3 && std::string_view(argv[3]) == "by-attr";
+  if (argc < 2 || argc > 4 || *end || n <= 0 || people < 1 || people > 1000 || (argc > 3 && !by_attr)) {
+    std::fprintf(stderr,
+                 "usage: norm_thesis_cycles CYCLES [PEOPLE [by-attr]]  (PEOPLE 1-1000, 3 by default;\n"
+                 "       by-attr: updates by object id and AttrRef instead of InputRefs)\n");
     return 2;
   }
   std::string source = std::string(NORM_SOURCE_DIR) + "/norms/social-speed.norm";
@@ -39,7 +43,7 @@ int main(int argc, char** argv) {
   ao.timing = false;
   rt::Agent agent(std::make_shared<const rt::Network>(lower(*p, &sm)), ao);
   std::string error;
-  bench::ThesisInputs inputs(agent, static_cast<std::size_t>(people), error);
+  bench::ThesisInputs inputs(agent, static_cast<std::size_t>(people), error, by_attr);
   if (!error.empty()) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;

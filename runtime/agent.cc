@@ -1,5 +1,6 @@
 // The decision cycle and the input API. See include/norm/agent.h.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string_view>
 #include <unordered_map>
@@ -39,8 +40,17 @@ bool Decision::impasse() const {
          outcome == OutcomeKind::ConstraintFailure || outcome == OutcomeKind::None;
 }
 
+namespace {
+// Agents are numbered so an InputRef knows its agent by a number that no
+// later agent reuses (an address may be).
+std::uint64_t next_agent_serial() {
+  static std::atomic<std::uint64_t> n{0};
+  return ++n;
+}
+}  // namespace
+
 Agent::Impl::Impl(NetworkPtr n, AgentOptions o)
-    : net(std::move(n)), opts(o), rete(*net, this), decider(*net), rng(o.seed) {
+    : net(std::move(n)), opts(o), serial(next_agent_serial()), rete(*net, this), decider(*net), rng(o.seed) {
   rete.set_string_order(string_order, this);
   rete.set_beta_index(o.beta_index);
   if (!o.flip_tables) rete.set_flip_tables(false);
@@ -185,6 +195,7 @@ std::uint32_t Agent::Impl::new_object(std::uint32_t type) {
   Obj& o = objects[id];
   o.type = type;
   o.live = true;
+  ++o.generation;
   o.attrs.assign(net->types[type].n_slots, kNil);
   by_type[type].push_back(id);
   o.link = rete.add(0, net->types[type].link, Val::object(id));
@@ -202,6 +213,7 @@ void Agent::Impl::drop_object(std::uint32_t id) {
   rete.remove(o.link);
   o.link = kNil;
   o.live = false;
+  ++o.generation;
   auto& list = by_type[o.type];
   list.erase(std::find(list.begin(), list.end(), id));
   o.next_free = free_obj;
@@ -469,6 +481,58 @@ Status Agent::Impl::checked_set(ObjectId id, AttrRef a, const Val& value) {
   return {};
 }
 
+Status Agent::input_ref(ObjectId id, AttrRef a, InputRef* out) const {
+  const Impl& m = *impl_;
+  if (Status s = m.check_target(id, a); !s.ok()) return s;
+  if (!out) return {};
+  const Network& nw = *m.net;
+  const Slot& s = nw.slots[a.slot];
+  InputRef r;
+  r.agent_ = m.serial;
+  r.object_ = id;
+  r.generation_ = m.objects[id].generation;
+  r.slot_ = a.slot;
+  r.local_ = a.slot - nw.types[m.objects[id].type].first_slot;
+  r.kind_ = s.unique ? VKind::None : s.kind;
+  if (s.kind == VKind::Enum) r.aux_ = s.ref, r.n_values_ = nw.enums[s.ref].n_values;
+  *out = r;
+  return {};
+}
+
+// The value checks of plain_update, on what the reference holds.
+static inline bool fits(VKind kind, std::uint32_t aux, std::uint32_t n_values, const Val& v) {
+  switch (kind) {
+    case VKind::Real: return std::isfinite(v.real);
+    case VKind::Enum: return v.aux == aux && static_cast<std::uint64_t>(v.integer) < n_values;
+    case VKind::Bool: return v.integer == 0 || v.integer == 1;
+    case VKind::Int: return true;
+    default: return false;
+  }
+}
+
+Status Agent::set(const InputRef& r, const Val& v) {
+  Impl& m = *impl_;
+  // A reference of this agent names an object index it has made, so the
+  // index is in range; the generation says whether it is the same object.
+  if (r.agent_ == m.serial) {
+    Impl::Obj& o = m.objects[r.object_];
+    if (o.generation == r.generation_ && v.kind == r.kind_ && fits(r.kind_, r.aux_, r.n_values_, v)) {
+      m.put_at(o.attrs[r.local_], r.object_, r.slot_, v);
+      return {};
+    }
+  }
+  return m.checked_ref_set(r, v);
+}
+
+// A reference the fast path did not take: another agent's, a removed
+// object's, or a value that needs set's checks (and their errors).
+Status Agent::Impl::checked_ref_set(const InputRef& r, const Val& value) {
+  if (r.agent_ == 0) return Status::fail("input reference not made by input_ref");
+  if (r.agent_ != serial) return Status::fail("input reference of another agent");
+  if (objects[r.object_].generation != r.generation_) return Status::fail("no such object");
+  return checked_set(r.object_, AttrRef{r.slot_}, value);
+}
+
 Status Agent::unset(ObjectId id, AttrRef a) {
   Impl& m = *impl_;
   if (Status s = m.check_target(id, a); !s.ok()) return s;
@@ -486,8 +550,8 @@ const Decision& Agent::step() {
   const Network& nw = *m.net;
   auto t0 = m.opts.timing ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   Decision& d = m.d;
-  d.candidates.clear();
-  d.involved.clear();
+  // candidates and involved are assigned below (kept, not cleared, so that a
+  // list of the same length is written in place)
   d.bindings.clear();
   d.fired.clear();
   d.error.clear();
@@ -498,6 +562,8 @@ const Decision& Agent::step() {
   if (m.time_slot != kNil) m.put_state(m.time_slot, Val::real_(m.time_set ? m.time : 0.0));
 
   if (!m.elaborate()) {
+    d.candidates.clear();
+    d.involved.clear();
     d.error = m.elaboration_error;
     d.outcome = OutcomeKind::None;
     m.holding = kNoId;

@@ -20,6 +20,9 @@ struct Agent::Impl final : MatchListener {
     WmeId link = kNil;                // (state ^input obj)
     std::vector<WmeId> attrs;         // by slot within the type; kNil: absent
     std::uint32_t next_free = kNil;
+    // Counts the object's lives at this index: odd while live, so that an
+    // InputRef made in one life is refused in the next.
+    std::uint32_t generation = 0;
   };
   struct Derived {
     std::uint32_t slot;
@@ -42,6 +45,7 @@ struct Agent::Impl final : MatchListener {
   [[gnu::always_inline]] inline WmeId* plain_update(ObjectId id, AttrRef a, const Val& v);
   [[gnu::always_inline]] inline void put_at(WmeId& w, std::uint32_t obj, std::uint32_t slot, const Val& v);
   [[gnu::noinline]] Status checked_set(ObjectId id, AttrRef a, const Val& value);
+  [[gnu::noinline]] Status checked_ref_set(const InputRef& r, const Val& value);
   void put(std::uint32_t obj, std::uint32_t slot, const Val& v);  // no checks
   void put_state(std::uint32_t slot, const Val& v);               // put(0, ...), inline
   void take(std::uint32_t obj, std::uint32_t slot);
@@ -55,6 +59,7 @@ struct Agent::Impl final : MatchListener {
 
   NetworkPtr net;
   AgentOptions opts;
+  std::uint64_t serial;  // this agent's, unique in the process (InputRef's owner)
   Rete rete;
   Decider decider;
   std::vector<Obj> objects;  // [0] is the state

@@ -497,6 +497,130 @@ TEST_CASE("agents on different threads share one network and decide as alone") {
   CHECK(t2 == alone);
 }
 
+// InputRef's set takes a short path of its own; set by id and AttrRef,
+// with its checks, is the oracle: every update, good or bad, is made in
+// both agents, and the errors, the decisions and the working memories must
+// be the same.
+TEST_CASE("an update through an InputRef does and refuses what the same update by id and attribute does") {
+  rt::NetworkPtr n = thesis();
+  rt::Agent a(n), b(n);  // a: through references; b: by id and attribute
+  const char* attrs[] = {"id", "target", "interaction", "distance", "topology", "density"};
+  std::vector<rt::AttrRef> refs_of;  // by attrs[] index, resolved in b
+  for (int k = 0; k < 6; ++k) refs_of.push_back(b.attr(k < 4 ? "agent" : "environment", attrs[k]));
+  struct Target {
+    rt::ObjectId id;
+    int attr;  // attrs[] index
+    rt::InputRef ref;
+  };
+  std::vector<Target> targets, stale;
+  auto add = [&](const char* input) {
+    rt::ObjectId ia = 0, ib = 0;
+    REQUIRE(a.add_object(input, &ia).ok());
+    REQUIRE(b.add_object(input, &ib).ok());
+    REQUIRE(ia == ib);
+    bool env = std::string_view(input) == "environment";
+    for (int k = env ? 4 : 0; k < (env ? 6 : 4); ++k) {
+      Target t{ia, k, {}};
+      REQUIRE(a.input_ref(ia, a.attr(input, attrs[k]), &t.ref).ok());
+      CHECK(t.ref.valid());
+      targets.push_back(t);
+    }
+  };
+  add("environment");
+  for (int p = 0; p < 4; ++p) add("agent");
+  std::uint64_t rng = 777;
+  auto next = [&](std::uint64_t m) {
+    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+    return (rng >> 33) % m;
+  };
+  // A value for attribute k: mostly good ones, and every kind of bad one.
+  auto value = [&](int k) -> rt::Val {
+    const rt::AttrRef at = refs_of[static_cast<std::size_t>(k)];
+    switch (next(12)) {
+      case 0: return rt::Val::none();
+      case 1: return rt::Val::real_(std::numeric_limits<double>::quiet_NaN());
+      case 2: return rt::Val::real_(-std::numeric_limits<double>::infinity());
+      case 3: return rt::Val::boolean(next(2) != 0);
+      case 4: return rt::Val::int_(static_cast<std::int64_t>(next(6)));  // an int where a number is wanted: converted
+      case 5: return b.enum_value(refs_of[next(2) ? 2 : 4], next(2) ? "open" : "following");  // maybe another enum's
+      case 6: {
+        rt::Val v = b.enum_value(refs_of[2], "following");
+        v.integer = next(2) ? 99 : -1;  // out of the enum's range
+        return v;
+      }
+      default: break;
+    }
+    switch (k) {
+      case 0: return rt::Val::int_(static_cast<std::int64_t>(1 + next(6)));  // unique: clashes now and then
+      case 1: return rt::Val::boolean(next(5) == 0);                         // unique when true
+      case 2: return b.enum_value(at, next(2) ? "following" : next(2) ? "in-queue" : "arrived");
+      case 3: return rt::Val::real_(0.2 + static_cast<double>(next(80)) / 10.0);
+      case 4: return b.enum_value(at, next(2) ? "open" : "corridor");
+      default: return b.enum_value(at, next(3) == 0 ? "crowded" : "sparse");
+    }
+  };
+  std::size_t refused = 0, stale_refused = 0;
+  for (int step = 0; step < 4000; ++step) {
+    const Target& t = targets[next(targets.size())];
+    rt::Val v = value(t.attr);
+    std::string ea = a.set(t.ref, v).error;
+    std::string eb = b.set(t.id, refs_of[static_cast<std::size_t>(t.attr)], v).error;
+    CHECK_MESSAGE(ea == eb, "update ", step, " of ^", attrs[t.attr]);
+    refused += !eb.empty();
+    if (step % 7 == 6) {
+      const rt::Decision& da = a.step();
+      const rt::Decision& db = b.step();
+      CHECK(da.selected == db.selected);
+      CHECK(da.outcome == db.outcome);
+      for (std::uint32_t o = 0; o < a.output_count(); ++o) CHECK(a.format_output(o) == b.format_output(o));
+      CHECK(a.working_memory() == b.working_memory());
+    }
+    if (step % 501 == 500) {  // a person leaves and another comes (maybe under the same id)
+      rt::ObjectId gone = targets[1 + 4 * next(4)].id;
+      REQUIRE(a.remove_object(gone).ok());
+      REQUIRE(b.remove_object(gone).ok());
+      for (auto it = targets.begin(); it != targets.end();)
+        if (it->id == gone) stale.push_back(*it), it = targets.erase(it);
+        else ++it;
+      add("agent");
+    }
+    if (!stale.empty() && step % 13 == 0) {  // an old reference changes nothing, whoever has its id now
+      const Target& s = stale[next(stale.size())];
+      std::string before = a.working_memory();
+      CHECK(a.set(s.ref, value(s.attr)).error == "no such object");
+      CHECK(a.working_memory() == before);
+      ++stale_refused;
+    }
+  }
+  CHECK(a.working_memory() == b.working_memory());
+  CHECK(refused > 500);  // the bad values were tried, and refused alike
+  CHECK(stale_refused > 50);
+}
+
+TEST_CASE("an InputRef is refused when no agent made it, or another one did") {
+  rt::NetworkPtr n = thesis();
+  rt::Agent a(n), other(n);
+  rt::ObjectId p = 0, q = 0;
+  REQUIRE(a.add_object("agent", &p).ok());
+  REQUIRE(other.add_object("agent", &q).ok());
+  rt::AttrRef distance = a.attr("agent", "distance");
+  rt::InputRef none, mine, theirs;
+  CHECK(!none.valid());
+  CHECK(a.set(none, rt::Val::real_(1)).error == "input reference not made by input_ref");
+  REQUIRE(other.input_ref(q, distance, &theirs).ok());
+  CHECK(a.set(theirs, rt::Val::real_(1)).error == "input reference of another agent");
+  CHECK(a.input_ref(999, distance, &mine).error == "no such object");
+  CHECK(a.input_ref(p, a.attr("environment", "topology"), &mine).error == "attribute is not one of input `agent`");
+  CHECK(a.input_ref(p, rt::AttrRef{}, &mine).error == "attribute is not one of input `agent`");
+  CHECK(!mine.valid());
+  REQUIRE(a.input_ref(p, distance, &mine).ok());
+  CHECK(a.set(mine, rt::Val::real_(2.5)).ok());
+  CHECK(a.working_memory().find("^distance 2.5") != std::string::npos);
+  CHECK(a.set(mine, rt::Val::boolean(true)).error == "^distance wants a number, not a bool");
+  REQUIRE(a.remove_object(p).ok());
+  CHECK(a.set(mine, rt::Val::real_(1)).error == "no such object");
+}
+
 TEST_CASE("an operator's variables are read before its memory writes retract its instance") {
   // Writing ^last m2 retracts the instance (it needs ^last m1) at once, and
   // `p` then matches, so the freed token is reused; the output must still

@@ -10,6 +10,7 @@
 
 #include "norm/agent.h"
 #include "runtime/network.h"
+#include "runtime/small_sort.h"
 
 namespace norm::rt {
 
@@ -45,8 +46,8 @@ class Decider {
       on_[i] = on;
     }
     if (same) {
-      set.assign(last_set_.begin(), last_set_.end());
-      weights.assign(last_weights_.begin(), last_weights_.end());
+      assign_small(set, last_set_);
+      assign_small(weights, last_weights_);
       return last_kind_;
     }
     last_kind_ = run(cands, set, weights);

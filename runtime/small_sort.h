@@ -21,10 +21,17 @@ void sort_small(std::vector<T>& v) {
 
 // dst = src, element by element; dst keeps its capacity (no allocation once
 // it has held as many).
+//
+// A list of the same length as before (the usual case: the candidates or
+// outputs of a cycle much like the last) is written in place. Growing goes
+// through resize, whose out-of-line append costs more than the copy.
 template <class T>
 void assign_small(std::vector<T>& dst, const std::vector<T>& src) {
-  dst.resize(src.size());
-  for (std::size_t i = 0; i < src.size(); ++i) dst[i] = src[i];
+  const std::size_t n = src.size();
+  if (dst.size() != n) dst.resize(n);
+  T* out = dst.data();
+  const T* in = src.data();
+  for (std::size_t i = 0; i < n; ++i) out[i] = in[i];
 }
 
 }  // namespace norm::rt

@@ -35,11 +35,16 @@ int main(int argc, char** argv) {
   agent.set(person, id, norm::rt::Val::int_(1));
   agent.set(person, target, norm::rt::Val::boolean(true));
   agent.set(person, interaction, agent.enum_value(interaction, "following"));
+  // The attribute updated every cycle: a reference checked once, so that
+  // each update checks only the value (the same effect and errors as
+  // set(person, distance, ...)).
+  norm::rt::InputRef person_distance;
+  if (!agent.input_ref(person, distance, &person_distance).ok()) return 1;
 
   for (int cycle = 0; cycle < 12; ++cycle) {
     double d = 1.0 + 0.5 * cycle;  // the person walks away
     agent.set(env, topology, agent.enum_value(topology, cycle < 8 ? "open" : "corridor"));
-    norm::rt::Status s = agent.set(person, distance, norm::rt::Val::real_(d));
+    norm::rt::Status s = agent.set(person_distance, norm::rt::Val::real_(d));
     if (!s.ok()) {
       std::fprintf(stderr, "perception refused: %s\n", s.error.c_str());
       continue;

@@ -76,6 +76,27 @@ struct AttrRef {
   bool valid() const { return slot != kNoId; }
 };
 
+// One attribute of one input object, checked once by Agent::input_ref:
+// a set through it checks that the object is still the one it was made
+// for and the value, and skips the object and schema lookups a set by id
+// and AttrRef makes on every call (an embedding's per-cycle updates). It
+// goes stale when its object is removed (even if a new object takes the
+// id): a set through it then fails as on a removed object. A reference
+// belongs to the agent that made it; another agent refuses it.
+class InputRef {
+ public:
+  bool valid() const { return agent_ != 0; }
+
+ private:
+  friend class Agent;
+  std::uint64_t agent_ = 0;  // the agent's serial (0: made by no agent)
+  ObjectId object_ = 0;
+  std::uint32_t generation_ = 0;  // the object's when the reference was made
+  std::uint32_t slot_ = kNoId, local_ = 0;
+  std::uint32_t aux_ = 0, n_values_ = 0;  // an enum attribute's enum and its number of values
+  VKind kind_ = VKind::None;  // the attribute's; None for a unique one (a set takes every check)
+};
+
 enum class OutcomeKind : std::uint8_t { Selected, Indifferent, Tie, Conflict, ConstraintFailure, None };
 const char* outcome_text(OutcomeKind k);
 
@@ -151,6 +172,10 @@ class Agent {
   Status remove_object(ObjectId id);
   Status set(ObjectId id, AttrRef a, const Val& v);
   Status unset(ObjectId id, AttrRef a);
+  // A reference to attribute `a` of object `id` (the checks of set), then
+  // updates through it: the same effect and errors as set(id, a, v).
+  Status input_ref(ObjectId id, AttrRef a, InputRef* out) const;
+  Status set(const InputRef& r, const Val& v);
   // Replaces the whole perception; an invalid frame changes nothing.
   Status set_frame(const Frame& f);
   void set_time(double seconds);
