@@ -231,6 +231,24 @@ void BM_Compile(benchmark::State& st) {
 }
 BENCHMARK(BM_Compile)->Name("compile")->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
+// Where a mean far above the median comes from: the median of the token
+// changes a cycle makes (0: most cycles change no match) and the share of
+// the time spent in the cycles that make 1,000 or more (a change of an
+// environment value that hundreds of operators test), and their share of
+// the cycles.
+void report_token_shape(benchmark::State& st, const std::vector<double>& ns, std::vector<std::uint32_t> toks) {
+  if (toks.empty()) return;
+  double all = 0, heavy = 0, n_heavy = 0;
+  for (std::size_t i = 0; i < ns.size(); ++i) {
+    all += ns[i];
+    if (toks[i] >= 1000) heavy += ns[i], ++n_heavy;
+  }
+  st.counters["heavy_time"] = all > 0 ? heavy / all : 0;
+  st.counters["heavy_cycles"] = n_heavy / static_cast<double>(ns.size());
+  std::nth_element(toks.begin(), toks.begin() + static_cast<std::ptrdiff_t>(toks.size() / 2), toks.end());
+  st.counters["tok_median"] = toks[toks.size() / 2];
+}
+
 // 20 people with 6 numeric attributes and an environment with 8 enums: 168
 // input values. range(1) = how many change per cycle (2 = 1%, 17 = 10%):
 // a numeric value drifts by 0.1 m, an enum takes a random value.
@@ -273,7 +291,10 @@ void scale_cycles(benchmark::State& st, bool beta_index, bool flip_tables = true
   std::uint64_t activity0 = agent.token_activity(), tests0 = agent.alpha_tests(), cycles = 0;
   std::vector<double> ns;
   ns.reserve(1 << 20);
+  std::vector<std::uint32_t> toks;  // token changes of each timed cycle (read outside the timed interval)
+  toks.reserve(1 << 20);
   for (auto _ : st) {
+    const std::uint64_t before = agent.token_activity();
     auto t0 = std::chrono::steady_clock::now();
     for (std::int64_t k = 0; k < changes; ++k) {
       std::uint64_t which = others_only ? 16 + rnd(152) : rnd(168);
@@ -292,9 +313,13 @@ void scale_cycles(benchmark::State& st, bool beta_index, bool flip_tables = true
     }
     benchmark::DoNotOptimize(agent.step().selected);
     auto t1 = std::chrono::steady_clock::now();
-    if (ns.size() < ns.capacity()) ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+    if (ns.size() < ns.capacity()) {
+      ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+      toks.push_back(static_cast<std::uint32_t>(agent.token_activity() - before));
+    }
     ++cycles;
   }
+  report_token_shape(st, ns, toks);
   report_percentiles(st, ns);
   st.counters["tokens"] = agent.live_tokens();
   double activity = static_cast<double>(agent.token_activity() - activity0) / static_cast<double>(cycles);

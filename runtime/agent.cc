@@ -68,6 +68,8 @@ Agent::Impl::Impl(NetworkPtr n, AgentOptions o)
   proposed.reserve(nw.operators.size());
   sorted_proposed.reserve(nw.operators.size());
   for (const Output& out : nw.outputs) outputs.push_back(out.value);
+  default_outputs = outputs;
+  index_operators();
   time_slot = nw.find_slot(0, "time");
   cycle_slot = nw.find_slot(0, "cycle");
   if (time_slot != kNil && nw.slots[time_slot].origin != Origin::Builtin) time_slot = kNil;
@@ -79,6 +81,22 @@ Agent::Impl::Impl(NetworkPtr n, AgentOptions o)
   elaborate();
   d.outputs = outputs;
   d.outcome = OutcomeKind::None;
+}
+
+void Agent::Impl::index_operators() {
+  const Network& nw = *net;
+  op_writes_memory.assign(nw.operators.size(), 0);
+  op_named_first.assign(nw.operators.size() + 1, 0);
+  op_named_vars.clear();
+  for (std::size_t op = 0; op < nw.operators.size(); ++op) {
+    const Production& p = nw.productions[nw.operators[op]];
+    for (std::uint32_t a = p.first_action; a < p.first_action + p.n_actions; ++a)
+      if (nw.actions[a].kind == ActionKind::WriteMemory) op_writes_memory[op] = 1;
+    op_named_first[op] = static_cast<std::uint32_t>(op_named_vars.size());
+    for (std::uint32_t v = p.first_var + 1; v < p.first_var + p.n_vars; ++v)
+      if (nw.vars[v].depth != kNil && !nw.sym(nw.vars[v].name).empty()) op_named_vars.push_back(v);
+  }
+  op_named_first[nw.operators.size()] = static_cast<std::uint32_t>(op_named_vars.size());
 }
 
 void Agent::Impl::find_previous_slots() {
@@ -280,11 +298,9 @@ bool Agent::Impl::elaborate() {
 void Agent::Impl::apply(std::uint32_t op, TokenId instance) {
   const Network& nw = *net;
   const Production& p = nw.productions[nw.operators[op]];
-  for (std::size_t i = 0; i < outputs.size(); ++i) outputs[i] = nw.outputs[i].value;
+  assign_small(outputs, default_outputs);
   const Action* acts = nw.actions.data() + p.first_action;
-  bool writes_memory = false;
-  for (std::uint32_t i = 0; i < p.n_actions; ++i) writes_memory |= acts[i].kind == ActionKind::WriteMemory;
-  if (!writes_memory) {  // outputs only: nothing propagates, the instance stays as it is
+  if (!op_writes_memory[op]) {  // outputs only: nothing propagates, the instance stays as it is
     for (std::uint32_t i = 0; i < p.n_actions; ++i)
       if (acts[i].kind == ActionKind::SetOutput)
         outputs[acts[i].target] = acts[i].is_var ? rete.binding(instance, nw.vars[p.first_var + acts[i].var]) : acts[i].value;
@@ -641,9 +657,8 @@ const Decision& Agent::step() {
   if (chosen != kNoId) {
     const Production& p = nw.productions[nw.operators[chosen]];
     TokenId inst = m.rete.oldest_token(p.node);
-    for (std::uint32_t v = p.first_var + 1; v < p.first_var + p.n_vars; ++v) {
-      const Var& var = nw.vars[v];
-      if (var.depth == kNil || nw.sym(var.name).empty()) continue;
+    for (std::uint32_t i = m.op_named_first[chosen]; i < m.op_named_first[chosen + 1]; ++i) {
+      const Var& var = nw.vars[m.op_named_vars[i]];
       d.bindings.push_back({nw.sym(var.name), m.rete.binding(inst, var)});
     }
     d.selected = chosen;

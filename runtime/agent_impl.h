@@ -79,6 +79,12 @@ struct Agent::Impl final : MatchListener {
   std::vector<std::uint32_t> strings;      // runtime-interned string symbols beyond the network's
   std::vector<std::string> extra_symbols;
   std::vector<Val> outputs;
+  std::vector<Val> default_outputs;  // each output's value before an operator sets it
+  // By operator, worked out once: whether an action writes memory, and the
+  // variables a Decision's bindings name (bound, with a name), in order.
+  std::vector<std::uint8_t> op_writes_memory;
+  std::vector<std::uint32_t> op_named_first, op_named_vars;  // op_named_vars[op_named_first[op] .. [op + 1])
+  void index_operators();
   std::vector<Val> action_values;  // apply(): scratch, by action of the applied operator
   Decision d;
   std::vector<double> weights;

@@ -44,6 +44,8 @@ Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(l
     if (net.nodes[n].kind == NodeKind::Join) dependents_[net.nodes[n].parent].push_back(n);
     if (net.nodes[n].kind == NodeKind::Negative) dependents_[n].push_back(n);
   }
+  amem_of_input_.resize(net.alpha.size());
+  for (std::size_t a = 0; a < net.alpha.size(); ++a) amem_of_input_[a] = net.slots[net.alpha[a].slot].type != 0;
   amem_indexed_.resize(net.alpha.size());
   for (std::size_t a = 0; a < net.alpha.size(); ++a)
     for (std::uint32_t n : amem_nodes_[a])
@@ -861,7 +863,7 @@ void Rete::alpha_insert(std::uint32_t a, WmeId w) {
   ai.wme_next = wmes_[w].items;
   if (wmes_[w].items != kNil) items_[wmes_[w].items].wme_prev = it;
   wmes_[w].items = it;
-  if (net_.slots[net_.alpha[a].slot].type != 0) {
+  if (amem_of_input_[a]) {
     std::vector<std::uint32_t>& heads = by_id_[a];
     std::uint32_t obj = wmes_[w].id;
     if (obj >= heads.size()) heads.resize(obj + 1, kNil);  // grows to the largest object id once
@@ -903,9 +905,11 @@ void Rete::alpha_insert(std::uint32_t a, WmeId w) {
         if (obj < heads.size() && heads[obj] != kNil) mine_.push_back(nodes[i]);
       }
     }
+    if (plain.empty() && mine_.empty()) return;  // no node holds a token w could join
     snapshot_.resize(plain.size() + mine_.size());
     std::merge(plain.begin(), plain.end(), mine_.begin(), mine_.end(), snapshot_.begin(), std::greater<>());
   } else {
+    if (plain.empty()) return;
     snapshot_.assign(plain.begin(), plain.end());
   }
   for (std::uint32_t n : snapshot_) right_activate(n, w);
@@ -1005,12 +1009,31 @@ bool Rete::alpha_drop(std::uint32_t a, WmeId w) {
   return true;
 }
 
+// The common changes, decided here with little to save and restore: an
+// attribute no memory tests, and a change of class in a flip table; the
+// rest (and a change the table cannot give) in modify_general.
 WmeId Rete::modify(WmeId w, const Val& v) {
-  std::uint32_t slot = wmes_[w].slot;
+  Wme& wm = wmes_[w];
+  const std::uint32_t slot = wm.slot;
   if (slot_amems_[slot].empty()) {  // no memory tests the attribute (^cycle, often): no token holds w
-    wmes_[w].value = v;
+    wm.value = v;
     return w;
   }
+  if (!slot_value_read_[slot] && wm.cls != kNil) {
+    const std::uint32_t to = class_in(slot, v);
+    if (to != kNil) {
+      const std::uint32_t from = wm.cls;
+      wm.value = v;
+      wm.cls = to;
+      if (from != to) flip_by_table(flip_[slot], slot, w, from, to);
+      return w;
+    }
+  }
+  return modify_general(w, v);
+}
+
+WmeId Rete::modify_general(WmeId w, const Val& v) {
+  const std::uint32_t slot = wmes_[w].slot;
   if (slot_value_read_[slot]) {
     std::uint32_t id = wmes_[w].id;
     remove(w);

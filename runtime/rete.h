@@ -231,6 +231,7 @@ class Rete {
   std::vector<std::uint32_t> mine_;       // alpha_insert's scratch: the object's live indexed nodes
   std::vector<std::vector<std::uint32_t>> amem_indexed_;      // by alpha memory: its indexed nodes, deepest first
   std::vector<std::vector<std::uint32_t>> amem_indexed_cls_;  // and their classes
+  std::vector<std::uint8_t> amem_of_input_;  // by alpha memory: its slot is an input object's (filed by object)
   void beta_insert(std::uint32_t cls, TokenId t);
   void beta_unlink_all(TokenId t);
   std::uint32_t beta_first(std::uint32_t node, std::uint32_t object) const;  // a BetaItem, or kNil
@@ -299,6 +300,7 @@ class Rete {
     return t.words != 0 && v.kind == t.kind && v.aux == t.aux ? flip_class(t, v) : kNil;
   }
   void flip_by_table(const FlipTable& t, std::uint32_t slot, WmeId w, std::uint32_t from, std::uint32_t to);
+  [[gnu::noinline]] WmeId modify_general(WmeId w, const Val& v);  // modify's other cases
   void find_value_reads();
   bool verdict(std::uint32_t amem, const Val& v) const;  // alpha_passes, uncounted
   bool verdict_tests(std::uint32_t amem, const Val& v) const;  // the general path: test by test
