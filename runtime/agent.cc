@@ -79,7 +79,6 @@ Agent::Impl::Impl(NetworkPtr n, AgentOptions o)
   for (std::uint32_t s = 0; s < nw.types[0].n_slots; ++s)
     if (nw.slots[s].origin == Origin::Memory && nw.slots[s].has_initial) put(0, s, nw.slots[s].initial);
   elaborate();
-  d.outputs = outputs;
   d.outcome = OutcomeKind::None;
 }
 
@@ -583,7 +582,6 @@ const Decision& Agent::step() {
     d.error = m.elaboration_error;
     d.outcome = OutcomeKind::None;
     m.holding = kNoId;
-    d.outputs = m.outputs;
     d.nanos = static_cast<std::uint64_t>(
         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
     return d;
@@ -666,7 +664,6 @@ const Decision& Agent::step() {
     m.note_applied(chosen);
     if (!m.elaborate()) d.error = m.elaboration_error;
   }
-  assign_small(d.outputs, m.outputs);
   if (m.opts.timing)
     d.nanos = static_cast<std::uint64_t>(
         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());

@@ -78,7 +78,10 @@ struct Agent::Impl final : MatchListener {
   std::uint64_t proposed_epoch = 0;
   std::vector<std::uint32_t> strings;      // runtime-interned string symbols beyond the network's
   std::vector<std::string> extra_symbols;
-  std::vector<Val> outputs;
+  Decision d;
+  // The outputs live in the decision the step returns (one list, not a
+  // copy made each cycle).
+  std::vector<Val>& outputs = d.outputs;
   std::vector<Val> default_outputs;  // each output's value before an operator sets it
   // By operator, worked out once: whether an action writes memory, and the
   // variables a Decision's bindings name (bound, with a name), in order.
@@ -86,7 +89,6 @@ struct Agent::Impl final : MatchListener {
   std::vector<std::uint32_t> op_named_first, op_named_vars;  // op_named_vars[op_named_first[op] .. [op + 1])
   void index_operators();
   std::vector<Val> action_values;  // apply(): scratch, by action of the applied operator
-  Decision d;
   std::vector<double> weights;
   // The operator in Soar's operator slot: the one selected last cycle, while
   // no impasse came between (kNoId: none). It stays selected while it is

@@ -941,7 +941,7 @@ void Rete::alpha_unlink(std::uint32_t it) {
   (ai.prev != kNil ? items_[ai.prev].next : as.head) = ai.next;
   if (ai.next != kNil) items_[ai.next].prev = ai.prev;
   --as.count;
-  if (net_.slots[net_.alpha[ai.amem].slot].type != 0) {
+  if (amem_of_input_[ai.amem]) {
     std::uint32_t obj = wmes_[ai.wme].id;
     (ai.id_prev != kNil ? items_[ai.id_prev].id_next : by_id_[ai.amem][obj]) = ai.id_next;
     if (ai.id_next != kNil) items_[ai.id_next].id_prev = ai.id_prev;
@@ -955,7 +955,7 @@ void Rete::alpha_unlink(std::uint32_t it) {
 // else among all of its entries.
 std::uint32_t Rete::find_item(std::uint32_t a, WmeId w) const {
   const std::vector<std::uint32_t>& heads = by_id_[a];
-  const bool by_object = net_.slots[net_.alpha[a].slot].type != 0;
+  const bool by_object = amem_of_input_[a] != 0;
   const std::uint32_t obj = wmes_[w].id;
   std::uint32_t it = by_object ? (obj < heads.size() ? heads[obj] : kNil) : amem_state_[a].head;
   while (it != kNil && items_[it].wme != w) it = by_object ? items_[it].id_next : items_[it].next;

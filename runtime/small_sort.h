@@ -5,6 +5,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cstring>
+#include <type_traits>
 #include <vector>
 
 namespace norm::rt {
@@ -31,7 +33,12 @@ void assign_small(std::vector<T>& dst, const std::vector<T>& src) {
   if (dst.size() != n) dst.resize(n);
   T* out = dst.data();
   const T* in = src.data();
-  for (std::size_t i = 0; i < n; ++i) out[i] = in[i];
+  if constexpr (std::is_trivially_copyable_v<T>) {
+    // whole records (a Val in two words, not field by field)
+    for (std::size_t i = 0; i < n; ++i) std::memcpy(static_cast<void*>(out + i), in + i, sizeof(T));
+  } else {
+    for (std::size_t i = 0; i < n; ++i) out[i] = in[i];
+  }
 }
 
 }  // namespace norm::rt
