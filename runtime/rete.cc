@@ -17,6 +17,8 @@ Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(l
   slot_amems_.resize(net.slots.size());
   amem_nodes_.resize(net.alpha.size());
   for (std::uint32_t a = 0; a < net.alpha.size(); ++a) slot_amems_[net.alpha[a].slot].push_back(a);
+  slot_tested_.resize(net.slots.size());
+  for (std::size_t s = 0; s < net.slots.size(); ++s) slot_tested_[s] = slot_amems_[s].empty() ? 0 : 1;
   for (std::uint32_t n = 0; n < net.nodes.size(); ++n)
     if (net.nodes[n].kind == NodeKind::Join || net.nodes[n].kind == NodeKind::Negative)
       amem_nodes_[net.nodes[n].amem].push_back(n);
@@ -1009,16 +1011,12 @@ bool Rete::alpha_drop(std::uint32_t a, WmeId w) {
   return true;
 }
 
-// The common changes, decided here with little to save and restore: an
-// attribute no memory tests, and a change of class in a flip table; the
-// rest (and a change the table cannot give) in modify_general.
-WmeId Rete::modify(WmeId w, const Val& v) {
+// A change of class in a flip table, decided here with little to save and
+// restore; the rest (and a change the table cannot give) in modify_general.
+// (An attribute no memory tests is modify's, inline.)
+WmeId Rete::modify_tested(WmeId w, const Val& v) {
   Wme& wm = wmes_[w];
   const std::uint32_t slot = wm.slot;
-  if (slot_amems_[slot].empty()) {  // no memory tests the attribute (^cycle, often): no token holds w
-    wm.value = v;
-    return w;
-  }
   if (!slot_value_read_[slot] && wm.cls != kNil) {
     const std::uint32_t to = class_in(slot, v);
     if (to != kNil) {

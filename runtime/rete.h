@@ -64,7 +64,14 @@ class Rete {
   // element is changed in place and only the alpha memories whose test
   // flips see a change: the cost follows the change, not the network.
   // Otherwise it is a remove and an add. Returns the element's id.
-  WmeId modify(WmeId w, const Val& v);
+  WmeId modify(WmeId w, const Val& v) {
+    Wme& wm = wmes_[w];
+    if (!slot_tested_[wm.slot]) {  // no memory tests the attribute (^cycle, often): no token holds w
+      wm.value = v;
+      return w;
+    }
+    return modify_tested(w, v);
+  }
 
   const Wme& wme(WmeId w) const { return wmes_[w]; }
   const Token& token(TokenId t) const { return tokens_[t]; }
@@ -175,6 +182,7 @@ class Rete {
   // negative nodes, deepest first (Doorenbos: descendants before ancestors,
   // so a new element is not joined twice with itself).
   std::vector<std::vector<std::uint32_t>> slot_amems_;
+  std::vector<std::uint8_t> slot_tested_;  // by slot: slot_amems_ is not empty
   std::vector<std::vector<std::uint32_t>> amem_nodes_;
   // Right unlinking (after Doorenbos 1995, 5.2): per alpha memory, only the
   // nodes whose memory (a join's parent, a negative node itself) holds
@@ -300,6 +308,7 @@ class Rete {
     return t.words != 0 && v.kind == t.kind && v.aux == t.aux ? flip_class(t, v) : kNil;
   }
   void flip_by_table(const FlipTable& t, std::uint32_t slot, WmeId w, std::uint32_t from, std::uint32_t to);
+  WmeId modify_tested(WmeId w, const Val& v);                     // modify of an attribute some memory tests
   [[gnu::noinline]] WmeId modify_general(WmeId w, const Val& v);  // modify's other cases
   void find_value_reads();
   bool verdict(std::uint32_t amem, const Val& v) const;  // alpha_passes, uncounted
