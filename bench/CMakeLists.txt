@@ -27,6 +27,10 @@ target_link_libraries(norm_thesis_cycles PRIVATE norm_rete)
 target_compile_definitions(norm_thesis_cycles PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 norm_warnings(norm_thesis_cycles)
 
+add_executable(norm_scale_cycles scale_cycles_main.cc)
+target_link_libraries(norm_scale_cycles PRIVATE norm_rete norm_bench_gen)
+norm_warnings(norm_scale_cycles)
+
 add_executable(norm_crowd_bench crowd_bench.cc)
 target_link_libraries(norm_crowd_bench PRIVATE norm_sim norm_bench_gen benchmark::benchmark)
 target_compile_definitions(norm_crowd_bench PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

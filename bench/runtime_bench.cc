@@ -27,6 +27,7 @@
 
 #include "bench/generate.h"
 #include "bench/ratio_reporter.h"
+#include "bench/scale_cycle.h"
 #include "bench/thesis_cycle.h"
 #include "compiler/analysis/decision.h"
 #include "compiler/analysis/match.h"
@@ -260,32 +261,8 @@ void scale_cycles(benchmark::State& st, bool beta_index, bool flip_tables = true
   ao.beta_index = beta_index;
   ao.flip_tables = flip_tables;
   rt::Agent agent(c.net, ao);
-  rt::ObjectId env;
-  agent.add_object("env", &env);
-  std::vector<rt::AttrRef> enums, nums;
-  for (std::size_t e = 0; e < 8; ++e) enums.push_back(agent.attr("env", "e" + std::to_string(e)));
-  for (std::size_t n = 0; n < 6; ++n) nums.push_back(agent.attr("agent", "n" + std::to_string(n)));
-  rt::AttrRef kind = agent.attr("agent", "kind"), target = agent.attr("agent", "target");
-  for (std::size_t e = 0; e < 8; ++e) agent.set(env, enums[e], agent.enum_value(enums[e], "v0"));
-  std::vector<rt::ObjectId> people(20);
-  std::vector<double> values(20 * 6);
-  for (std::size_t k = 0; k < 20; ++k) {
-    agent.add_object("agent", &people[k]);
-    agent.set(people[k], target, rt::Val::boolean(k == 0));
-    agent.set(people[k], kind, agent.enum_value(kind, "v" + std::to_string(k % 6)));
-    for (std::size_t n = 0; n < 6; ++n) {
-      values[k * 6 + n] = 1.0 + static_cast<double>(k % 5);
-      agent.set(people[k], nums[n], rt::Val::real_(values[k * 6 + n]));
-    }
-  }
+  bench::ScaleInputs inputs(agent);
   agent.step();
-  std::uint64_t s = 99;
-  auto rnd = [&](std::uint64_t m) {
-    s ^= s << 13;
-    s ^= s >> 7;
-    s ^= s << 17;
-    return s % m;
-  };
   std::int64_t changes = st.range(1);
   bool others_only = st.range(2) != 0;  // only people other than the followed one change
   std::uint64_t activity0 = agent.token_activity(), tests0 = agent.alpha_tests(), cycles = 0;
@@ -296,21 +273,7 @@ void scale_cycles(benchmark::State& st, bool beta_index, bool flip_tables = true
   for (auto _ : st) {
     const std::uint64_t before = agent.token_activity();
     auto t0 = std::chrono::steady_clock::now();
-    for (std::int64_t k = 0; k < changes; ++k) {
-      std::uint64_t which = others_only ? 16 + rnd(152) : rnd(168);
-      if (which < 8) {
-        agent.set(env, enums[which], agent.enum_value(enums[which], "v" + std::to_string(rnd(6))));
-      } else {
-        std::uint64_t person = (which - 8) / 8, attr = (which - 8) % 8;
-        // people move a little each cycle: a value drifts by 0.1 m
-        if (attr < 6) {
-          double& x = values[person * 6 + attr];
-          x = std::clamp(x + (rnd(2) ? 0.1 : -0.1), 0.0, 8.0);
-          agent.set(people[person], nums[attr], rt::Val::real_(x));
-        }
-        else agent.set(people[person], kind, agent.enum_value(kind, "v" + std::to_string(rnd(6))));
-      }
-    }
+    for (std::int64_t k = 0; k < changes; ++k) inputs.change(others_only);
     benchmark::DoNotOptimize(agent.step().selected);
     auto t1 = std::chrono::steady_clock::now();
     if (ns.size() < ns.capacity()) {
