@@ -667,6 +667,95 @@ std::unique_ptr<rt::Agent> variant_agent(const Program& p, int variant) {
 
 }  // namespace
 
+// The beta index keeps, for each object, the list of classes whose filing
+// holds tokens for it while that list is short, and only their count past
+// 64 (the followed person, whom every operator's partial matches wait
+// for). 240 operators with distinct chains below `(<a> ^target true)`
+// give the followed person and the environment hundreds of such classes;
+// moving the target between people empties one count and fills another.
+// The plain scan (AgentOptions::beta_index off) is the oracle: the same
+// decisions, partial matches and instances, cycle by cycle.
+TEST_CASE("an object hundreds of partial matches wait for joins as the plain scan joins it") {
+  std::string text =
+      "norm wide \"many classes\"\n"
+      "enum mode { m0 m1 m2 m3 }\n"
+      "input env { ^mode mode }\n"
+      "input agent multiple { ^target bool unique ^d length ^e length }\n"
+      "output { ^max-speed speed = 1.0 m/s }\n"
+      "behavior slow { ^max-speed 0.4 m/s }\n";
+  for (int i = 0; i < 240; ++i)
+    text += fmt::format(
+        "operator op{} \"generated\"\n  (state ^env <e>)\n  (state ^agent <a>)\n  (<a> ^target true)\n"
+        "  (<a> ^d > {}.{} m)\n  (<e> ^mode << m{} m{} >>)\n  (<a> ^e < {}.{} m)\n  -(<e> ^mode m{})\n--> slow\n",
+        i, i % 6, i % 10, i % 4, (i / 4) % 4, 1 + i % 7, (i / 7) % 10, (i + 1) % 4);
+  test::Result r = test::compile(text);
+  REQUIRE_MESSAGE(r.program.has_value(), r.text);
+  auto net = std::make_shared<const rt::Network>(lower(*r.program, nullptr));
+  rt::AgentOptions indexed, plain;
+  plain.beta_index = false;
+  rt::Agent a(net, indexed), b(net, plain);
+  rt::ObjectId env = 0;
+  std::vector<rt::ObjectId> people(6);
+  for (rt::Agent* ag : {&a, &b}) {
+    REQUIRE(ag->add_object("env", &env).ok());
+    for (rt::ObjectId& p : people) REQUIRE(ag->add_object("agent", &p).ok());
+  }
+  const rt::AttrRef mode = a.attr("env", "mode"), target = a.attr("agent", "target");
+  const rt::AttrRef d = a.attr("agent", "d"), e = a.attr("agent", "e");
+  std::uint64_t rng = 4242;
+  auto next = [&](std::uint64_t m) {
+    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+    return (rng >> 33) % m;
+  };
+  auto both = [&](auto&& f) {
+    CHECK(f(a).error == f(b).error);
+  };
+  std::size_t followed = 0;
+  for (std::size_t k = 0; k < people.size(); ++k) {
+    both([&](rt::Agent& ag) { return ag.set(people[k], target, rt::Val::boolean(k == followed)); });
+    both([&](rt::Agent& ag) { return ag.set(people[k], d, rt::Val::real_(3)); });
+    both([&](rt::Agent& ag) { return ag.set(people[k], e, rt::Val::real_(3)); });
+  }
+  both([&](rt::Agent& ag) { return ag.set(env, mode, ag.enum_value(mode, "m0")); });
+  std::uint32_t most_tokens = 0;
+  for (int step = 0; step < 600; ++step) {
+    for (int c = 0; c < 3; ++c) {
+      switch (next(5)) {
+        case 0: {  // the environment flips many partial matches
+          std::string m = "m" + std::to_string(next(4));
+          both([&](rt::Agent& ag) { return ag.set(env, mode, ag.enum_value(mode, m)); });
+          break;
+        }
+        case 1: {  // another person is followed: one count empties, another fills
+          const std::size_t to = next(people.size());
+          both([&](rt::Agent& ag) { return ag.set(people[followed], target, rt::Val::boolean(false)); });
+          both([&](rt::Agent& ag) { return ag.set(people[to], target, rt::Val::boolean(true)); });
+          followed = to;
+          break;
+        }
+        default: {
+          const rt::ObjectId p = people[next(people.size())];
+          const rt::AttrRef at = next(2) ? d : e;
+          const double v = static_cast<double>(next(90)) / 10.0;
+          both([&](rt::Agent& ag) { return ag.set(p, at, rt::Val::real_(v)); });
+        }
+      }
+    }
+    const rt::Decision& da = a.step();
+    const rt::Decision& db = b.step();
+    CAPTURE(step);
+    CHECK(rt::outcome_text(da.outcome) == std::string(rt::outcome_text(db.outcome)));
+    CHECK(da.selected == db.selected);
+    CHECK(da.candidates == db.candidates);
+    CHECK(a.live_tokens() == b.live_tokens());
+    most_tokens = std::max(most_tokens, a.live_tokens());
+    if (step % 20 == 0)
+      for (std::uint32_t prod = 0; prod < net->productions.size(); ++prod)
+        CHECK(a.instance_count(prod) == b.instance_count(prod));
+  }
+  CHECK(most_tokens > 500);  // the followed person held hundreds of partial matches
+}
+
 TEST_CASE("an attribute with more memories than a word flips exactly those its tests name") {
   // modify() finds the memories a change flips in a table of classes (the
   // values between, and on, the attribute's constants), a bit per memory:

@@ -40,6 +40,7 @@ Rete::Rete(const Network& net, MatchListener* listener) : net_(net), listener_(l
       }
     }
   }
+  build_hot_nodes();
   dependents_.resize(net.nodes.size());
   std::size_t widest = 0;
   for (std::uint32_t n = 0; n < net.nodes.size(); ++n) {
@@ -309,6 +310,26 @@ void Rete::find_value_reads() {
       if (n.vars[v].depth != kNil && n.vars[v].field == Field::Value) mark_level(p.node, n.vars[v].depth);
 }
 
+void Rete::build_hot_nodes() {
+  hot_.assign(net_.nodes.size(), {});
+  for (std::uint32_t n = 0; n < net_.nodes.size(); ++n) {
+    const Node& nd = net_.nodes[n];
+    HotNode& h = hot_[n];
+    h.kind = nd.kind;
+    h.amem = nd.amem;
+    h.first_child = nd.first_child;
+    h.n_children = nd.n_children;
+    h.first_test = nd.first_test;
+    h.n_tests = nd.n_tests;
+    h.parent = nd.parent;
+    h.id_test = id_test_[n];
+    if (h.id_test != kNil) {
+      h.id_levels = net_.join_tests[h.id_test].levels_up;
+      h.id_other = net_.join_tests[h.id_test].other;
+    }
+  }
+}
+
 void Rete::start() { activate_children(0, root_token_); }
 
 // The live lists are rebuilt lazily: a memory that empties or fills marks
@@ -332,6 +353,17 @@ void Rete::build_dirty_amems() {
     v.erase(std::unique(v.begin(), v.end()), v.end());
     node_state_[m].marks = v.empty() ? 0 : 1;
   }
+  // The nodes a live list is rebuilt from, with their memories, so that a
+  // rebuild reads neither the node records nor the indexed nodes (an
+  // environment value's memory has hundreds of indexed joins and one or
+  // two plain ones).
+  amem_scan_.assign(net_.alpha.size(), {});
+  for (std::size_t a = 0; a < net_.alpha.size(); ++a)
+    for (std::uint32_t n : amem_nodes_[a]) {
+      if (beta_index_ && id_test_[n] != kNil) continue;
+      const Node& nd = net_.nodes[n];
+      amem_scan_[a].push_back({n, nd.kind == NodeKind::Join ? nd.parent : n});
+    }
 }
 
 // ---- pools ----
@@ -360,6 +392,7 @@ TokenId Rete::new_token(std::uint32_t node, TokenId parent, WmeId w) {
   tk.parent = parent;
   tk.wme = w;
   tk.node = node;
+  tk.kind = hot_[node].kind;  // the caller has just read it
   tk.live = true;
   NodeState& ns = node_state_[node];
   tk.next = ns.head;
@@ -455,9 +488,17 @@ void Rete::beta_insert(std::uint32_t c, TokenId t) {
   tokens_[t].beta = b;
   if (filled) {
     if (key >= obj_classes_.size()) obj_classes_.resize(key + 1);  // grows to the largest object id once
+    ObjClasses& oc = obj_classes_[key];
+    ++oc.count;
+    if (oc.overflow) return;
+    if (oc.classes.size() >= kObjListMax) {  // too many to list: count only, until none is left
+      oc.overflow = true;
+      oc.classes.clear();
+      return;
+    }
     if (key >= cls.place.size()) cls.place.resize(key + 1, kNil);
-    cls.place[key] = static_cast<std::uint32_t>(obj_classes_[key].size());
-    obj_classes_[key].push_back(c);
+    cls.place[key] = static_cast<std::uint32_t>(oc.classes.size());
+    oc.classes.push_back(c);
   }
 }
 
@@ -469,11 +510,16 @@ void Rete::beta_unlink_all(TokenId t) {
     (bi.prev != kNil ? beta_items_[bi.prev].next : cls.heads[bi.key]) = bi.next;
     if (bi.next != kNil) beta_items_[bi.next].prev = bi.prev;
     if (cls.heads[bi.key] == kNil) {  // out of the object's classes: the last one takes its place
-      std::vector<std::uint32_t>& oc = obj_classes_[bi.key];
-      const std::uint32_t at = cls.place[bi.key], last = oc.back();
-      oc[at] = last;
-      classes_[last].place[bi.key] = at;
-      oc.pop_back();
+      ObjClasses& oc = obj_classes_[bi.key];
+      --oc.count;
+      if (oc.overflow) {
+        oc.overflow = oc.count != 0;
+      } else {
+        const std::uint32_t at = cls.place[bi.key], last = oc.classes.back();
+        oc.classes[at] = last;
+        classes_[last].place[bi.key] = at;
+        oc.classes.pop_back();
+      }
     }
     bi.next = free_beta_;
     free_beta_ = b;
@@ -520,7 +566,7 @@ void Rete::delete_children(TokenId t) {
   // below them die without unblocking anything.
   for (TokenId c = tokens_[t].first_child; c != kNil;) {
     TokenId next = tokens_[c].next_sib;
-    if (net_.nodes[tokens_[c].node].kind == NodeKind::Ncc) delete_token(c);
+    if (tokens_[c].kind == NodeKind::Ncc) delete_token(c);
     c = next;
   }
   while (tokens_[t].first_child != kNil) delete_token(tokens_[t].first_child);
@@ -528,10 +574,9 @@ void Rete::delete_children(TokenId t) {
 
 void Rete::delete_token(TokenId t) {
   delete_children(t);
-  const Node& nd = net_.nodes[tokens_[t].node];
-  switch (nd.kind) {
+  switch (tokens_[t].kind) {
     case NodeKind::Production:
-      listener_->on_match(nd.production, t, false);
+      listener_->on_match(net_.nodes[tokens_[t].node].production, t, false);
       break;
     case NodeKind::Negative:
       for (std::uint32_t r = tokens_[t].results; r != kNil;) {
@@ -594,7 +639,7 @@ bool Rete::join_passes(std::uint32_t node, TokenId parent, WmeId wid) const {
     std::uint8_t r = join_code_[node](wmes_.data(), tokens_.data(), parent, wid);
     if (r != 2) return r != 0;
   }
-  const Node& nd = net_.nodes[node];
+  const HotNode& nd = hot_[node];
   const Wme& w = wmes_[wid];
   for (std::uint32_t i = nd.first_test; i < nd.first_test + nd.n_tests; ++i) {
     const JoinTest& jt = net_.join_tests[i];
@@ -662,8 +707,8 @@ std::uint32_t Rete::passing_count(std::uint32_t node) const {
 // A token node receives (parent token, element) from a join, or (parent
 // token, none) from the token node above it.
 void Rete::left_activate(std::uint32_t node, TokenId parent, WmeId w) {
-  const Node& nd = net_.nodes[node];
-  switch (nd.kind) {
+  const Node& nd = net_.nodes[node];  // read below only for productions and NCCs
+  switch (hot_[node].kind) {
     case NodeKind::Memory: {
       TokenId t = new_token(node, parent, w);
       activate_children(node, t);
@@ -714,7 +759,7 @@ void Rete::left_activate(std::uint32_t node, TokenId parent, WmeId w) {
 }
 
 void Rete::activate_children(std::uint32_t node, TokenId tok) {
-  const Node& nd = net_.nodes[node];
+  const HotNode& nd = hot_[node];
   Bound bound;  // the children read the same token: each binding is found once
   for (std::uint32_t c = nd.first_child; c < nd.first_child + nd.n_children; ++c)
     child_activate(net_.children[c], tok, bound);
@@ -724,7 +769,7 @@ void Rete::activate_children(std::uint32_t node, TokenId tok) {
 // empty can make nothing, and is passed over at the cost of its count
 // (what left unlinking buys, without the lists).
 void Rete::child_activate(std::uint32_t child, TokenId tok, Bound& bound) {
-  const Node& nd = net_.nodes[child];
+  const HotNode& nd = hot_[child];
   if (nd.kind != NodeKind::Join) {
     left_activate(child, tok, kNil);
     return;
@@ -742,11 +787,11 @@ void Rete::child_activate(std::uint32_t child, TokenId tok, Bound& bound) {
 // The object an id test of a child of token `parent` names: the last one
 // looked up again when the (levels, field) is the same. -1: none.
 std::int64_t Rete::bound_object(TokenId parent, std::uint32_t node, Bound* cache) const {
-  const JoinTest& jt = net_.join_tests[id_test_[node]];
-  const std::uint32_t key = (std::uint32_t{jt.levels_up} << 1) | (jt.other == Field::Value ? 1u : 0u);
+  const HotNode& h = hot_[node];
+  const std::uint32_t key = (std::uint32_t{h.id_levels} << 1) | (h.id_other == Field::Value ? 1u : 0u);
   if (cache && cache->key == key) return cache->object;
   Val scratch;
-  const Val* v = field(parent, jt.levels_up, jt.other, scratch);
+  const Val* v = field(parent, h.id_levels, h.id_other, scratch);
   const std::int64_t object = v && v->kind == VKind::Object ? v->integer : -1;
   if (cache) cache->key = key, cache->object = object;
   return object;
@@ -757,10 +802,10 @@ std::int64_t Rete::bound_object(TokenId parent, std::uint32_t node, Bound* cache
 // element's id against a bound object, else over the whole memory.
 template <class F>
 void Rete::for_each_match(std::uint32_t node, TokenId parent, F&& f, Bound* cache) {
-  const Node& nd = net_.nodes[node];
+  const HotNode& nd = hot_[node];
   std::uint32_t first;
   bool by_object = false;
-  if (id_test_[node] != kNil) {
+  if (nd.id_test != kNil) {
     const std::int64_t obj = bound_object(parent, node, cache);
     if (obj < 0) return;  // nothing can join
     const std::vector<std::uint32_t>& heads = by_id_[nd.amem];
@@ -881,11 +926,8 @@ void Rete::alpha_insert(std::uint32_t a, WmeId w) {
   if (live_dirty_[a]) {
     std::vector<std::uint32_t>& live = amem_live_[a];
     live.clear();
-    for (std::uint32_t n : amem_nodes_[a]) {
-      const Node& nd = net_.nodes[n];
-      if (beta_index_ && id_test_[n] != kNil) continue;
-      if (node_state_[nd.kind == NodeKind::Join ? nd.parent : n].count != 0) live.push_back(n);
-    }
+    for (const auto& [n, memory] : amem_scan_[a])
+      if (node_state_[memory].count != 0) live.push_back(n);
     live_dirty_[a] = 0;
   }
   const std::vector<std::uint32_t>& plain = amem_live_[a];
@@ -893,8 +935,9 @@ void Rete::alpha_insert(std::uint32_t a, WmeId w) {
     const std::uint32_t obj = wmes_[w].id;
     mine_.clear();
     const std::vector<std::uint32_t>& nodes = amem_indexed_[a];
-    if (obj < obj_classes_.size() && obj_classes_[obj].size() < nodes.size()) {
-      for (std::uint32_t c : obj_classes_[obj]) {
+    const bool listed = obj < obj_classes_.size() && !obj_classes_[obj].overflow;
+    if (listed && obj_classes_[obj].classes.size() < nodes.size()) {
+      for (std::uint32_t c : obj_classes_[obj].classes) {
         const auto& by = classes_[c].by_amem;
         auto at = std::lower_bound(by.begin(), by.end(), std::make_pair(a, std::uint32_t{0}));
         for (; at != by.end() && at->first == a; ++at) mine_.push_back(at->second);
@@ -982,8 +1025,8 @@ bool Rete::alpha_drop(std::uint32_t a, WmeId w) {
   auto made_here = [&](TokenId t) {
     const Token& tk = tokens_[t];
     if (!tk.live || tk.wme != w) return false;
-    std::uint32_t par = net_.nodes[tk.node].parent;
-    return par != kNil && net_.nodes[par].kind == NodeKind::Join && net_.nodes[par].amem == a;
+    std::uint32_t par = hot_[tk.node].parent;
+    return par != kNil && hot_[par].kind == NodeKind::Join && hot_[par].amem == a;
   };
   drop_.clear();
   for (TokenId t = wmes_[w].tokens; t != kNil; t = tokens_[t].wme_next)

@@ -43,6 +43,7 @@ struct Token {
   std::uint32_t res_prev = kNil, res_next = kNil;
   std::uint32_t beta = kNil;  // its entries in the beta index (Rete::BetaItem::tok_next)
   bool live = false;
+  NodeKind kind = NodeKind::Root;  // its node's, so that deleting it reads no node record
 };
 
 class MatchListener {
@@ -149,6 +150,20 @@ class Rete {
   void delete_children(TokenId t);
   void left_activate(std::uint32_t node, TokenId parent, WmeId w);
   void activate_children(std::uint32_t node, TokenId tok);
+  // What a token's children and a join's lookups read of a node, with its
+  // id test (id_test_) and that test's binding, side by side: one record
+  // where they read the node, the index of its id test and the test.
+  struct HotNode {
+    std::uint32_t amem = kNil, first_child = 0, n_children = 0;
+    std::uint32_t first_test = 0, n_tests = 0;
+    std::uint32_t parent = kNil;
+    std::uint32_t id_test = kNil;  // id_test_
+    std::uint16_t id_levels = 0;   // the id test's levels_up and other
+    NodeKind kind = NodeKind::Root;
+    Field id_other = Field::Value;
+  };
+  std::vector<HotNode> hot_;
+  void build_hot_nodes();
   struct Bound {  // the last object an id test of a token's children named
     std::uint32_t key = kNil;
     std::int64_t object = -1;
@@ -191,6 +206,9 @@ class Rete {
   std::vector<std::vector<std::uint32_t>> dependents_;  // by token node: the nodes whose memory it is
   std::vector<std::vector<std::uint32_t>> dirty_amems_;  // by token node: what mark_dirty marks
   void build_dirty_amems();
+  // By alpha memory: (node, its token memory) of the nodes its live list is
+  // made of (all of amem_nodes_, or with the beta index the plain ones).
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> amem_scan_;
   std::vector<std::uint32_t> snapshot_;
   std::vector<std::uint8_t> live_dirty_;
   // Hashed joins, alpha side: per alpha memory of an object attribute, its
@@ -235,7 +253,17 @@ class Rete {
   // The object's list of classes changes only when a class's list for it
   // fills or empties (O(1)), so a token's cost does not grow with the
   // joins below its memory.
-  std::vector<std::vector<std::uint32_t>> obj_classes_;  // by object: the classes whose list for it holds tokens
+  // By object: the classes whose list for it holds tokens. The list is kept
+  // while it is short; past kObjListMax classes only the count is (the
+  // followed person, whom thousands of classes hold, is looked up from the
+  // memory's side, and keeping that list cost two cache misses a token).
+  struct ObjClasses {
+    std::vector<std::uint32_t> classes;  // while !overflow: every class holding tokens for it
+    std::uint32_t count = 0;             // classes holding tokens for it
+    bool overflow = false;               // the list is not kept (until count is 0 again)
+  };
+  static constexpr std::size_t kObjListMax = 64;
+  std::vector<ObjClasses> obj_classes_;
   std::vector<std::uint32_t> mine_;       // alpha_insert's scratch: the object's live indexed nodes
   std::vector<std::vector<std::uint32_t>> amem_indexed_;      // by alpha memory: its indexed nodes, deepest first
   std::vector<std::vector<std::uint32_t>> amem_indexed_cls_;  // and their classes
