@@ -438,6 +438,19 @@ Status Agent::Impl::check_target(ObjectId id, AttrRef a) const {
   return {};
 }
 
+// Whether a value of an attribute's kind is one set takes without its
+// checks (a finite number; an enum value of the attribute's enum, aux, of
+// n_values; a bool of 0 or 1; any int), for a plain update and an InputRef.
+static inline bool fits(VKind kind, std::uint32_t aux, std::uint32_t n_values, const Val& v) {
+  switch (kind) {
+    case VKind::Real: return std::isfinite(v.real);
+    case VKind::Enum: return v.aux == aux && static_cast<std::uint64_t>(v.integer) < n_values;  // < 0: huge
+    case VKind::Bool: return v.integer == 0 || v.integer == 1;
+    case VKind::Int: return true;
+    default: return false;
+  }
+}
+
 // The common update, decided in one pass: a live object's own attribute,
 // given a valid value of its kind (no int to number conversion), not
 // unique (no scan of the other objects). It passes exactly what the
@@ -453,17 +466,8 @@ inline WmeId* Agent::Impl::plain_update(ObjectId id, AttrRef a, const Val& v) {
   if (local >= t.n_slots) return nullptr;  // unsigned: below first_slot (and kNoId) too
   const Slot& s = nw.slots[a.slot];
   if (v.kind != s.kind || s.unique) return nullptr;
-  bool ok = false;
-  switch (v.kind) {
-    case VKind::Real: ok = std::isfinite(v.real); break;
-    case VKind::Enum:
-      ok = v.aux == s.ref && v.integer >= 0 && static_cast<std::uint64_t>(v.integer) < nw.enums[s.ref].n_values;
-      break;
-    case VKind::Bool: ok = v.integer == 0 || v.integer == 1; break;
-    case VKind::Int: ok = true; break;
-    default: break;
-  }
-  return ok ? &o.attrs[local] : nullptr;
+  const std::uint32_t n_values = v.kind == VKind::Enum ? nw.enums[s.ref].n_values : 0;
+  return fits(v.kind, s.ref, n_values, v) ? &o.attrs[local] : nullptr;
 }
 
 Status Agent::set(ObjectId id, AttrRef a, const Val& value) {
@@ -512,17 +516,6 @@ Status Agent::input_ref(ObjectId id, AttrRef a, InputRef* out) const {
   if (s.kind == VKind::Enum) r.aux_ = s.ref, r.n_values_ = nw.enums[s.ref].n_values;
   *out = r;
   return {};
-}
-
-// The value checks of plain_update, on what the reference holds.
-static inline bool fits(VKind kind, std::uint32_t aux, std::uint32_t n_values, const Val& v) {
-  switch (kind) {
-    case VKind::Real: return std::isfinite(v.real);
-    case VKind::Enum: return v.aux == aux && static_cast<std::uint64_t>(v.integer) < n_values;
-    case VKind::Bool: return v.integer == 0 || v.integer == 1;
-    case VKind::Int: return true;
-    default: return false;
-  }
 }
 
 Status Agent::set(const InputRef& r, const Val& v) {
