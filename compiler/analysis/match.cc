@@ -189,12 +189,22 @@ bool compare(const Value& a, Rel rel, const Value& b) {
   return false;
 }
 
-void elaborate(const Program& p, WorkingMemory& wm) {
+std::vector<Index> rules_of(const Program& p) {
+  std::vector<Index> rules;
+  for (Index i = 0; i < p.productions.size(); ++i)
+    if (p.productions[i].kind == Production::Kind::Rule) rules.push_back(i);
+  return rules;
+}
+
+void elaborate(const Program& p, WorkingMemory& wm) { elaborate(p, rules_of(p), wm); }
+
+void elaborate(const Program& p, const std::vector<Index>& rules, WorkingMemory& wm) {
   wm.derived.assign(p.types[kStateType].attrs.size(), {});
+  if (rules.empty()) return;  // nothing is derived: every derived attribute stays empty
   for (int round = 0; round < 64; ++round) {
     std::vector<std::vector<Value>> next(wm.derived.size());
-    for (const Production& pr : p.productions) {
-      if (pr.kind != Production::Kind::Rule) continue;
+    for (Index r : rules) {
+      const Production& pr = p.productions[r];
       for_each_instance(p, pr, wm, [&](Bindings& b) {
         for (const Action& a : pr.actions) {
           Value v = a.is_var ? b[a.var].value.value_or(Value{}) : a.value;

@@ -14,6 +14,12 @@ namespace norm {
 // themselves through negation are evaluated in declaration order, once per
 // round, until nothing changes (bounded).
 void elaborate(const Program& p, WorkingMemory& wm);
+// The same, given rules_of(p): for a caller that elaborates many memories
+// of one program (the analysis, once a region), which would otherwise pass
+// over every production for each.
+void elaborate(const Program& p, const std::vector<Index>& rules, WorkingMemory& wm);
+// The productions of `p` that are rules (Production::Kind::Rule), in order.
+std::vector<Index> rules_of(const Program& p);
 
 // True when production `prod` has at least one instance in `wm` (which
 // must be elaborated when the program has rules).

@@ -177,6 +177,7 @@ struct SolveCache::Memo {
   // What it holds is of one program and one Domains: the first search's.
   const Program* program = nullptr;
   const Domains* constants = nullptr;
+  std::vector<Index> rules;  // rules_of(*program), for each model's elaboration
   struct Expansion {
     NodeP ground;
     std::map<Index, int> need, inner;
@@ -1197,7 +1198,7 @@ namespace {
 // The model as a working memory; attributes no formula constrains get a
 // default value (they cannot change any outcome).
 Model model_of(const Program& p, const std::vector<Index>& obj_type,
-               const std::map<std::pair<ObjId, Index>, Slot>& found) {
+               const std::map<std::pair<ObjId, Index>, Slot>& found, const std::vector<Index>& rules) {
   Model m;
   m.wm = WorkingMemory::empty(p);
   std::map<ObjId, std::size_t> wm_index;
@@ -1230,7 +1231,7 @@ Model model_of(const Program& p, const std::vector<Index>& obj_type,
   };
   fill(kStateObject, kStateType, m.wm.state);
   for (auto& [x, i] : wm_index) fill(x, obj_type[x], m.wm.objects[i].attrs);
-  elaborate(p, m.wm);
+  elaborate(p, rules, m.wm);
   return m;
 }
 
@@ -1240,7 +1241,11 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
                   int max_objects, long& work, SolveCache* cache) {
   SolveResult r;
   SolveCache::Memo* memo = cache ? cache->memo.get() : nullptr;
-  if (memo && !memo->program) memo->program = &p, memo->constants = &d;
+  if (memo && !memo->program) {
+    memo->program = &p;
+    memo->constants = &d;
+    memo->rules = rules_of(p);
+  }
   if (memo && (memo->program != &p || memo->constants != &d)) memo = nullptr;  // another's cache
   if (memo) {
     // Made only when absent: a Formula holds a deque, which allocates even empty.
@@ -1299,7 +1304,8 @@ SolveResult solve(const Program& p, const Domains& d, const std::vector<NodeP>& 
     r.capped = alternation || need > max_objects || g.exhausted;
     return r;
   }
-  r.model = model_of(p, g.obj_type(), found);
+  const std::vector<Index> own_rules = memo ? std::vector<Index>{} : rules_of(p);
+  r.model = model_of(p, g.obj_type(), found, memo ? memo->rules : own_rules);
   return r;
 }
 
