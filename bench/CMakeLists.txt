@@ -27,6 +27,10 @@ target_link_libraries(norm_thesis_cycles PRIVATE norm_rete)
 target_compile_definitions(norm_thesis_cycles PRIVATE NORM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 norm_warnings(norm_thesis_cycles)
 
+add_executable(norm_front_end front_end_main.cc)
+target_link_libraries(norm_front_end PRIVATE norm_rete norm_bench_gen)
+norm_warnings(norm_front_end)
+
 add_executable(norm_scale_cycles scale_cycles_main.cc)
 target_link_libraries(norm_scale_cycles PRIVATE norm_rete norm_bench_gen)
 norm_warnings(norm_scale_cycles)

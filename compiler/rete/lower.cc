@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <map>
 #include <string_view>
+#include <unordered_map>
 
 namespace norm {
 namespace {
@@ -51,6 +53,11 @@ void collect_needs(const Item& it, std::vector<VarId>& out) {
   }
   for (VarId v : sub)
     if (std::find(local.begin(), local.end(), v) == local.end()) need(v);
+}
+
+template <class T>
+void raw(std::string& out, T v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
 }
 
 std::vector<Item> flatten(const std::vector<Condition>& cs) {
@@ -109,7 +116,7 @@ class Symbols {
     std::size_t h = std::hash<std::string_view>{}(s);
     auto h32 = static_cast<std::uint32_t>(h >> 32) | 1u;  // never 0, so 0 marks an empty slot
     std::size_t mask = slots_.size() - 1;
-    for (std::size_t i = h & mask;; i = (i + 1) & mask) {
+    for (std::size_t i = home(h32) & mask;; i = (i + 1) & mask) {
       Slot& slot = slots_[i];
       if (slot.hash == 0) {
         slot = {h32, static_cast<std::uint32_t>(symbols_.size())};
@@ -127,13 +134,18 @@ class Symbols {
   };
   static constexpr Slot kEmpty{0, 0};
 
+  // A slot's first place follows from the hash it keeps (bits 33-63 of the
+  // string's), so that growing the table reads the slots alone: re-hashing
+  // the strings read hundreds of thousands of them from all over the heap.
+  static std::size_t home(std::uint32_t h32) { return h32 >> 1; }
+
   void grow() {
     std::vector<Slot> old(2 * slots_.size(), kEmpty);
     old.swap(slots_);
     std::size_t mask = slots_.size() - 1;
     for (const Slot& o : old) {
       if (o.hash == 0) continue;
-      std::size_t i = std::hash<std::string_view>{}(symbols_[o.index]) & mask;
+      std::size_t i = home(o.hash) & mask;
       while (slots_[i].hash != 0) i = (i + 1) & mask;
       slots_[i] = o;
     }
@@ -163,10 +175,19 @@ class Lowerer {
 
  private:
   std::uint32_t sym(std::string_view s) { return syms_.intern(s); }
+  // "file:line:col", written into one buffer: a large base has a place
+  // per condition, and formatting each one (with a copy of the path) was a
+  // tenth of lowering.
   std::uint32_t loc(const Loc& l) {
     if (!l.known()) return rt::kNil;
-    std::string file = sm_ && l.file < sm_->size() ? sm_->path(l.file) : "?";
-    return sym(fmt::format("{}:{}:{}", file, l.line, l.col));
+    loc_text_ = sm_ && l.file < sm_->size() ? std::string_view(sm_->path(l.file)) : std::string_view("?");
+    for (std::uint32_t n : {l.line, l.col}) {
+      char digits[16];
+      char* end = std::to_chars(digits, digits + sizeof digits, n).ptr;
+      loc_text_ += ':';
+      loc_text_.append(digits, end);
+    }
+    return sym(loc_text_);
   }
   static rt::VKind kind(TypeKind k) {
     switch (k) {
@@ -365,10 +386,19 @@ class Lowerer {
         vals.push_back(val(t.value));
       tests.emplace_back(static_cast<rt::Rel>(t.rel), std::move(vals));
     }
-    std::string key = std::to_string(s);
+    // The memory's key: its slot and tests as fixed-width bytes (one per
+    // condition of the base, so not formatted as text).
+    std::string& key = alpha_key_;
+    key.clear();
+    raw(key, s);
     for (const auto& [rel, vals] : tests) {
-      key += fmt::format("|{}", static_cast<int>(rel));
-      for (const rt::Val& v : vals) key += fmt::format(",{}:{}:{}", static_cast<int>(v.kind), v.aux, v.bits());
+      raw(key, static_cast<std::uint8_t>(rel));
+      raw(key, static_cast<std::uint32_t>(vals.size()));
+      for (const rt::Val& v : vals) {
+        raw(key, static_cast<std::uint8_t>(v.kind));
+        raw(key, v.aux);
+        raw(key, v.bits());
+      }
     }
     auto found = alpha_index_.find(key);
     if (found != alpha_index_.end()) return found->second;
@@ -579,6 +609,7 @@ class Lowerer {
     }
     rp.n_actions = static_cast<std::uint32_t>(pr.actions.size());
     if (pr.kind == Production::Kind::Operator) {
+      op_number_.resize(pi + 1, rt::kNil);
       op_number_[pi] = static_cast<std::uint32_t>(n_.operators.size());
       n_.operators.push_back(static_cast<std::uint32_t>(n_.productions.size()));
     }
@@ -633,9 +664,11 @@ class Lowerer {
   LowerOptions o_;
   rt::Network n_;
   Symbols syms_{n_.symbols};
-  std::map<std::string, std::uint32_t> alpha_index_;
+  std::unordered_map<std::string, std::uint32_t> alpha_index_;  // by key: the memory
+  std::string alpha_key_;
   std::vector<std::vector<std::uint32_t>> kids_;
-  std::map<Index, std::uint32_t> op_number_;
+  std::vector<std::uint32_t> op_number_;  // by production: its number among the operators
+  std::string loc_text_;
   std::size_t pending_cond_ = static_cast<std::size_t>(-1);
 };
 

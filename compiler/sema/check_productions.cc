@@ -190,6 +190,7 @@ void check_actions(Context& cx, const ast::Production& src, Production& pr,
 
 void check_productions(Context& cx) {
   Program& p = cx.program;
+  p.productions.reserve(p.productions.size() + cx.productions.size());  // moved once, not at each doubling
   cx.each<ast::Production>([&](const ast::Production& src) {
     if (cx.productions.at(src.name.text).loc != src.name.loc) return;  // duplicate
     Production::Kind kind =

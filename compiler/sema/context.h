@@ -5,6 +5,8 @@
 
 #include <map>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "compiler/diag/diagnostic.h"
@@ -32,8 +34,16 @@ struct Context {
   Program program;
 
   // Namespaces (each name unique within its own).
-  std::map<std::string, Declared, std::less<>> enums, consts, inputs, behaviors, productions,
-      tiers, tests;
+  std::map<std::string, Declared, std::less<>> enums, consts, inputs, behaviors, tiers, tests;
+  // Hashed, not ordered: a large base has one per operator, and each
+  // production and each preference looks its names up here (in a tree of
+  // 10,000 names, a dozen nodes from all over the heap each time). Nothing
+  // lists these names in order.
+  struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  std::unordered_map<std::string, Declared, NameHash, std::equal_to<>> productions;
   std::map<std::string, const ast::Const*, std::less<>> const_decls;
 
   Context(SourceManager& s, DiagnosticBag& d) : sm(s), diags(d) {}

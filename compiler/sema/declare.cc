@@ -22,8 +22,8 @@ void Context::duplicate(const char* what, const ast::Name& name, const Loc& firs
 
 namespace {
 
-bool declare(Context& cx, std::map<std::string, Declared, std::less<>>& table, const char* what,
-             const ast::Name& name, Index index) {
+template <class Table>
+bool declare(Context& cx, Table& table, const char* what, const ast::Name& name, Index index) {
   auto [it, fresh] = table.try_emplace(name.text, Declared{index, name.loc});
   if (!fresh) cx.duplicate(what, name, it->second.loc);
   return fresh;

@@ -30,6 +30,7 @@ class Parser {
       out.module = std::move(m);
       if (at(Tok::String)) out.doc = unquote(take());
     }
+    out.decls.reserve(decls_ahead());
     while (!at(Tok::End)) {
       if (!decl(out.decls.emplace_back())) return false;
     }
@@ -37,6 +38,24 @@ class Parser {
   }
 
  private:
+  // At least as many as the declarations that follow (a keyword that
+  // starts one may also occur inside one), so that the list is allocated
+  // once: grown by doubling, a large base's declarations (a few hundred
+  // bytes each) were moved again at every step, long after they were
+  // written.
+  std::size_t decls_ahead() const {
+    std::size_t n = 0;
+    for (std::size_t k = p_; k < t_.size(); ++k) {
+      switch (t_[k].type) {
+        case Tok::Import: case Tok::Const: case Tok::Enum: case Tok::Input: case Tok::Derived:
+        case Tok::Memory: case Tok::Output: case Tok::Behavior: case Tok::Operator: case Tok::Rule:
+        case Tok::Prefer: case Tok::Tiers: case Tok::On: case Tok::Pragma: case Tok::Test: ++n; break;
+        default: break;
+      }
+    }
+    return n;
+  }
+
   // ---- tokens and places ----
   Tok type(std::size_t k = 0) const { return p_ + k < t_.size() ? t_[p_ + k].type : Tok::End; }
   bool at(Tok t) const { return type() == t; }
@@ -355,11 +374,24 @@ class Parser {
     return true;
   }
 
+  // The conditions are gathered in a list kept for their nesting level and
+  // then moved into `out` in one allocation of the exact size: grown one
+  // at a time, each production's list was allocated five times over.
   bool conditions(std::vector<ast::Condition>& out) {
+    std::size_t level = nesting_++;
+    if (level == scratch_.size()) scratch_.emplace_back();
+    bool ok = true;
     do {
-      if (!condition(out.emplace_back())) return false;
-    } while (at(Tok::Minus) || at(Tok::LParen));
-    return true;
+      ast::Condition c;
+      ok = condition(c);
+      scratch_[level].push_back(std::move(c));  // (a nested list may have moved scratch_)
+    } while (ok && (at(Tok::Minus) || at(Tok::LParen)));
+    std::vector<ast::Condition>& got = scratch_[level];
+    out.reserve(out.size() + got.size());
+    for (ast::Condition& c : got) out.push_back(std::move(c));
+    got.clear();
+    --nesting_;
+    return ok;
   }
 
   bool condition(ast::Condition& c) {
@@ -653,6 +685,8 @@ class Parser {
   FileId file_;
   std::size_t p_ = 0;
   std::vector<signed char> rest_;  // rest_of_braces by place: -1 not worked out yet
+  std::vector<std::vector<ast::Condition>> scratch_;  // conditions(): one list per nesting level
+  std::size_t nesting_ = 0;
 };
 
 }  // namespace
