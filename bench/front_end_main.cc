@@ -2,10 +2,11 @@
 // OPS operators (parse, check and lower, then everything freed), run three
 // times with no clock read; only the third run is inside measured_run(), so
 // that instruction and cache counts see the heap as the benchmark's
-// repeated iterations do, not fresh pages:
+// repeated iterations do, not fresh pages (the pattern's leading `*`
+// matches the anonymous namespace):
 //
 //   valgrind --tool=callgrind --cache-sim=yes --LL=33554432,16,64
-//     --collect-atstart=no --toggle-collect='measured_run*' build/bench/norm_front_end 10000
+//     --collect-atstart=no --toggle-collect='*measured_run*' build/bench/norm_front_end 10000
 //
 // Prints what the run built (productions, network nodes, symbols), so that
 // two builds can be seen to do the same work.

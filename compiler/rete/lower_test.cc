@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 #include <tuple>
@@ -20,6 +21,7 @@
 namespace {
 
 struct Lowered {
+  std::string text;
   norm::SourceManager sm;
   std::optional<norm::Program> program;
   norm::rt::Network net;
@@ -27,8 +29,8 @@ struct Lowered {
 
 void lower_base(Lowered& out, int operators) {
   norm::DiagnosticBag diags;
-  out.program = norm::compile_source("base.norm", norm::bench::generate_base({operators, 10, 8, 6, 7}),
-                                     out.sm, diags);
+  out.text = norm::bench::generate_base({operators, 10, 8, 6, 7});
+  out.program = norm::compile_source("base.norm", out.text, out.sm, diags);
   REQUIRE(out.program);
   out.net = norm::lower(*out.program, &out.sm);
 }
@@ -64,7 +66,13 @@ TEST_CASE("a place is written file:line:col, as fmt writes it") {
     REQUIRE(at.known());
     CHECK(syms.at(l.net.productions[i].loc) == fmt::format("base.norm:{}:{}", at.line, at.col));
   }
-  // A condition's place names a line of the base's text that holds it.
+  // A condition's place points into the base's text at the start of that
+  // condition: its `(`, the `-` of a negation, or the `^` of its attribute.
+  std::vector<std::string> lines(1);
+  for (char ch : l.text) {
+    if (ch == '\n') lines.emplace_back();
+    else lines.back().push_back(ch);
+  }
   std::size_t checked = 0;
   for (const norm::rt::CondInfo& c : l.net.conds) {
     if (c.loc == norm::rt::kNil) continue;
@@ -73,7 +81,12 @@ TEST_CASE("a place is written file:line:col, as fmt writes it") {
     unsigned line = 0, col = 0;
     REQUIRE(std::sscanf(s.c_str() + 10, "%u:%u", &line, &col) == 2);
     CHECK(s == fmt::format("base.norm:{}:{}", line, col));
-    CHECK(line >= 1);
+    REQUIRE(line >= 1);
+    REQUIRE(line <= lines.size());
+    REQUIRE(col >= 1);
+    REQUIRE(col <= lines[line - 1].size());
+    char first = lines[line - 1][col - 1];
+    CHECK_MESSAGE((first == '(' || first == '-' || first == '^'), s);
     ++checked;
   }
   CHECK(checked > 2000);
@@ -134,7 +147,10 @@ TEST_CASE("no two alpha memories have the same slot and tests, and every memory 
   for (const norm::Production& pr : l.program->productions) walk(pr.conditions);
   CHECK(wanted.size() == n.alpha.size());
   std::vector<bool> used(n.alpha.size(), false);
-  for (const norm::rt::Node& nd : n.nodes)
-    if (nd.amem != norm::rt::kNil && nd.amem < used.size()) used[nd.amem] = true;
+  for (const norm::rt::Node& nd : n.nodes) {
+    if (nd.amem == norm::rt::kNil) continue;
+    REQUIRE(nd.amem < used.size());
+    used[nd.amem] = true;
+  }
   CHECK(std::count(used.begin(), used.end(), false) == 0);
 }
