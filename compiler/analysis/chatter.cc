@@ -28,7 +28,7 @@ std::vector<Bound> bounds(const Program& p, const Production& pr) {
     for (std::size_t a = 0; a < pat.attrs.size(); ++a) {
       const Attribute& at = p.types[pat.type].attrs[pat.attrs[a].attr];
       if (at.origin != AttrOrigin::Input || (at.type.kind != TypeKind::Real && at.type.kind != TypeKind::Int)) continue;
-      const std::vector<ValueTest>& ts = pat.attrs[a].tests;
+      const Few<ValueTest>& ts = pat.attrs[a].tests;
       for (std::size_t t = 0; t < ts.size(); ++t) {
         const ValueTest& vt = ts[t];
         if (vt.is_var || !vt.disjuncts.empty()) continue;

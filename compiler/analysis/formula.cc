@@ -161,7 +161,7 @@ NodeP Lowering::conds(const Production& pr, const std::vector<Condition>& cs, st
   return mk_false();
 }
 
-NodeP Lowering::value_tests(const std::vector<ValueTest>& tests, const ValRef& v, const Type& type,
+NodeP Lowering::value_tests(const Few<ValueTest>& tests, const ValRef& v, const Type& type,
                             Bind& b) const {
   std::vector<NodeP> out;
   bool numeric = type.kind == TypeKind::Real || type.kind == TypeKind::Int;

@@ -86,7 +86,7 @@ class Lowering {
   NodeP derived(const Production& pr, const Pattern& pat, std::size_t ai, const Bind& b, const K& k,
                 int depth) const;
   // The constraints of `tests` on a value (a term or a constant); binds.
-  NodeP value_tests(const std::vector<ValueTest>& tests, const ValRef& v, const Type& type, Bind& b) const;
+  NodeP value_tests(const Few<ValueTest>& tests, const ValRef& v, const Type& type, Bind& b) const;
 
   const Program& p_;
 };

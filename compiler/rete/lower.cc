@@ -19,7 +19,7 @@ struct Item {
   VarId id = 0;
   Index type = kStateType;
   Index attr = 0;
-  const std::vector<ValueTest>* tests = nullptr;
+  const Few<ValueTest>* tests = nullptr;
   Loc loc;
   std::vector<Item> sub;  // Ncc
 };
@@ -272,7 +272,7 @@ class Lowerer {
     const std::string& name = pr.vars[v].name;
     return name.empty() ? fmt::format("<*{}>", v) : "<" + name + ">";
   }
-  std::string tests_text(const Production& pr, const std::vector<ValueTest>& ts) const {
+  std::string tests_text(const Production& pr, const Few<ValueTest>& ts) const {
     std::vector<std::string> parts;
     for (const ValueTest& t : ts) {
       std::string s = t.rel == Rel::Eq ? "" : std::string(rel_text(t.rel)) + " ";
@@ -325,11 +325,26 @@ class Lowerer {
     return s;
   }
 
+  // Whether `sc` binds every variable collect_needs lists for `it`. reorder
+  // asks it of every pair of a production's items, so a plain item's case
+  // makes no list: the lists were a third of the front end's allocations.
   bool feasible(const Item& it, const Scope& sc) const {
-    std::vector<VarId> needs;
-    collect_needs(it, needs);
-    for (VarId v : needs)
-      if (sc.depth[v] == rt::kNil) return false;
+    if (it.kind == Item::Kind::Ncc) {
+      std::vector<VarId> needs;
+      collect_needs(it, needs);
+      for (VarId v : needs)
+        if (sc.depth[v] == rt::kNil) return false;
+      return true;
+    }
+    auto bound = [&](VarId v) {
+      if (v == 0 || sc.depth[v] != rt::kNil) return true;
+      for (const ValueTest& t : *it.tests)
+        if (t.is_var && t.binds && t.var == v) return true;  // it binds v itself
+      return false;
+    };
+    if (!bound(it.id)) return false;
+    for (const ValueTest& t : *it.tests)
+      if (t.is_var && !t.binds && !bound(t.var)) return false;
     return true;
   }
 

@@ -11,6 +11,7 @@
 
 #include "compiler/diag/source.h"
 #include "compiler/sema/units.h"
+#include "compiler/syntax/few.h"
 
 namespace norm {
 
@@ -115,14 +116,14 @@ inline Value shifted(Value v, double offset) {
 
 struct AttrCondition {
   Index attr = kNone;  // in the pattern's object type
-  std::vector<ValueTest> tests;  // conjunction; empty: any value (only for ids on the way)
+  Few<ValueTest> tests;  // conjunction; empty: any value (only for ids on the way)
   Loc loc;
 };
 
 struct Pattern {
   VarId id = 0;
   Index type = kStateType;
-  std::vector<AttrCondition> attrs;
+  Few<AttrCondition> attrs;
   Loc loc;
 };
 

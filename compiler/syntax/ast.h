@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "compiler/diag/source.h"
+#include "compiler/syntax/few.h"
 
 namespace norm::ast {
 
@@ -97,8 +98,8 @@ struct SimpleTest {
 };
 
 struct AttrTest {
-  std::vector<Name> path;         // ^environment.density: two names
-  std::vector<SimpleTest> tests;  // more than one: a conjunctive test { ... }
+  Few<Name> path;         // ^environment.density: two names
+  Few<SimpleTest> tests;  // more than one: a conjunctive test { ... }
   Loc loc;
   friend bool operator==(const AttrTest&, const AttrTest&) = default;
 };
@@ -108,7 +109,7 @@ struct Condition {
   // Pattern: (state <s> ^...) or (<v> ^...)
   bool on_state = false;
   std::optional<Var> id;
-  std::vector<AttrTest> attrs;
+  Few<AttrTest> attrs;
   std::vector<Condition> conjunction;  // NegatedConjunction
   Loc loc;
   friend bool operator==(const Condition&, const Condition&) = default;
