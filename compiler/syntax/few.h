@@ -17,6 +17,8 @@
 #include <initializer_list>
 #include <memory>
 #include <new>
+#include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 namespace norm {
@@ -30,11 +32,12 @@ class Few {
   using const_iterator = const T*;
 
   Few() noexcept {}
-  Few(std::initializer_list<T> init) {
+  // Delegating, so that a copy that throws part way is destroyed.
+  Few(std::initializer_list<T> init) : Few() {
     reserve(init.size());
     for (const T& v : init) emplace_back(v);
   }
-  Few(const Few& o) {
+  Few(const Few& o) : Few() {
     reserve(o.size_);
     for (const T& v : o) emplace_back(v);
   }
@@ -72,14 +75,25 @@ class Few {
   T& back() { return data()[size_ - 1]; }
   const T& back() const { return data()[size_ - 1]; }
 
+  // As std::vector's: if the element's constructor throws, the list is
+  // as it was.
   template <class... Args>
   T& emplace_back(Args&&... args) {
-    if (size_ < capacity()) return *::new (data() + size_++) T(std::forward<Args>(args)...);
+    if (size_ < capacity()) {
+      T* at = ::new (static_cast<void*>(raw() + size_)) T(std::forward<Args>(args)...);
+      ++size_;
+      return *at;
+    }
     // Built in the new buffer before the old elements move, so that an
     // argument that refers to one of them is still valid.
-    std::size_t cap = size_ < 2 ? 4 : 2 * size_;
-    T* fresh = static_cast<T*>(::operator new(cap * sizeof(T), std::align_val_t(alignof(T))));
-    ::new (fresh + size_) T(std::forward<Args>(args)...);
+    std::size_t cap = size_ < 2 ? 4 : 2 * std::size_t{size_};
+    T* fresh = allocate(cap);
+    try {
+      ::new (static_cast<void*>(fresh + size_)) T(std::forward<Args>(args)...);
+    } catch (...) {
+      deallocate(fresh);
+      throw;
+    }
     move_into(fresh, cap);
     return heap_[size_++];
   }
@@ -98,8 +112,7 @@ class Few {
   }
   void reserve(std::size_t n) {
     if (n <= capacity()) return;
-    T* fresh = static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(alignof(T))));
-    move_into(fresh, n);
+    move_into(allocate(n), n);
   }
 
   friend bool operator==(const Few& a, const Few& b) {
@@ -110,33 +123,48 @@ class Few {
   }
 
  private:
-  T* local() { return std::launder(reinterpret_cast<T*>(one_)); }
-  const T* local() const { return std::launder(reinterpret_cast<const T*>(one_)); }
+  // The in-place element, laundered only while one lives there.
+  T* local() { return size_ ? std::launder(reinterpret_cast<T*>(one_)) : reinterpret_cast<T*>(one_); }
+  const T* local() const {
+    return size_ ? std::launder(reinterpret_cast<const T*>(one_)) : reinterpret_cast<const T*>(one_);
+  }
+  // Where the next element is built (the in-place slot, or the buffer).
+  T* raw() { return heap_ ? heap_ : reinterpret_cast<T*>(one_); }
 
-  // Moves the elements into `fresh` (capacity `cap`) and frees the old buffer.
+  static T* allocate(std::size_t n) {
+    if (n > 0xffffffffu) throw std::length_error("norm::Few: more than 2^32 - 1 elements");
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(alignof(T))));
+  }
+  static void deallocate(T* p) { ::operator delete(p, std::align_val_t(alignof(T))); }
+
+  // Moves the elements into `fresh` (capacity `cap`) and frees the old
+  // buffer; the moves cannot throw, so nothing is left half moved.
   void move_into(T* fresh, std::size_t cap) {
+    static_assert(std::is_nothrow_move_constructible_v<T>);
     T* old = data();
     for (std::size_t i = 0; i < size_; ++i) {
-      ::new (fresh + i) T(std::move(old[i]));
+      ::new (static_cast<void*>(fresh + i)) T(std::move(old[i]));
       old[i].~T();
     }
-    if (heap_) ::operator delete(heap_, std::align_val_t(alignof(T)));
+    if (heap_) deallocate(heap_);
     heap_ = fresh;
     cap_ = static_cast<std::uint32_t>(cap);
   }
   void release() {
     clear();
-    if (heap_) ::operator delete(heap_, std::align_val_t(alignof(T)));
+    if (heap_) deallocate(heap_);
     heap_ = nullptr;
   }
-  // Takes o's elements, leaving o empty; this one holds none.
+  // Takes o's elements, leaving o empty; this one holds none. An element
+  // in place moves (a vector's stay where they are).
   void take(Few&& o) noexcept {
+    static_assert(std::is_nothrow_move_constructible_v<T>);
     if (o.heap_) {
       heap_ = std::exchange(o.heap_, nullptr);
       cap_ = o.cap_;
       size_ = std::exchange(o.size_, 0);
     } else if (o.size_ == 1) {
-      ::new (local()) T(std::move(*o.local()));
+      ::new (static_cast<void*>(one_)) T(std::move(*o.local()));
       size_ = 1;
       o.clear();
     }

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <cstdint>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,11 @@ struct Counted {
 template <class T>
 bool same(const Few<T>& f, const std::vector<T>& v) {
   if (f.size() != v.size() || f.empty() != v.empty()) return false;
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (!(f[i] == v[i]) || &f[i] != f.data() + i) return false;
-  return f.end() - f.begin() == static_cast<std::ptrdiff_t>(v.size());
+  if (f.end() - f.begin() != static_cast<std::ptrdiff_t>(v.size())) return false;
+  std::size_t i = 0;
+  for (const T& x : f)
+    if (!(x == v[i++])) return false;
+  return true;
 }
 
 std::string text(std::uint32_t k) { return "element number " + std::to_string(k) + " of the list"; }
@@ -101,9 +104,25 @@ TEST_CASE("few: random operations match std::vector, and every element is destro
             f.clear();
             v.clear();
           } else {
-            f.reserve(next() % 9);
+            std::size_t n = next() % 9;
+            f.reserve(n);
+            REQUIRE(f.capacity() >= n);
           }
           break;
+      }
+      // Adding within the capacity moves nothing, as in a vector.
+      if (f.size() < f.capacity() && !f.empty()) {
+        const Counted* first = &f[0];
+        f.emplace_back("added within the capacity, then removed again");
+        REQUIRE(&f[0] == first);
+        f.pop_back();
+      }
+      // Equal lists are equal; changing one element makes them differ.
+      Few<Counted> copy = f;
+      REQUIRE(copy == f);
+      if (!copy.empty()) {
+        copy[next() % copy.size()].s += "!";
+        REQUIRE_FALSE(copy == f);
       }
       for (std::size_t k = 0; k < 4; ++k) {
         REQUIRE(same(fs[k], vs[k]));
@@ -118,6 +137,47 @@ TEST_CASE("few: random operations match std::vector, and every element is destro
     CHECK(Counted::live == in_fews + in_vectors);
   }
   CHECK(Counted::live == 0);
+}
+
+// Its copy throws on the chosen one, as an allocation that fails would.
+struct Fragile {
+  static inline int live = 0;
+  static inline int copies_left = -1;  // -1: never throws
+  std::string s;
+  explicit Fragile(std::string v) : s(std::move(v)) { ++live; }
+  Fragile(const Fragile& o) : s(o.s) {
+    if (copies_left == 0) throw std::bad_alloc();
+    if (copies_left > 0) --copies_left;
+    ++live;
+  }
+  Fragile(Fragile&& o) noexcept : s(std::move(o.s)) { ++live; }
+  ~Fragile() { --live; }
+  friend bool operator==(const Fragile& a, const Fragile& b) { return a.s == b.s; }
+};
+
+TEST_CASE("few: a copy that throws leaves the list as it was and leaks nothing") {
+  {
+    Few<Fragile> f;
+    Fragile spare(text(0));
+    for (int n = 0; n < 6; ++n) {  // in place (n = 0), then full (4) and with room (2, 3, 5)
+      std::vector<std::string> before;
+      for (const Fragile& x : f) before.push_back(x.s);
+      Fragile::copies_left = 0;
+      CHECK_THROWS_AS(f.push_back(spare), std::bad_alloc);
+      Fragile::copies_left = -1;
+      REQUIRE(f.size() == before.size());
+      for (std::size_t i = 0; i < before.size(); ++i) CHECK(f[i].s == before[i]);
+      CHECK(Fragile::live == static_cast<int>(f.size()) + 1);
+      f.emplace_back(text(static_cast<std::uint32_t>(n) + 1));
+    }
+    for (int k = 0; k < 6; ++k) {  // a copy of the list that fails at its k-th element
+      Fragile::copies_left = k;
+      CHECK_THROWS_AS(Few<Fragile>{f}, std::bad_alloc);
+      Fragile::copies_left = -1;
+      CHECK(Fragile::live == static_cast<int>(f.size()) + 1);
+    }
+  }
+  CHECK(Fragile::live == 0);
 }
 
 TEST_CASE("few: one element stays in place; a second moves all to the heap") {
