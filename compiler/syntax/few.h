@@ -80,7 +80,7 @@ class Few {
   template <class... Args>
   T& emplace_back(Args&&... args) {
     if (size_ < capacity()) {
-      T* at = ::new (static_cast<void*>(raw() + size_)) T(std::forward<Args>(args)...);
+      T* at = ::new (static_cast<void*>(data() + size_)) T(std::forward<Args>(args)...);
       ++size_;
       return *at;
     }
@@ -128,8 +128,6 @@ class Few {
   const T* local() const {
     return size_ ? std::launder(reinterpret_cast<const T*>(one_)) : reinterpret_cast<const T*>(one_);
   }
-  // Where the next element is built (the in-place slot, or the buffer).
-  T* raw() { return heap_ ? heap_ : reinterpret_cast<T*>(one_); }
 
   static T* allocate(std::size_t n) {
     if (n > 0xffffffffu) throw std::length_error("norm::Few: more than 2^32 - 1 elements");

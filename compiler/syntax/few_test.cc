@@ -14,12 +14,18 @@ namespace norm {
 namespace {
 
 // Counts the live objects; long strings, so that a missed destructor leaks
-// (ASan) and a missed move copies nothing it should not.
+// (ASan) and a missed move copies nothing it should not. Its copy can be
+// made to throw on the chosen one, as an allocation that fails would.
 struct Counted {
   static inline int live = 0;
+  static inline int copies_left = -1;  // -1: never throws
   std::string s;
   explicit Counted(std::string v = {}) : s(std::move(v)) { ++live; }
-  Counted(const Counted& o) : s(o.s) { ++live; }
+  Counted(const Counted& o) : s(o.s) {
+    if (copies_left == 0) throw std::bad_alloc();
+    if (copies_left > 0) --copies_left;
+    ++live;
+  }
   Counted(Counted&& o) noexcept : s(std::move(o.s)) { ++live; }
   Counted& operator=(const Counted&) = default;
   Counted& operator=(Counted&&) noexcept = default;
@@ -139,45 +145,29 @@ TEST_CASE("few: random operations match std::vector, and every element is destro
   CHECK(Counted::live == 0);
 }
 
-// Its copy throws on the chosen one, as an allocation that fails would.
-struct Fragile {
-  static inline int live = 0;
-  static inline int copies_left = -1;  // -1: never throws
-  std::string s;
-  explicit Fragile(std::string v) : s(std::move(v)) { ++live; }
-  Fragile(const Fragile& o) : s(o.s) {
-    if (copies_left == 0) throw std::bad_alloc();
-    if (copies_left > 0) --copies_left;
-    ++live;
-  }
-  Fragile(Fragile&& o) noexcept : s(std::move(o.s)) { ++live; }
-  ~Fragile() { --live; }
-  friend bool operator==(const Fragile& a, const Fragile& b) { return a.s == b.s; }
-};
-
 TEST_CASE("few: a copy that throws leaves the list as it was and leaks nothing") {
   {
-    Few<Fragile> f;
-    Fragile spare(text(0));
+    Few<Counted> f;
+    Counted spare(text(0));
     for (int n = 0; n < 6; ++n) {  // in place (n = 0), then full (4) and with room (2, 3, 5)
       std::vector<std::string> before;
-      for (const Fragile& x : f) before.push_back(x.s);
-      Fragile::copies_left = 0;
+      for (const Counted& x : f) before.push_back(x.s);
+      Counted::copies_left = 0;
       CHECK_THROWS_AS(f.push_back(spare), std::bad_alloc);
-      Fragile::copies_left = -1;
+      Counted::copies_left = -1;
       REQUIRE(f.size() == before.size());
       for (std::size_t i = 0; i < before.size(); ++i) CHECK(f[i].s == before[i]);
-      CHECK(Fragile::live == static_cast<int>(f.size()) + 1);
+      CHECK(Counted::live == static_cast<int>(f.size()) + 1);
       f.emplace_back(text(static_cast<std::uint32_t>(n) + 1));
     }
     for (int k = 0; k < 6; ++k) {  // a copy of the list that fails at its k-th element
-      Fragile::copies_left = k;
-      CHECK_THROWS_AS(Few<Fragile>{f}, std::bad_alloc);
-      Fragile::copies_left = -1;
-      CHECK(Fragile::live == static_cast<int>(f.size()) + 1);
+      Counted::copies_left = k;
+      CHECK_THROWS_AS(Few<Counted>{f}, std::bad_alloc);
+      Counted::copies_left = -1;
+      CHECK(Counted::live == static_cast<int>(f.size()) + 1);
     }
   }
-  CHECK(Fragile::live == 0);
+  CHECK(Counted::live == 0);
 }
 
 TEST_CASE("few: one element stays in place; a second moves all to the heap") {
